@@ -1,0 +1,181 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription
+  fmiVersion="2.0"
+  modelName="SmcDoController"
+  guid="{63195b5e-fc81-1a5e-338d-8a5a3eac3600}"
+  description="Sliding-mode switching controller u = (c e' + r'' + b_i theta' + f_hat + k_f sgn(s)) / a_i, s = c e + e', with a disturbance observer that estimates the lumped disturbance f"
+  author="smc-fmu contributors"
+  version="0.1.0"
+  generationTool="smc-fmu fmu-package"
+  variableNamingConvention="flat"
+  numberOfEventIndicators="0">
+
+  <CoSimulation
+    modelIdentifier="SmcDoController"
+    needsExecutionTool="false"
+    canHandleVariableCommunicationStepSize="true"
+    canInterpolateInputs="false"
+    maxOutputDerivativeOrder="0"
+    canRunAsynchronuously="false"
+    canBeInstantiatedOnlyOncePerProcess="false"
+    canNotUseMemoryManagementFunctions="true"
+    canGetAndSetFMUstate="true"
+    canSerializeFMUstate="true"
+    providesDirectionalDerivative="false"/>
+
+  <UnitDefinitions>
+    <Unit name="s"><BaseUnit s="1"/></Unit>
+    <Unit name="1/s"><BaseUnit s="-1"/></Unit>
+    <Unit name="1/s2"><BaseUnit s="-2"/></Unit>
+    <Unit name="rad"><BaseUnit rad="1"/></Unit>
+    <Unit name="rad/s"><BaseUnit rad="1" s="-1"/></Unit>
+    <Unit name="rad/s2"><BaseUnit rad="1" s="-2"/></Unit>
+    <Unit name="N.m"><BaseUnit kg="1" m="2" s="-2"/></Unit>
+    <Unit name="rad/(N.m.s2)"><BaseUnit rad="1" kg="-1" m="-2"/></Unit>
+  </UnitDefinitions>
+
+  <LogCategories>
+    <Category name="logEvents" description="Lifecycle events"/>
+    <Category name="logStatusWarning" description="Warnings"/>
+    <Category name="logStatusError" description="Errors: refused calls and failed steps (always logged)"/>
+    <Category name="logStatusFatal" description="Fatal errors (always logged)"/>
+    <Category name="logCalls" description="Every FMI function call with its arguments"/>
+  </LogCategories>
+
+  <DefaultExperiment startTime="0" stopTime="20" stepSize="0.001"/>
+
+  <ModelVariables>
+    <!-- index 1 -->
+    <ScalarVariable name="time" valueReference="0" causality="independent" variability="continuous" description="Simulation time">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- index 2 -->
+    <ScalarVariable name="theta" valueReference="1" causality="input" variability="continuous" description="Measured joint angle">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <!-- index 3 -->
+    <ScalarVariable name="omega" valueReference="2" causality="input" variability="continuous" description="Measured joint angular velocity theta'">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <!-- index 4 -->
+    <ScalarVariable name="sigma" valueReference="3" causality="input" variability="discrete" description="Active mode of the plant (1 or 2): selects the nominal a_i, b_i">
+      <Integer start="1" min="1" max="2"/>
+    </ScalarVariable>
+    <!-- index 5 -->
+    <ScalarVariable name="r" valueReference="4" causality="input" variability="continuous" description="Reference angle, used only when internal_reference = false">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <!-- index 6 -->
+    <ScalarVariable name="r_dot" valueReference="5" causality="input" variability="continuous" description="First derivative of the reference, used only when internal_reference = false">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <!-- index 7 -->
+    <ScalarVariable name="r_ddot" valueReference="6" causality="input" variability="continuous" description="Second derivative of the reference, used only when internal_reference = false">
+      <Real unit="rad/s2" start="0"/>
+    </ScalarVariable>
+    <!-- index 8 -->
+    <ScalarVariable name="u" valueReference="7" causality="output" variability="continuous" initial="calculated" description="Control torque of the sliding-mode law (eq. 6), direct feedthrough of the inputs">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 9 -->
+    <ScalarVariable name="e" valueReference="8" causality="output" variability="continuous" initial="calculated" description="Tracking error e = r - theta">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 10 -->
+    <ScalarVariable name="e_dot" valueReference="9" causality="output" variability="continuous" initial="calculated" description="Tracking error rate e' = r' - theta'">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 11 -->
+    <ScalarVariable name="s" valueReference="10" causality="output" variability="continuous" initial="calculated" description="Sliding variable s = c e + e' (eq. 5)">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 12 -->
+    <ScalarVariable name="f_hat" valueReference="11" causality="output" variability="continuous" initial="calculated" description="Observer estimate of the lumped disturbance f (eq. 10)">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 13 -->
+    <ScalarVariable name="x_hat" valueReference="12" causality="output" variability="continuous" initial="calculated" description="Observer estimate of e' (eq. 11)">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 14 -->
+    <ScalarVariable name="c" valueReference="13" causality="parameter" variability="tunable" initial="exact" description="Slope of the sliding surface (c > 0)">
+      <Real unit="1/s" start="2.5"/>
+    </ScalarVariable>
+    <!-- index 15 -->
+    <ScalarVariable name="k_f" valueReference="14" causality="parameter" variability="tunable" initial="exact" description="Switching gain of the sgn(s) term (k_f >= 0); the sliding condition needs k_f > |f - f_hat|">
+      <Real unit="rad/s2" start="0.25"/>
+    </ScalarVariable>
+    <!-- index 16 -->
+    <ScalarVariable name="k1" valueReference="15" causality="parameter" variability="fixed" initial="exact" description="Observer gain k1 (k1 > 0); observer error poles are the roots of s^2 + k2 s + k1">
+      <Real unit="1/s2" start="1200"/>
+    </ScalarVariable>
+    <!-- index 17 -->
+    <ScalarVariable name="k2" valueReference="16" causality="parameter" variability="fixed" initial="exact" description="Observer gain k2 (k2 > 0)">
+      <Real unit="1/s" start="250"/>
+    </ScalarVariable>
+    <!-- index 18 -->
+    <ScalarVariable name="use_observer" valueReference="17" causality="parameter" variability="tunable" initial="exact" description="Feed the observer estimate f_hat into the law (false reproduces the controller without observer; the observer still runs)">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- index 19 -->
+    <ScalarVariable name="a1" valueReference="18" causality="parameter" variability="fixed" initial="exact" description="Nominal input gain a of mode 1 (a > 0)">
+      <Real unit="rad/(N.m.s2)" start="6"/>
+    </ScalarVariable>
+    <!-- index 20 -->
+    <ScalarVariable name="a2" valueReference="19" causality="parameter" variability="fixed" initial="exact" description="Nominal input gain a of mode 2 (a > 0)">
+      <Real unit="rad/(N.m.s2)" start="8"/>
+    </ScalarVariable>
+    <!-- index 21 -->
+    <ScalarVariable name="b1" valueReference="20" causality="parameter" variability="fixed" initial="exact" description="Nominal damping b of mode 1">
+      <Real unit="1/s" start="12"/>
+    </ScalarVariable>
+    <!-- index 22 -->
+    <ScalarVariable name="b2" valueReference="21" causality="parameter" variability="fixed" initial="exact" description="Nominal damping b of mode 2">
+      <Real unit="1/s" start="15"/>
+    </ScalarVariable>
+    <!-- index 23 -->
+    <ScalarVariable name="f_hat_start" valueReference="22" causality="parameter" variability="fixed" initial="exact" description="Initial observer estimate of f">
+      <Real unit="rad/s2" start="0"/>
+    </ScalarVariable>
+    <!-- index 24 -->
+    <ScalarVariable name="x_hat_start" valueReference="23" causality="parameter" variability="fixed" initial="exact" description="Initial observer estimate of e'">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <!-- index 25 -->
+    <ScalarVariable name="internal_reference" valueReference="24" causality="parameter" variability="fixed" initial="exact" description="Use the internal reference r = r_amplitude sin(r_frequency t + r_phase) instead of the inputs r, r_dot, r_ddot">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- index 26 -->
+    <ScalarVariable name="r_amplitude" valueReference="25" causality="parameter" variability="fixed" initial="exact" description="Amplitude of the internal reference">
+      <Real unit="rad" start="1"/>
+    </ScalarVariable>
+    <!-- index 27 -->
+    <ScalarVariable name="r_frequency" valueReference="26" causality="parameter" variability="fixed" initial="exact" description="Angular frequency of the internal reference">
+      <Real unit="rad/s" start="1"/>
+    </ScalarVariable>
+    <!-- index 28 -->
+    <ScalarVariable name="r_phase" valueReference="27" causality="parameter" variability="fixed" initial="exact" description="Phase of the internal reference">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+  </ModelVariables>
+
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="8" dependencies="2 3 4 5 6 7"/>
+      <Unknown index="9" dependencies="2 5"/>
+      <Unknown index="10" dependencies="3 6"/>
+      <Unknown index="11" dependencies="2 3 5 6"/>
+      <Unknown index="12" dependencies=""/>
+      <Unknown index="13" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="8"/>
+      <Unknown index="9"/>
+      <Unknown index="10"/>
+      <Unknown index="11"/>
+      <Unknown index="12"/>
+      <Unknown index="13"/>
+    </InitialUnknowns>
+  </ModelStructure>
+
+</fmiModelDescription>

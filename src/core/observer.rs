@@ -1,0 +1,244 @@
+//! The disturbance observer of the paper's eqs. (9)-(11):
+//!
+//! ```text
+//! f_hat' = k1 (e' - x_hat)
+//! x_hat' = f_hat - a_i u + k2 (e' - x_hat) + r'' + b_i theta'
+//! ```
+//!
+//! In a sampled-data loop its inputs (e', r'', theta', u, and the mode's a_i, b_i) are held
+//! over each communication step, so it is a linear system `z' = A z + g` with constant `g`
+//! and is propagated exactly: `z(h) = e^{Ah} z(0) + (integral of e^{As} over [0, h]) g`.
+//! Both matrices come from one exponential of the augmented matrix `[[A, I], [0, 0]] h`.
+//! That stays exact and stable for any step, where forward Euler with the paper's k2 = 250
+//! diverges beyond h = 8 ms.
+
+use nalgebra::{Matrix2, Matrix4, Vector2};
+use serde::{Deserialize, Serialize};
+
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct ObserverGains {
+    pub k1: f64,
+    pub k2: f64,
+}
+
+impl ObserverGains {
+    /// `A` of `z' = A z + g` for `z = (f_hat, x_hat)`; its characteristic polynomial is
+    /// `s^2 + k2 s + k1`, the observer's error dynamics.
+    pub fn system_matrix(&self) -> Matrix2<f64> {
+        Matrix2::new(0.0, -self.k1, 1.0, -self.k2)
+    }
+}
+
+/// What the observer reads at a communication point and holds over the step.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ObserverInputs {
+    pub e_dot: f64,
+    pub r_ddot: f64,
+    pub omega: f64,
+    pub u: f64,
+    pub a: f64,
+    pub b: f64,
+}
+
+#[derive(Clone, Debug, Default, Serialize, Deserialize)]
+pub struct DisturbanceObserver {
+    pub gains: ObserverGains,
+    pub f_hat: f64,
+    pub x_hat: f64,
+    /// Derived from (gains, step) alone, so it is rebuilt rather than saved with FMU state.
+    #[serde(skip)]
+    discretization: Option<Discretization>,
+}
+
+#[derive(Clone, Copy, Debug)]
+struct Discretization {
+    gains: ObserverGains,
+    step: f64,
+    transition: Matrix2<f64>,
+    input: Matrix2<f64>,
+}
+
+impl Discretization {
+    fn new(gains: ObserverGains, step: f64) -> Self {
+        let a = gains.system_matrix();
+        let mut augmented = Matrix4::zeros();
+        augmented
+            .fixed_view_mut::<2, 2>(0, 0)
+            .copy_from(&(a * step));
+        augmented
+            .fixed_view_mut::<2, 2>(0, 2)
+            .copy_from(&(Matrix2::identity() * step));
+        let exponential = augmented.exp();
+        Discretization {
+            gains,
+            step,
+            transition: exponential.fixed_view::<2, 2>(0, 0).into_owned(),
+            input: exponential.fixed_view::<2, 2>(0, 2).into_owned(),
+        }
+    }
+}
+
+impl DisturbanceObserver {
+    pub fn new(gains: ObserverGains, f_hat: f64, x_hat: f64) -> Self {
+        DisturbanceObserver {
+            gains,
+            f_hat,
+            x_hat,
+            discretization: None,
+        }
+    }
+
+    /// The constant forcing `g` for inputs held over a step.
+    fn forcing(&self, i: &ObserverInputs) -> Vector2<f64> {
+        Vector2::new(
+            self.gains.k1 * i.e_dot,
+            self.gains.k2 * i.e_dot - i.a * i.u + i.r_ddot + i.b * i.omega,
+        )
+    }
+
+    /// The estimate after `step` seconds with `inputs` held, without changing the observer.
+    pub fn propagated(&mut self, inputs: &ObserverInputs, step: f64) -> (f64, f64) {
+        let gains = self.gains;
+        let d = match self.discretization {
+            Some(d) if d.step == step && d.gains == gains => d,
+            _ => *self.discretization.insert(Discretization::new(gains, step)),
+        };
+        let z =
+            d.transition * Vector2::new(self.f_hat, self.x_hat) + d.input * self.forcing(inputs);
+        (z[0], z[1])
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const PAPER: ObserverGains = ObserverGains {
+        k1: 1200.0,
+        k2: 250.0,
+    };
+
+    #[test]
+    fn error_dynamics_have_the_poles_of_s2_plus_k2_s_plus_k1() {
+        let eigenvalues = PAPER.system_matrix().complex_eigenvalues();
+        let discriminant = (PAPER.k2 * PAPER.k2 - 4.0 * PAPER.k1).sqrt();
+        let mut expected = [
+            (-PAPER.k2 - discriminant) / 2.0,
+            (-PAPER.k2 + discriminant) / 2.0,
+        ];
+        let mut found = [eigenvalues[0].re, eigenvalues[1].re];
+        found.sort_by(f64::total_cmp);
+        expected.sort_by(f64::total_cmp);
+        for (f, e) in found.iter().zip(expected) {
+            assert!((f - e).abs() < 1e-9 * e.abs(), "{f} vs {e}");
+        }
+        assert!(eigenvalues.iter().all(|l| l.im.abs() < 1e-12));
+    }
+
+    #[test]
+    fn discrete_transition_has_the_sampled_poles_exp_lambda_h() {
+        let h = 1e-3;
+        let mut observer = DisturbanceObserver::new(PAPER, 0.0, 0.0);
+        let inputs = ObserverInputs {
+            e_dot: 0.0,
+            r_ddot: 0.0,
+            omega: 0.0,
+            u: 0.0,
+            a: 1.0,
+            b: 0.0,
+        };
+        observer.propagated(&inputs, h);
+        let transition = observer
+            .discretization
+            .expect("built by the step")
+            .transition;
+        let discriminant = (PAPER.k2 * PAPER.k2 - 4.0 * PAPER.k1).sqrt();
+        let poles = [
+            (-PAPER.k2 - discriminant) / 2.0,
+            (-PAPER.k2 + discriminant) / 2.0,
+        ];
+        let mut expected = poles.map(|l| (l * h).exp());
+        let eigenvalues = transition.complex_eigenvalues();
+        let mut found = [eigenvalues[0].re, eigenvalues[1].re];
+        found.sort_by(f64::total_cmp);
+        expected.sort_by(f64::total_cmp);
+        for (f, e) in found.iter().zip(expected) {
+            assert!((f - e).abs() < 1e-12, "{f} vs {e}");
+        }
+    }
+
+    /// When the plant holds e' constant (a u = f + b theta' + r''), the held inputs are exact
+    /// and the estimate converges to the true disturbance with no sampling bias.
+    #[test]
+    fn estimate_converges_to_a_constant_disturbance() {
+        let (f, a, b, omega, r_ddot) = (2.5, 6.0, 12.0, 0.3, -0.1);
+        let inputs = ObserverInputs {
+            e_dot: 0.7,
+            r_ddot,
+            omega,
+            u: (f + b * omega + r_ddot) / a,
+            a,
+            b,
+        };
+        let mut observer = DisturbanceObserver::new(PAPER, 0.0, 0.0);
+        for _ in 0..10_000 {
+            let (f_hat, x_hat) = observer.propagated(&inputs, 1e-3);
+            observer.f_hat = f_hat;
+            observer.x_hat = x_hat;
+        }
+        assert!(
+            (observer.f_hat - f).abs() < 1e-9,
+            "f_hat {}",
+            observer.f_hat
+        );
+        assert!(
+            (observer.x_hat - 0.7).abs() < 1e-9,
+            "x_hat {}",
+            observer.x_hat
+        );
+    }
+
+    #[test]
+    fn exact_propagation_matches_many_small_steps() {
+        let inputs = ObserverInputs {
+            e_dot: 0.3,
+            r_ddot: -0.2,
+            omega: 1.1,
+            u: 0.8,
+            a: 8.0,
+            b: 15.0,
+        };
+        let mut coarse = DisturbanceObserver::new(PAPER, 1.0, -0.5);
+        let (f_coarse, x_coarse) = coarse.propagated(&inputs, 0.05);
+        let mut fine = DisturbanceObserver::new(PAPER, 1.0, -0.5);
+        for _ in 0..50_000 {
+            let (f, x) = fine.propagated(&inputs, 1e-6);
+            fine.f_hat = f;
+            fine.x_hat = x;
+        }
+        assert!((fine.f_hat - f_coarse).abs() < 1e-8 * f_coarse.abs().max(1.0));
+        assert!((fine.x_hat - x_coarse).abs() < 1e-8 * x_coarse.abs().max(1.0));
+    }
+
+    #[test]
+    fn large_steps_stay_bounded_where_forward_euler_diverges() {
+        let inputs = ObserverInputs {
+            e_dot: 0.0,
+            r_ddot: 0.0,
+            omega: 0.0,
+            u: 0.0,
+            a: 6.0,
+            b: 12.0,
+        };
+        let mut observer = DisturbanceObserver::new(PAPER, 1.0, 1.0);
+        for _ in 0..1000 {
+            let (f, x) = observer.propagated(&inputs, 0.1);
+            observer.f_hat = f;
+            observer.x_hat = x;
+        }
+        assert!(observer.f_hat.abs() < 1e-6 && observer.x_hat.abs() < 1e-6);
+        // forward Euler's amplification at the fast pole for the same step
+        let fast_pole = (-PAPER.k2 - (PAPER.k2 * PAPER.k2 - 4.0 * PAPER.k1).sqrt()) / 2.0;
+        assert!((1.0 + fast_pole * 0.1).abs() > 1.0);
+    }
+}

@@ -1,0 +1,221 @@
+//! The switched manipulator joint of the paper's eq. (3)/(21): in mode `i`,
+//! `theta'' = -b_i theta' + a_i u - f_i(t)` with `f_i(t) = offset_i + amplitude_i sin(w t)`.
+//!
+//! With `u` held, each mode is a linear system driven by a constant and a sinusoid, so it is
+//! integrated in closed form: the plant adds no integration error of its own.
+
+use serde::{Deserialize, Serialize};
+
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct JointState {
+    pub theta: f64,
+    pub omega: f64,
+}
+
+impl JointState {
+    pub fn is_finite(&self) -> bool {
+        self.theta.is_finite() && self.omega.is_finite()
+    }
+}
+
+/// `f(t) = offset + amplitude sin(frequency t)`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Disturbance {
+    pub offset: f64,
+    pub amplitude: f64,
+    pub frequency: f64,
+}
+
+impl Disturbance {
+    pub fn at(&self, t: f64) -> f64 {
+        self.offset + self.amplitude * (self.frequency * t).sin()
+    }
+}
+
+/// The dynamics of one mode of the switched plant.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ModeDynamics {
+    pub a: f64,
+    pub b: f64,
+    pub disturbance: Disturbance,
+}
+
+impl ModeDynamics {
+    /// The state at `t0 + dt` reached from `state` at `t0` with the torque `u` held.
+    pub fn advance(&self, state: JointState, u: f64, t0: f64, dt: f64) -> JointState {
+        let x = self.b * dt;
+        let decay = (-x).exp();
+        // integral of e^{-b s} over [0, dt], and of that integral once more
+        let decay_integral = dt * phi1(x);
+        let decay_double_integral = dt * dt * phi2(x);
+        let forcing = self.a * u - self.disturbance.offset;
+        let (sine_omega, sine_theta) = self.sine_response(t0, dt, decay, decay_integral);
+        JointState {
+            omega: decay * state.omega + forcing * decay_integral + sine_omega,
+            theta: state.theta
+                + state.omega * decay_integral
+                + forcing * decay_double_integral
+                + sine_theta,
+        }
+    }
+
+    /// Contribution of `-amplitude sin(w t)` over `[t0, t0 + dt]` from a zero start, to
+    /// omega and to theta, written as the steady sinusoid `y_p` minus its decaying start.
+    fn sine_response(&self, t0: f64, dt: f64, decay: f64, decay_integral: f64) -> (f64, f64) {
+        let Disturbance {
+            amplitude,
+            frequency: w,
+            ..
+        } = self.disturbance;
+        if amplitude == 0.0 || w == 0.0 {
+            return (0.0, 0.0);
+        }
+        let b = self.b;
+        let norm = b * b + w * w;
+        // y_p(t) = A sin(w t) + B cos(w t) solves y' = -b y - amplitude sin(w t)
+        let sin_coefficient = -amplitude * b / norm;
+        let cos_coefficient = amplitude * w / norm;
+        let steady = |t: f64| sin_coefficient * (w * t).sin() + cos_coefficient * (w * t).cos();
+        let omega = steady(t0 + dt) - steady(t0) * decay;
+        // the integral of y_p over the interval, written without cancelling differences
+        let steady_integral = 2.0 * (0.5 * w * dt).sin() / w * steady(t0 + 0.5 * dt);
+        let theta = steady_integral - steady(t0) * decay_integral;
+        (omega, theta)
+    }
+}
+
+/// `(1 - e^{-x}) / x`, continuous at 0.
+fn phi1(x: f64) -> f64 {
+    if x == 0.0 {
+        1.0
+    } else {
+        -(-x).exp_m1() / x
+    }
+}
+
+/// `(x - 1 + e^{-x}) / x^2`, continuous at 0; the series avoids the cancellation near 0.
+fn phi2(x: f64) -> f64 {
+    if x.abs() < 1e-3 {
+        0.5 - x / 6.0 + x * x / 24.0 - x * x * x / 120.0 + x * x * x * x / 720.0
+    } else {
+        (x + (-x).exp_m1()) / (x * x)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const MODE1: ModeDynamics = ModeDynamics {
+        a: 6.0,
+        b: 12.0,
+        disturbance: Disturbance {
+            offset: 3.0,
+            amplitude: 0.3,
+            frequency: 1.0,
+        },
+    };
+
+    /// Closed form over [0, t] from the variation-of-constants formula, written independently
+    /// of `advance`: omega = w_ss + C e^{-bt} + y_p(t), theta = integral of omega.
+    fn closed_form(m: &ModeDynamics, start: JointState, u: f64, t: f64) -> JointState {
+        let (a, b) = (m.a, m.b);
+        let Disturbance {
+            offset,
+            amplitude,
+            frequency: w,
+        } = m.disturbance;
+        let omega_ss = (a * u - offset) / b;
+        let p = -amplitude * b / (b * b + w * w);
+        let q = amplitude * w / (b * b + w * w);
+        let y = |t: f64| p * (w * t).sin() + q * (w * t).cos();
+        let y_antiderivative = |t: f64| -p * (w * t).cos() / w + q * (w * t).sin() / w;
+        let c = start.omega - omega_ss - y(0.0);
+        JointState {
+            omega: omega_ss + c * (-b * t).exp() + y(t),
+            theta: start.theta
+                + omega_ss * t
+                + c * (1.0 - (-b * t).exp()) / b
+                + y_antiderivative(t)
+                - y_antiderivative(0.0),
+        }
+    }
+
+    #[test]
+    fn stepping_matches_the_closed_form_at_every_step_size() {
+        let start = JointState {
+            theta: 0.2,
+            omega: -1.0,
+        };
+        let u = 0.7;
+        for h in [1e-4_f64, 3e-4, 1e-3, 7e-3, 1e-2, 3e-2, 1e-1] {
+            let steps = (20.0 / h).round() as usize;
+            let mut state = start;
+            let mut worst: f64 = 0.0;
+            for k in 0..steps {
+                let t = k as f64 * h;
+                state = MODE1.advance(state, u, t, h);
+                let exact = closed_form(&MODE1, start, u, (k + 1) as f64 * h);
+                worst = worst
+                    .max((state.theta - exact.theta).abs())
+                    .max((state.omega - exact.omega).abs());
+            }
+            assert!(worst < 1e-9, "h = {h}: error {worst:e}");
+        }
+    }
+
+    #[test]
+    fn omega_settles_at_the_static_balance_of_torque_damping_and_disturbance() {
+        let constant = ModeDynamics {
+            disturbance: Disturbance {
+                amplitude: 0.0,
+                ..MODE1.disturbance
+            },
+            ..MODE1
+        };
+        let end = constant.advance(
+            JointState {
+                theta: 0.0,
+                omega: 0.0,
+            },
+            2.0,
+            0.0,
+            5.0,
+        );
+        assert!((end.omega - (6.0 * 2.0 - 3.0) / 12.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn zero_damping_integrates_the_forcing_twice() {
+        let free = ModeDynamics {
+            a: 2.0,
+            b: 0.0,
+            disturbance: Disturbance {
+                offset: 0.0,
+                amplitude: 0.0,
+                frequency: 1.0,
+            },
+        };
+        let end = free.advance(
+            JointState {
+                theta: 1.0,
+                omega: 0.5,
+            },
+            1.5,
+            0.0,
+            2.0,
+        );
+        // theta'' = 3: omega = 0.5 + 3 t, theta = 1 + 0.5 t + 1.5 t^2
+        assert!((end.omega - 6.5).abs() < 1e-14);
+        assert!((end.theta - 8.0).abs() < 1e-14);
+    }
+
+    #[test]
+    fn phi_series_and_closed_forms_agree_where_they_meet() {
+        let x = 1e-3;
+        let series = 0.5 - x / 6.0 + x * x / 24.0 - x * x * x / 120.0;
+        assert!((phi2(x) - series).abs() < 1e-12);
+        assert!((phi2(x * 0.999) - phi2(x * 1.001)).abs() < 1e-6);
+        assert!((phi1(1e-12) - 1.0).abs() < 1e-11);
+    }
+}

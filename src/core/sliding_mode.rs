@@ -1,0 +1,124 @@
+//! The sliding-mode law of the paper's eqs. (5)-(6):
+//! `s = c e + e'`, `u = (c e' + r'' + b_i theta' + f_hat + k_f sgn(s)) / a_i`, `e = r - theta`.
+
+use super::reference::ReferenceSample;
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SlidingModeLaw {
+    pub c: f64,
+    pub k_f: f64,
+}
+
+/// The controller's model of the active mode: `theta'' = -b theta' + a u - f`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct NominalMode {
+    pub a: f64,
+    pub b: f64,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct ControlAction {
+    pub u: f64,
+    pub e: f64,
+    pub e_dot: f64,
+    pub s: f64,
+}
+
+/// `sgn` with `sgn(0) = 0`, as in the paper's Lyapunov argument (`s sgn(s) = |s|`).
+pub fn sgn(x: f64) -> f64 {
+    if x > 0.0 {
+        1.0
+    } else if x < 0.0 {
+        -1.0
+    } else {
+        0.0
+    }
+}
+
+impl SlidingModeLaw {
+    /// The torque for the measured state, the reference and the disturbance estimate
+    /// (`f_hat = 0` gives the law without observer).
+    pub fn control(
+        &self,
+        mode: NominalMode,
+        reference: ReferenceSample,
+        theta: f64,
+        omega: f64,
+        f_hat: f64,
+    ) -> ControlAction {
+        let e = reference.r - theta;
+        let e_dot = reference.r_dot - omega;
+        let s = self.c * e + e_dot;
+        let u = (self.c * e_dot + reference.r_ddot + mode.b * omega + f_hat + self.k_f * sgn(s))
+            / mode.a;
+        ControlAction { u, e, e_dot, s }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::core::plant::{Disturbance, JointState, ModeDynamics};
+    use crate::core::reference::SineReference;
+
+    #[test]
+    fn law_matches_eq_6_by_hand() {
+        let law = SlidingModeLaw { c: 2.5, k_f: 0.25 };
+        let reference = ReferenceSample {
+            r: 0.5,
+            r_dot: 0.8,
+            r_ddot: -0.5,
+        };
+        let action = law.control(NominalMode { a: 6.0, b: 12.0 }, reference, 0.4, 0.7, 3.1);
+        // e = 0.1, e' = 0.1, s = 0.35 > 0
+        let by_hand = (2.5 * 0.1 - 0.5 + 12.0 * 0.7 + 3.1 + 0.25) / 6.0;
+        assert!((action.u - by_hand).abs() < 1e-15);
+        assert!((action.s - 0.35).abs() < 1e-15);
+        let negative = law.control(NominalMode { a: 6.0, b: 12.0 }, reference, 0.6, 0.9, 0.0);
+        let by_hand = (2.5 * -0.1 - 0.5 + 12.0 * 0.9 - 0.25) / 6.0;
+        assert!((negative.u - by_hand).abs() < 1e-15);
+        assert_eq!(sgn(0.0), 0.0);
+    }
+
+    /// With a perfect disturbance estimate the closed loop reaches s = 0 and stays near it:
+    /// in sampled data, within a band of order k_f h.
+    #[test]
+    fn sliding_variable_reaches_and_stays_near_zero() {
+        let plant = ModeDynamics {
+            a: 6.0,
+            b: 12.0,
+            disturbance: Disturbance {
+                offset: 3.0,
+                amplitude: 0.0,
+                frequency: 1.0,
+            },
+        };
+        let law = SlidingModeLaw { c: 2.5, k_f: 0.25 };
+        let reference = SineReference {
+            amplitude: 1.0,
+            frequency: 1.0,
+            phase: 0.0,
+        };
+        let h = 1e-3;
+        let mut state = JointState {
+            theta: 0.3,
+            omega: 0.0,
+        };
+        let mut late_s: f64 = 0.0;
+        for k in 0..10_000 {
+            let t = k as f64 * h;
+            let action = law.control(
+                NominalMode { a: 6.0, b: 12.0 },
+                reference.sample(t),
+                state.theta,
+                state.omega,
+                3.0,
+            );
+            if t > 5.0 {
+                late_s = late_s.max(action.s.abs());
+            }
+            state = plant.advance(state, action.u, t, h);
+        }
+        assert!(late_s < 10.0 * 0.25 * h, "|s| reached {late_s}");
+    }
+}

@@ -1,0 +1,288 @@
+//! Switching signals sigma(t) for a two-mode plant.
+//!
+//! - periodic: the mode alternates every `dwell` seconds (the paper's Fig. 1 with tau_D = 2);
+//! - average dwell time: random switching that satisfies, on every interval,
+//!   `N(t0, t) <= N0 + (t - t0) / tau_a` (Hespanha's average-dwell-time class);
+//! - external: the mode is commanded from outside.
+//!
+//! The random law draws dwell times from an exponential distribution with mean `tau_a`, and
+//! admits a switch only when a token bucket (capacity `N0`, refilled at `1 / tau_a`, one token
+//! per switch) holds a whole token, delaying the switch until it does. Any interval then holds
+//! at most the bucket's content at its start plus its refill: `N0 + (t - t0) / tau_a`.
+//! The n-th dwell is a pure function of `(seed, n)`, so the signal is reproducible and its
+//! whole state is a handful of numbers.
+
+use serde::{Deserialize, Serialize};
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Mode {
+    One,
+    Two,
+}
+
+impl Mode {
+    pub fn other(self) -> Mode {
+        match self {
+            Mode::One => Mode::Two,
+            Mode::Two => Mode::One,
+        }
+    }
+
+    /// The mode's number as FMI variables carry it: 1 or 2.
+    pub fn number(self) -> i32 {
+        match self {
+            Mode::One => 1,
+            Mode::Two => 2,
+        }
+    }
+
+    pub fn from_number(number: i32) -> Option<Mode> {
+        match number {
+            1 => Some(Mode::One),
+            2 => Some(Mode::Two),
+            _ => None,
+        }
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub enum SwitchingLaw {
+    Periodic {
+        dwell: f64,
+    },
+    AverageDwell {
+        average_dwell: f64,
+        chatter_bound: u32,
+        seed: u64,
+    },
+    External,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct SwitchingSignal {
+    law: SwitchingLaw,
+    start_time: f64,
+    mode: Mode,
+    switches: u64,
+    last_switch: f64,
+    /// Average-dwell law: the bucket's content right after the last switch.
+    tokens: f64,
+    next_switch: f64,
+}
+
+impl SwitchingSignal {
+    pub fn new(law: SwitchingLaw, mode: Mode, start_time: f64) -> Self {
+        let tokens = match law {
+            SwitchingLaw::AverageDwell { chatter_bound, .. } => f64::from(chatter_bound),
+            _ => 0.0,
+        };
+        let mut signal = SwitchingSignal {
+            law,
+            start_time,
+            mode,
+            switches: 0,
+            last_switch: start_time,
+            tokens,
+            next_switch: f64::INFINITY,
+        };
+        signal.next_switch = signal.schedule();
+        signal
+    }
+
+    pub fn mode(&self) -> Mode {
+        self.mode
+    }
+
+    pub fn law(&self) -> SwitchingLaw {
+        self.law
+    }
+
+    /// The next switching instant (`+inf` for the external law).
+    pub fn next_switch(&self) -> f64 {
+        self.next_switch
+    }
+
+    /// Commands the mode under the external law; the other laws ignore it.
+    pub fn command(&mut self, mode: Mode) {
+        if self.law == SwitchingLaw::External {
+            self.mode = mode;
+        }
+    }
+
+    /// Performs the switch scheduled at `next_switch()` and schedules the one after it.
+    pub fn switch(&mut self) {
+        let now = self.next_switch;
+        if let SwitchingLaw::AverageDwell {
+            average_dwell,
+            chatter_bound,
+            ..
+        } = self.law
+        {
+            let refilled = self.tokens + (now - self.last_switch) / average_dwell;
+            self.tokens = refilled.min(f64::from(chatter_bound)) - 1.0;
+        }
+        self.mode = self.mode.other();
+        self.switches += 1;
+        self.last_switch = now;
+        self.next_switch = self.schedule();
+    }
+
+    fn schedule(&self) -> f64 {
+        match self.law {
+            // from the count, not a running sum, so that instant n is exactly t0 + n tau_D
+            SwitchingLaw::Periodic { dwell } => {
+                self.start_time + (self.switches + 1) as f64 * dwell
+            }
+            SwitchingLaw::AverageDwell {
+                average_dwell,
+                seed,
+                ..
+            } => {
+                let dwell = -average_dwell * (1.0 - unit_uniform(seed, self.switches)).ln();
+                let tokens_then = self.tokens + dwell / average_dwell;
+                if tokens_then >= 1.0 {
+                    self.last_switch + dwell
+                } else {
+                    self.last_switch + (1.0 - self.tokens) * average_dwell
+                }
+            }
+            SwitchingLaw::External => f64::INFINITY,
+        }
+    }
+
+    pub fn is_consistent(&self) -> bool {
+        let law_ok = match self.law {
+            SwitchingLaw::Periodic { dwell } => dwell.is_finite() && dwell > 0.0,
+            SwitchingLaw::AverageDwell {
+                average_dwell,
+                chatter_bound,
+                ..
+            } => {
+                average_dwell.is_finite()
+                    && average_dwell > 0.0
+                    && chatter_bound >= 1
+                    && self.tokens.is_finite()
+            }
+            SwitchingLaw::External => true,
+        };
+        law_ok
+            && self.start_time.is_finite()
+            && self.last_switch.is_finite()
+            && !self.next_switch.is_nan()
+    }
+}
+
+impl Default for SwitchingSignal {
+    fn default() -> Self {
+        SwitchingSignal::new(SwitchingLaw::External, Mode::One, 0.0)
+    }
+}
+
+/// The n-th number of a counter-based generator (SplitMix64's finaliser) in [0, 1).
+fn unit_uniform(seed: u64, n: u64) -> f64 {
+    let mut z = seed.wrapping_add(n.wrapping_add(1).wrapping_mul(0x9E37_79B9_7F4A_7C15));
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^= z >> 31;
+    (z >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn instants(signal: &mut SwitchingSignal, until: f64) -> Vec<f64> {
+        let mut times = Vec::new();
+        while signal.next_switch() <= until {
+            times.push(signal.next_switch());
+            signal.switch();
+        }
+        times
+    }
+
+    /// The largest `N(t0, t) - (t - t0) / tau_a` over all closed intervals [t0, t], found in
+    /// one pass: for switches i <= j it is (j - i + 1) - (s_j - s_i) / tau_a.
+    fn worst_excess(times: &[f64], tau_a: f64) -> f64 {
+        let mut worst = f64::NEG_INFINITY;
+        let mut best_start = f64::INFINITY; // min over i of (i - s_i / tau_a)
+        for (j, &s) in times.iter().enumerate() {
+            let g = j as f64 - s / tau_a;
+            best_start = best_start.min(g);
+            worst = worst.max(g - best_start + 1.0);
+        }
+        worst
+    }
+
+    #[test]
+    fn periodic_law_alternates_every_dwell_time_from_mode_one() {
+        let mut signal =
+            SwitchingSignal::new(SwitchingLaw::Periodic { dwell: 2.0 }, Mode::One, 0.0);
+        let mut modes = vec![signal.mode()];
+        let times = instants(&mut signal, 20.0);
+        assert_eq!(times, (1..=10).map(|k| 2.0 * k as f64).collect::<Vec<_>>());
+        let mut check = SwitchingSignal::new(SwitchingLaw::Periodic { dwell: 2.0 }, Mode::One, 0.0);
+        for _ in 0..3 {
+            check.switch();
+            modes.push(check.mode());
+        }
+        assert_eq!(modes, vec![Mode::One, Mode::Two, Mode::One, Mode::Two]);
+    }
+
+    #[test]
+    fn average_dwell_bound_holds_on_every_interval_of_long_runs() {
+        for (tau_a, n0, seed) in [(0.5, 2, 1), (0.5, 1, 7), (0.1, 5, 42), (2.0, 3, 12345)] {
+            let law = SwitchingLaw::AverageDwell {
+                average_dwell: tau_a,
+                chatter_bound: n0,
+                seed,
+            };
+            let mut signal = SwitchingSignal::new(law, Mode::One, 0.0);
+            let horizon = 20_000.0 * tau_a;
+            let times = instants(&mut signal, horizon);
+            assert!(times.len() > 5_000, "too few switches: {}", times.len());
+            let excess = worst_excess(&times, tau_a);
+            assert!(
+                excess <= f64::from(n0) + 1e-9,
+                "tau_a {tau_a}, N0 {n0}: N - dt/tau_a reached {excess}"
+            );
+            // the bound is reached, not merely respected from afar: chatter happens
+            assert!(excess > f64::from(n0) - 1.0, "excess {excess}");
+            // and the long-run average dwell is of the order of tau_a
+            let average = horizon / times.len() as f64;
+            assert!(
+                average >= tau_a && average < 3.0 * tau_a,
+                "average {average}"
+            );
+        }
+    }
+
+    #[test]
+    fn average_dwell_law_is_reproducible_from_its_seed() {
+        let law = |seed| SwitchingLaw::AverageDwell {
+            average_dwell: 0.5,
+            chatter_bound: 2,
+            seed,
+        };
+        let a = instants(&mut SwitchingSignal::new(law(3), Mode::One, 0.0), 100.0);
+        let b = instants(&mut SwitchingSignal::new(law(3), Mode::One, 0.0), 100.0);
+        let c = instants(&mut SwitchingSignal::new(law(4), Mode::One, 0.0), 100.0);
+        assert_eq!(a, b);
+        assert_ne!(a, c);
+    }
+
+    #[test]
+    fn external_law_never_schedules_and_follows_commands() {
+        let mut signal = SwitchingSignal::new(SwitchingLaw::External, Mode::One, 0.0);
+        assert_eq!(signal.next_switch(), f64::INFINITY);
+        signal.command(Mode::Two);
+        assert_eq!(signal.mode(), Mode::Two);
+    }
+
+    #[test]
+    fn uniform_numbers_cover_the_unit_interval() {
+        let values: Vec<f64> = (0..10_000).map(|n| unit_uniform(9, n)).collect();
+        assert!(values.iter().all(|&u| (0.0..1.0).contains(&u)));
+        let mean = values.iter().sum::<f64>() / values.len() as f64;
+        assert!((mean - 0.5).abs() < 0.02, "mean {mean}");
+    }
+}

@@ -1,0 +1,88 @@
+//! Log categories and the per-instance filter in front of the host's logger.
+
+use super::{Logger, Status};
+use std::ffi::CStr;
+use std::fmt;
+
+/// The categories this layer logs under; each model description declares all of them.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Category {
+    Events,
+    Warning,
+    Error,
+    Fatal,
+    Calls,
+}
+
+impl Category {
+    pub const ALL: [Category; 5] = [
+        Category::Events,
+        Category::Warning,
+        Category::Error,
+        Category::Fatal,
+        Category::Calls,
+    ];
+
+    pub fn c_name(self) -> &'static CStr {
+        match self {
+            Category::Events => c"logEvents",
+            Category::Warning => c"logStatusWarning",
+            Category::Error => c"logStatusError",
+            Category::Fatal => c"logStatusFatal",
+            Category::Calls => c"logCalls",
+        }
+    }
+
+    pub fn name(self) -> &'static str {
+        self.c_name().to_str().unwrap_or_default()
+    }
+
+    pub fn from_name(name: &str) -> Option<Category> {
+        Category::ALL.into_iter().find(|c| c.name() == name)
+    }
+
+    /// Problems reach the user whatever the debug-logging setting, as in the Reference FMUs.
+    fn always_on(self) -> bool {
+        matches!(self, Category::Warning | Category::Error | Category::Fatal)
+    }
+}
+
+pub struct InstanceLog {
+    logger: Logger,
+    enabled: [bool; Category::ALL.len()],
+}
+
+impl InstanceLog {
+    pub fn new(logger: Logger, logging_on: bool) -> Self {
+        let mut log = InstanceLog {
+            logger,
+            enabled: [false; Category::ALL.len()],
+        };
+        log.enabled[Category::Events as usize] = logging_on;
+        log
+    }
+
+    pub fn set(&mut self, category: Category, on: bool) {
+        self.enabled[category as usize] = on;
+    }
+
+    pub fn is_on(&self, category: Category) -> bool {
+        category.always_on() || self.enabled[category as usize]
+    }
+
+    /// Formats only when the category is on, so that logging off costs a branch.
+    pub fn emit(&self, category: Category, status: Status, message: fmt::Arguments) {
+        if self.is_on(category) {
+            self.logger.log(status, category, &message.to_string());
+        }
+    }
+
+    pub fn error(&self, message: fmt::Arguments) -> Status {
+        self.emit(Category::Error, Status::Error, message);
+        Status::Error
+    }
+
+    pub fn instance_name(&self) -> &str {
+        self.logger.instance_name()
+    }
+}

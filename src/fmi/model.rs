@@ -1,0 +1,138 @@
+//! What a model supplies to the FMI layer. `build.rs` generates the variable enums from the
+//! model description; the model glue implements [`Model`] by matching on them.
+
+use serde::de::DeserializeOwned;
+use serde::Serialize;
+use std::fmt;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Causality {
+    Parameter,
+    Input,
+    Output,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Variability {
+    Fixed,
+    Tunable,
+    Discrete,
+    Continuous,
+}
+
+/// What the model description says of one variable.
+#[derive(Debug)]
+pub struct VariableInfo<T: 'static> {
+    pub name: &'static str,
+    pub value_reference: u32,
+    pub causality: Causality,
+    pub variability: Variability,
+    pub start: Option<T>,
+    pub min: Option<T>,
+    pub max: Option<T>,
+}
+
+/// A generated enum of the variables of one FMI type (Real, Integer or Boolean).
+pub trait Variable: Copy + 'static {
+    type Value: VariableValue;
+    const ALL: &'static [Self];
+    fn from_value_reference(vr: u32) -> Option<Self>;
+    fn info(self) -> &'static VariableInfo<Self::Value>;
+}
+
+/// The value types, with what makes a value inadmissible whatever the model.
+pub trait VariableValue: Copy + PartialOrd + fmt::Debug + 'static {
+    /// The FMI type's name, for messages.
+    const TYPE_NAME: &'static str;
+    /// Why `self` cannot be set at all (so the previous value is kept), if it cannot.
+    fn refusal(self, info: &VariableInfo<Self>) -> Option<String>;
+    /// Why `self` cannot start a simulation, checked when initialization ends.
+    fn parameter_problem(self, info: &VariableInfo<Self>) -> Option<String> {
+        out_of_range(self, info)
+    }
+}
+
+fn out_of_range<T: VariableValue>(value: T, info: &VariableInfo<T>) -> Option<String> {
+    let below = info.min.is_some_and(|min| value < min);
+    let above = info.max.is_some_and(|max| value > max);
+    (below || above).then(|| {
+        let bound = |b: Option<T>| b.map_or("..".to_owned(), |b| format!("{b:?}"));
+        format!(
+            "{} = {value:?} is outside its declared range [{}, {}]",
+            info.name,
+            bound(info.min),
+            bound(info.max)
+        )
+    })
+}
+
+impl VariableValue for f64 {
+    const TYPE_NAME: &'static str = "Real";
+    /// Real inputs must be finite when set; Real parameters are checked as a whole when
+    /// initialization ends, so a tool may set them in any order.
+    fn refusal(self, info: &VariableInfo<f64>) -> Option<String> {
+        (info.causality == Causality::Input && !self.is_finite())
+            .then(|| format!("{} = {self:?} is not a finite number", info.name))
+    }
+
+    fn parameter_problem(self, info: &VariableInfo<f64>) -> Option<String> {
+        if self.is_finite() {
+            out_of_range(self, info)
+        } else {
+            Some(format!("{} = {self:?} is not a finite number", info.name))
+        }
+    }
+}
+
+impl VariableValue for i32 {
+    const TYPE_NAME: &'static str = "Integer";
+    /// Integers and enumerations outside their declared range never reach the model.
+    fn refusal(self, info: &VariableInfo<i32>) -> Option<String> {
+        out_of_range(self, info)
+    }
+}
+
+impl VariableValue for bool {
+    const TYPE_NAME: &'static str = "Boolean";
+    fn refusal(self, _: &VariableInfo<bool>) -> Option<String> {
+        None
+    }
+}
+
+/// One FMU's model: its variables as fields, its physics in the cores it wraps.
+pub trait Model: Default + Clone + Serialize + DeserializeOwned + 'static {
+    const MODEL_IDENTIFIER: &'static str;
+    const GUID: &'static str;
+    const TIME_VALUE_REFERENCE: u32;
+    const LOG_CATEGORIES: &'static [&'static str];
+    type Real: Variable<Value = f64>;
+    type Integer: Variable<Value = i32>;
+    type Boolean: Variable<Value = bool>;
+
+    fn real(&mut self, variable: Self::Real) -> &mut f64;
+    fn integer(&mut self, variable: Self::Integer) -> &mut i32;
+    fn boolean(&mut self, variable: Self::Boolean) -> &mut bool;
+
+    /// Conditions on the parameters beyond their declared types (for instance `c > 0`).
+    /// The message names the parameter and its value.
+    fn check_parameters(&self) -> Result<(), String>;
+
+    /// Whether the internal states (those that are not variables) are consistent; used on
+    /// deserialized FMU states.
+    fn check_states(&self) -> Result<(), String>;
+
+    /// Sets the internal states from the parameters for a run starting at `start_time`.
+    fn initialize(&mut self, start_time: f64);
+
+    /// Computes the outputs at `time` from the inputs and the internal states.
+    fn update_outputs(&mut self, time: f64);
+
+    /// Advances from `time` (outputs are current for it) to `time + step` with the inputs
+    /// held. On error nothing has changed.
+    fn do_step(
+        &mut self,
+        time: f64,
+        step: f64,
+        events: &mut dyn FnMut(fmt::Arguments),
+    ) -> Result<(), String>;
+}

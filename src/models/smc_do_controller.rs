@@ -1,0 +1,249 @@
+//! Glue of the SmcDoController FMU: its variables onto the sliding-mode law, the
+//! disturbance observer and the reference generator.
+//!
+//! Sampled-data semantics: at a communication point the inputs are read and `u` is computed
+//! (direct feedthrough); `fmi2DoStep` then propagates the observer over the step exactly,
+//! with `u` and the inputs held.
+
+use super::require;
+use crate::core::observer::{DisturbanceObserver, ObserverGains, ObserverInputs};
+use crate::core::reference::{ReferenceSample, SineReference};
+use crate::core::sliding_mode::{NominalMode, SlidingModeLaw};
+use crate::core::switching::Mode;
+use crate::fmi::Model;
+use serde::{Deserialize, Serialize};
+use std::fmt;
+
+mod variables {
+    include!(concat!(env!("OUT_DIR"), "/SmcDoController.rs"));
+}
+pub use variables::{Boolean, Integer, Real};
+
+#[derive(Clone, Debug, Default, Serialize, Deserialize)]
+pub struct SmcDoController {
+    theta: f64,
+    omega: f64,
+    sigma: i32,
+    r: f64,
+    r_dot: f64,
+    r_ddot: f64,
+    u: f64,
+    e: f64,
+    e_dot: f64,
+    s: f64,
+    f_hat: f64,
+    x_hat: f64,
+    c: f64,
+    k_f: f64,
+    k1: f64,
+    k2: f64,
+    use_observer: bool,
+    a1: f64,
+    a2: f64,
+    b1: f64,
+    b2: f64,
+    f_hat_start: f64,
+    x_hat_start: f64,
+    internal_reference: bool,
+    r_amplitude: f64,
+    r_frequency: f64,
+    r_phase: f64,
+    observer: DisturbanceObserver,
+}
+
+impl SmcDoController {
+    /// `sigma` is range-checked when set (declared min 1, max 2), so only 1 and 2 arrive.
+    fn nominal(&self) -> NominalMode {
+        match Mode::from_number(self.sigma) {
+            Some(Mode::Two) => NominalMode {
+                a: self.a2,
+                b: self.b2,
+            },
+            _ => NominalMode {
+                a: self.a1,
+                b: self.b1,
+            },
+        }
+    }
+
+    fn reference(&self, time: f64) -> ReferenceSample {
+        if self.internal_reference {
+            SineReference {
+                amplitude: self.r_amplitude,
+                frequency: self.r_frequency,
+                phase: self.r_phase,
+            }
+            .sample(time)
+        } else {
+            ReferenceSample {
+                r: self.r,
+                r_dot: self.r_dot,
+                r_ddot: self.r_ddot,
+            }
+        }
+    }
+}
+
+impl Model for SmcDoController {
+    const MODEL_IDENTIFIER: &'static str = variables::MODEL_IDENTIFIER;
+    const GUID: &'static str = variables::GUID;
+    const TIME_VALUE_REFERENCE: u32 = variables::TIME_VR;
+    const LOG_CATEGORIES: &'static [&'static str] = variables::LOG_CATEGORIES;
+    type Real = Real;
+    type Integer = Integer;
+    type Boolean = Boolean;
+
+    fn real(&mut self, variable: Real) -> &mut f64 {
+        match variable {
+            Real::Theta => &mut self.theta,
+            Real::Omega => &mut self.omega,
+            Real::R => &mut self.r,
+            Real::RDot => &mut self.r_dot,
+            Real::RDdot => &mut self.r_ddot,
+            Real::U => &mut self.u,
+            Real::E => &mut self.e,
+            Real::EDot => &mut self.e_dot,
+            Real::S => &mut self.s,
+            Real::FHat => &mut self.f_hat,
+            Real::XHat => &mut self.x_hat,
+            Real::C => &mut self.c,
+            Real::KF => &mut self.k_f,
+            Real::K1 => &mut self.k1,
+            Real::K2 => &mut self.k2,
+            Real::A1 => &mut self.a1,
+            Real::A2 => &mut self.a2,
+            Real::B1 => &mut self.b1,
+            Real::B2 => &mut self.b2,
+            Real::FHatStart => &mut self.f_hat_start,
+            Real::XHatStart => &mut self.x_hat_start,
+            Real::RAmplitude => &mut self.r_amplitude,
+            Real::RFrequency => &mut self.r_frequency,
+            Real::RPhase => &mut self.r_phase,
+        }
+    }
+
+    fn integer(&mut self, variable: Integer) -> &mut i32 {
+        match variable {
+            Integer::Sigma => &mut self.sigma,
+        }
+    }
+
+    fn boolean(&mut self, variable: Boolean) -> &mut bool {
+        match variable {
+            Boolean::UseObserver => &mut self.use_observer,
+            Boolean::InternalReference => &mut self.internal_reference,
+        }
+    }
+
+    fn check_parameters(&self) -> Result<(), String> {
+        require(
+            "c",
+            self.c,
+            self.c > 0.0,
+            "the sliding surface slope must be > 0",
+        )?;
+        require(
+            "k_f",
+            self.k_f,
+            self.k_f >= 0.0,
+            "the switching gain must be >= 0",
+        )?;
+        require(
+            "k1",
+            self.k1,
+            self.k1 > 0.0,
+            "the observer gain must be > 0",
+        )?;
+        require(
+            "k2",
+            self.k2,
+            self.k2 > 0.0,
+            "the observer gain must be > 0",
+        )?;
+        require(
+            "a1",
+            self.a1,
+            self.a1 > 0.0,
+            "the nominal input gain must be > 0",
+        )?;
+        require(
+            "a2",
+            self.a2,
+            self.a2 > 0.0,
+            "the nominal input gain must be > 0",
+        )
+    }
+
+    fn check_states(&self) -> Result<(), String> {
+        let observer = &self.observer;
+        if observer.f_hat.is_finite() && observer.x_hat.is_finite() {
+            Ok(())
+        } else {
+            Err(format!(
+                "the observer state (f_hat {}, x_hat {}) is not finite",
+                observer.f_hat, observer.x_hat
+            ))
+        }
+    }
+
+    fn initialize(&mut self, _start_time: f64) {
+        let gains = ObserverGains {
+            k1: self.k1,
+            k2: self.k2,
+        };
+        self.observer = DisturbanceObserver::new(gains, self.f_hat_start, self.x_hat_start);
+    }
+
+    fn update_outputs(&mut self, time: f64) {
+        let law = SlidingModeLaw {
+            c: self.c,
+            k_f: self.k_f,
+        };
+        let f_hat_used = if self.use_observer {
+            self.observer.f_hat
+        } else {
+            0.0
+        };
+        let action = law.control(
+            self.nominal(),
+            self.reference(time),
+            self.theta,
+            self.omega,
+            f_hat_used,
+        );
+        self.u = action.u;
+        self.e = action.e;
+        self.e_dot = action.e_dot;
+        self.s = action.s;
+        self.f_hat = self.observer.f_hat;
+        self.x_hat = self.observer.x_hat;
+    }
+
+    fn do_step(
+        &mut self,
+        time: f64,
+        step: f64,
+        _events: &mut dyn FnMut(fmt::Arguments),
+    ) -> Result<(), String> {
+        let nominal = self.nominal();
+        let inputs = ObserverInputs {
+            e_dot: self.e_dot,
+            r_ddot: self.reference(time).r_ddot,
+            omega: self.omega,
+            u: self.u,
+            a: nominal.a,
+            b: nominal.b,
+        };
+        let (f_hat, x_hat) = self.observer.propagated(&inputs, step);
+        if !(f_hat.is_finite() && x_hat.is_finite()) {
+            return Err(format!(
+                "the observer state became non-finite (f_hat {f_hat}, x_hat {x_hat}) with \
+                 u = {}, e_dot = {}",
+                self.u, self.e_dot
+            ));
+        }
+        self.observer.f_hat = f_hat;
+        self.observer.x_hat = x_hat;
+        Ok(())
+    }
+}
