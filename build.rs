@@ -216,21 +216,28 @@ fn emit_enum(
         "    const ALL: &'static [Self] = &[{}];",
         all.join(", ")
     );
-    let _ = writeln!(
-        code,
-        "    fn from_value_reference(vr: u32) -> Option<Self> {{"
-    );
-    let _ = writeln!(code, "        match vr {{");
-    for v in variables {
+    if variables.is_empty() {
         let _ = writeln!(
             code,
-            "            {} => Some({type_name}::{}),",
-            v.value_reference, v.variant
+            "    fn from_value_reference(_: u32) -> Option<Self> {{ None }}"
         );
+    } else {
+        let _ = writeln!(
+            code,
+            "    fn from_value_reference(vr: u32) -> Option<Self> {{"
+        );
+        let _ = writeln!(code, "        match vr {{");
+        for v in variables {
+            let _ = writeln!(
+                code,
+                "            {} => Some({type_name}::{}),",
+                v.value_reference, v.variant
+            );
+        }
+        let _ = writeln!(code, "            _ => None,");
+        let _ = writeln!(code, "        }}");
+        let _ = writeln!(code, "    }}");
     }
-    let _ = writeln!(code, "            _ => None,");
-    let _ = writeln!(code, "        }}");
-    let _ = writeln!(code, "    }}");
     let _ = writeln!(
         code,
         "    fn info(self) -> &'static crate::fmi::VariableInfo<{value_type}> {{"
