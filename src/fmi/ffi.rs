@@ -92,15 +92,14 @@ unsafe fn slave<'a>(c: Component) -> Option<&'a mut dyn Slave> {
     unsafe { (c as *mut Box<dyn Slave>).as_mut() }.map(|boxed| boxed.as_mut())
 }
 
-/// Runs `body` on the instance behind `c`; NULL gets `fmi2Error` (there is no logger to
-/// tell), a panic gets `fmi2Fatal` and a log line.
+/// Runs `body` on the instance behind a component; NULL gets `fmi2Error` (there is no
+/// logger to tell), a panic gets `fmi2Fatal` and a log line.
 fn guarded(
-    c: Component,
+    slave: Option<&mut dyn Slave>,
     function: &'static str,
     body: impl FnOnce(&mut dyn Slave) -> Status,
 ) -> c_int {
-    // SAFETY: the host passes a component from fmi2Instantiate, or NULL.
-    let Some(slave) = (unsafe { slave(c) }) else {
+    let Some(slave) = slave else {
         return Status::Error as c_int;
     };
     match catch_unwind(AssertUnwindSafe(|| body(&mut *slave))) {
@@ -248,7 +247,8 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     n_categories: usize,
     categories: *const *const c_char,
 ) -> c_int {
-    guarded(c, "fmi2SetDebugLogging", |slave| {
+    // SAFETY: `c` is NULL or a live component, as the host promises.
+    guarded(unsafe { slave(c) }, "fmi2SetDebugLogging", |slave| {
         // SAFETY: as the host promises.
         let Some(pointers) = (unsafe { input_slice(categories, n_categories) }) else {
             return slave.refuse(format_args!(
@@ -271,8 +271,10 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     })
 }
 
+/// # Safety
+/// `c` is NULL or a component from `fmi2Instantiate` not yet freed.
 #[no_mangle]
-pub extern "C" fn fmi2SetupExperiment(
+pub unsafe extern "C" fn fmi2SetupExperiment(
     c: Component,
     _tolerance_defined: Boolean,
     _tolerance: f64,
@@ -280,7 +282,8 @@ pub extern "C" fn fmi2SetupExperiment(
     stop_time_defined: Boolean,
     stop_time: f64,
 ) -> c_int {
-    guarded(c, "fmi2SetupExperiment", |slave| {
+    // SAFETY: `c` is NULL or a live component, as the host promises.
+    guarded(unsafe { slave(c) }, "fmi2SetupExperiment", |slave| {
         slave.trace(format_args!(
             "fmi2SetupExperiment(startTime = {start_time}, stopTimeDefined = {stop_time_defined}, \
              stopTime = {stop_time})"
@@ -289,33 +292,49 @@ pub extern "C" fn fmi2SetupExperiment(
     })
 }
 
+/// # Safety
+/// `c` is NULL or a component from `fmi2Instantiate` not yet freed.
 #[no_mangle]
-pub extern "C" fn fmi2EnterInitializationMode(c: Component) -> c_int {
-    guarded(c, "fmi2EnterInitializationMode", |slave| {
-        slave.trace(format_args!("fmi2EnterInitializationMode()"));
-        slave.enter_initialization_mode()
-    })
+pub unsafe extern "C" fn fmi2EnterInitializationMode(c: Component) -> c_int {
+    // SAFETY: `c` is NULL or a live component, as the host promises.
+    guarded(
+        unsafe { slave(c) },
+        "fmi2EnterInitializationMode",
+        |slave| {
+            slave.trace(format_args!("fmi2EnterInitializationMode()"));
+            slave.enter_initialization_mode()
+        },
+    )
 }
 
+/// # Safety
+/// `c` is NULL or a component from `fmi2Instantiate` not yet freed.
 #[no_mangle]
-pub extern "C" fn fmi2ExitInitializationMode(c: Component) -> c_int {
-    guarded(c, "fmi2ExitInitializationMode", |slave| {
+pub unsafe extern "C" fn fmi2ExitInitializationMode(c: Component) -> c_int {
+    // SAFETY: `c` is NULL or a live component, as the host promises.
+    guarded(unsafe { slave(c) }, "fmi2ExitInitializationMode", |slave| {
         slave.trace(format_args!("fmi2ExitInitializationMode()"));
         slave.exit_initialization_mode()
     })
 }
 
+/// # Safety
+/// `c` is NULL or a component from `fmi2Instantiate` not yet freed.
 #[no_mangle]
-pub extern "C" fn fmi2Terminate(c: Component) -> c_int {
-    guarded(c, "fmi2Terminate", |slave| {
+pub unsafe extern "C" fn fmi2Terminate(c: Component) -> c_int {
+    // SAFETY: `c` is NULL or a live component, as the host promises.
+    guarded(unsafe { slave(c) }, "fmi2Terminate", |slave| {
         slave.trace(format_args!("fmi2Terminate()"));
         slave.terminate()
     })
 }
 
+/// # Safety
+/// `c` is NULL or a component from `fmi2Instantiate` not yet freed.
 #[no_mangle]
-pub extern "C" fn fmi2Reset(c: Component) -> c_int {
-    guarded(c, "fmi2Reset", |slave| {
+pub unsafe extern "C" fn fmi2Reset(c: Component) -> c_int {
+    // SAFETY: `c` is NULL or a live component, as the host promises.
+    guarded(unsafe { slave(c) }, "fmi2Reset", |slave| {
         slave.trace(format_args!("fmi2Reset()"));
         slave.reset()
     })
@@ -333,7 +352,8 @@ unsafe fn get_values<T>(
     value: *mut T,
     get: fn(&mut dyn Slave, &[u32], &mut [T]) -> Status,
 ) -> c_int {
-    guarded(c, function, |slave| {
+    // SAFETY: `c` is NULL or a live component, as the host promises.
+    guarded(unsafe { slave(c) }, function, |slave| {
         slave.trace(format_args!("{function}(nvr = {nvr})"));
         // SAFETY: as the host promises.
         let (vrs, values) = unsafe { (input_slice(vr, nvr), output_slice(value, nvr)) };
@@ -358,7 +378,8 @@ unsafe fn set_values<T>(
     value: *const T,
     set: fn(&mut dyn Slave, &[u32], &[T]) -> Status,
 ) -> c_int {
-    guarded(c, function, |slave| {
+    // SAFETY: `c` is NULL or a live component, as the host promises.
+    guarded(unsafe { slave(c) }, function, |slave| {
         slave.trace(format_args!("{function}(nvr = {nvr})"));
         // SAFETY: as the host promises.
         let (vrs, values) = unsafe { (input_slice(vr, nvr), input_slice(value, nvr)) };
@@ -526,7 +547,8 @@ unsafe fn state_ref<'a>(state: FmuStateHandle) -> Option<&'a FmuState> {
 /// `state` points to NULL or to a state from this library not yet freed.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetFMUstate(c: Component, state: *mut FmuStateHandle) -> c_int {
-    guarded(c, "fmi2GetFMUstate", |slave| {
+    // SAFETY: `c` is NULL or a live component, as the host promises.
+    guarded(unsafe { slave(c) }, "fmi2GetFMUstate", |slave| {
         slave.trace(format_args!("fmi2GetFMUstate()"));
         if state.is_null() {
             return slave.refuse(format_args!("fmi2GetFMUstate: FMUstate is NULL"));
@@ -546,7 +568,8 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: Component, state: *mut FmuStateHandl
 /// `state` is NULL or a state from this library not yet freed.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetFMUstate(c: Component, state: FmuStateHandle) -> c_int {
-    guarded(c, "fmi2SetFMUstate", |slave| {
+    // SAFETY: `c` is NULL or a live component, as the host promises.
+    guarded(unsafe { slave(c) }, "fmi2SetFMUstate", |slave| {
         slave.trace(format_args!("fmi2SetFMUstate()"));
         // SAFETY: as the host promises.
         match unsafe { state_ref(state) } {
@@ -560,7 +583,8 @@ pub unsafe extern "C" fn fmi2SetFMUstate(c: Component, state: FmuStateHandle) ->
 /// `state` points to NULL or to a state from this library not yet freed.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2FreeFMUstate(c: Component, state: *mut FmuStateHandle) -> c_int {
-    guarded(c, "fmi2FreeFMUstate", |slave| {
+    // SAFETY: `c` is NULL or a live component, as the host promises.
+    guarded(unsafe { slave(c) }, "fmi2FreeFMUstate", |slave| {
         slave.trace(format_args!("fmi2FreeFMUstate()"));
         if state.is_null() {
             return slave.refuse(format_args!("fmi2FreeFMUstate: FMUstate is NULL"));
@@ -588,7 +612,8 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     state: FmuStateHandle,
     size: *mut usize,
 ) -> c_int {
-    guarded(c, "fmi2SerializedFMUstateSize", |slave| {
+    // SAFETY: `c` is NULL or a live component, as the host promises.
+    guarded(unsafe { slave(c) }, "fmi2SerializedFMUstateSize", |slave| {
         slave.trace(format_args!("fmi2SerializedFMUstateSize()"));
         // SAFETY: as the host promises.
         let (state, size) = unsafe { (state_ref(state), size.as_mut()) };
@@ -616,7 +641,8 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     buffer: *mut u8,
     size: usize,
 ) -> c_int {
-    guarded(c, "fmi2SerializeFMUstate", |slave| {
+    // SAFETY: `c` is NULL or a live component, as the host promises.
+    guarded(unsafe { slave(c) }, "fmi2SerializeFMUstate", |slave| {
         slave.trace(format_args!("fmi2SerializeFMUstate(size = {size})"));
         // SAFETY: as the host promises.
         let (state, buffer) = unsafe { (state_ref(state), output_slice(buffer, size)) };
@@ -649,7 +675,8 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     size: usize,
     state: *mut FmuStateHandle,
 ) -> c_int {
-    guarded(c, "fmi2DeSerializeFMUstate", |slave| {
+    // SAFETY: `c` is NULL or a live component, as the host promises.
+    guarded(unsafe { slave(c) }, "fmi2DeSerializeFMUstate", |slave| {
         slave.trace(format_args!("fmi2DeSerializeFMUstate(size = {size})"));
         // SAFETY: as the host promises.
         let bytes = unsafe { input_slice(buffer, size) };
@@ -669,8 +696,10 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     })
 }
 
+/// # Safety
+/// `c` is NULL or a component from `fmi2Instantiate` not yet freed.
 #[no_mangle]
-pub extern "C" fn fmi2GetDirectionalDerivative(
+pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     c: Component,
     _unknowns: *const u32,
     _n_unknowns: usize,
@@ -679,52 +708,74 @@ pub extern "C" fn fmi2GetDirectionalDerivative(
     _known_seed: *const f64,
     _unknown_sensitivity: *mut f64,
 ) -> c_int {
-    guarded(c, "fmi2GetDirectionalDerivative", |slave| {
-        slave.refuse(format_args!(
+    // SAFETY: `c` is NULL or a live component, as the host promises.
+    guarded(
+        unsafe { slave(c) },
+        "fmi2GetDirectionalDerivative",
+        |slave| {
+            slave.refuse(format_args!(
             "fmi2GetDirectionalDerivative is not supported (providesDirectionalDerivative=\"false\")"
         ))
-    })
+        },
+    )
 }
 
+/// # Safety
+/// `c` is NULL or a component from `fmi2Instantiate` not yet freed.
 #[no_mangle]
-pub extern "C" fn fmi2SetRealInputDerivatives(
+pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     c: Component,
     _vr: *const u32,
     _nvr: usize,
     _order: *const c_int,
     _value: *const f64,
 ) -> c_int {
-    guarded(c, "fmi2SetRealInputDerivatives", |slave| {
-        slave.refuse(format_args!(
-            "fmi2SetRealInputDerivatives is not supported (canInterpolateInputs=\"false\"): \
+    // SAFETY: `c` is NULL or a live component, as the host promises.
+    guarded(
+        unsafe { slave(c) },
+        "fmi2SetRealInputDerivatives",
+        |slave| {
+            slave.refuse(format_args!(
+                "fmi2SetRealInputDerivatives is not supported (canInterpolateInputs=\"false\"): \
              inputs are held over each step"
-        ))
-    })
+            ))
+        },
+    )
 }
 
+/// # Safety
+/// `c` is NULL or a component from `fmi2Instantiate` not yet freed.
 #[no_mangle]
-pub extern "C" fn fmi2GetRealOutputDerivatives(
+pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     c: Component,
     _vr: *const u32,
     _nvr: usize,
     _order: *const c_int,
     _value: *mut f64,
 ) -> c_int {
-    guarded(c, "fmi2GetRealOutputDerivatives", |slave| {
-        slave.refuse(format_args!(
-            "fmi2GetRealOutputDerivatives is not supported (maxOutputDerivativeOrder=\"0\")"
-        ))
-    })
+    // SAFETY: `c` is NULL or a live component, as the host promises.
+    guarded(
+        unsafe { slave(c) },
+        "fmi2GetRealOutputDerivatives",
+        |slave| {
+            slave.refuse(format_args!(
+                "fmi2GetRealOutputDerivatives is not supported (maxOutputDerivativeOrder=\"0\")"
+            ))
+        },
+    )
 }
 
+/// # Safety
+/// `c` is NULL or a component from `fmi2Instantiate` not yet freed.
 #[no_mangle]
-pub extern "C" fn fmi2DoStep(
+pub unsafe extern "C" fn fmi2DoStep(
     c: Component,
     current_communication_point: f64,
     communication_step_size: f64,
     _no_set_fmu_state_prior_to_current_point: Boolean,
 ) -> c_int {
-    guarded(c, "fmi2DoStep", |slave| {
+    // SAFETY: `c` is NULL or a live component, as the host promises.
+    guarded(unsafe { slave(c) }, "fmi2DoStep", |slave| {
         slave.trace(format_args!(
             "fmi2DoStep(currentCommunicationPoint = {current_communication_point}, \
              communicationStepSize = {communication_step_size})"
@@ -733,9 +784,12 @@ pub extern "C" fn fmi2DoStep(
     })
 }
 
+/// # Safety
+/// `c` is NULL or a component from `fmi2Instantiate` not yet freed.
 #[no_mangle]
-pub extern "C" fn fmi2CancelStep(c: Component) -> c_int {
-    guarded(c, "fmi2CancelStep", |slave| {
+pub unsafe extern "C" fn fmi2CancelStep(c: Component) -> c_int {
+    // SAFETY: `c` is NULL or a live component, as the host promises.
+    guarded(unsafe { slave(c) }, "fmi2CancelStep", |slave| {
         slave.refuse(format_args!(
             "fmi2CancelStep: illegal call sequence: steps are synchronous, none is in progress"
         ))
@@ -752,7 +806,8 @@ unsafe fn get_status<T>(
     value: *mut T,
     convert: fn(StatusAnswer) -> Option<T>,
 ) -> c_int {
-    guarded(c, query.function, |slave| {
+    // SAFETY: `c` is NULL or a live component, as the host promises.
+    guarded(unsafe { slave(c) }, query.function, |slave| {
         slave.trace(format_args!("{}(kind = {})", query.function, query.kind));
         // SAFETY: as the host promises.
         let Some(value) = (unsafe { value.as_mut() }) else {

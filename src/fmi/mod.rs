@@ -1,6 +1,6 @@
 //! The FMI 2.0 co-simulation layer. It drives any [`Model`] and knows nothing of the physics.
 
-mod ffi;
+pub mod ffi;
 mod fmu_state;
 mod instance;
 mod lifecycle;

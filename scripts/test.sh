@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# The whole test suite: Rust unit and integration tests (including the fmi crate importer on
+# the packaged archives) and the fmpy tests on the archives.
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
+
+# libclang-dev: bindgen in the fmi crate; binutils: nm/objdump for the binary checks.
+ensure_debian_packages libclang-dev binutils
+ensure_python
+
+step "cargo fmt --check"
+cargo fmt --all -- --check
+step "cargo clippy"
+cargo clippy --workspace --all-targets --quiet -- -D warnings
+
+package_fmus
+
+step "cargo test"
+cargo test --workspace --quiet
+
+step "pytest tests/fmpy"
+python -m pytest -q tests/fmpy

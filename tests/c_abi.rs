@@ -1,0 +1,597 @@
+//! The FMI semantics of both FMUs, exercised through the exported C functions as a host
+//! would call them.
+
+#![allow(unsafe_code)]
+
+mod common;
+
+use common::{Host, Instance, Model, DISCARD, ERROR, OK};
+use smc_fmu::fmi::ffi::*;
+use std::ffi::c_int;
+
+/// Runs the plant with a constant torque and returns (t, theta, omega, sigma) per step.
+fn run_plant(plant: &Instance, steps: &[f64], u: f64, t0: f64) -> Vec<(f64, f64, f64, i32)> {
+    assert_eq!(plant.set_real("u", u), OK);
+    let mut t = t0;
+    let mut trace = Vec::new();
+    for &h in steps {
+        assert_eq!(plant.step(t, h), OK, "{:?}", plant.host.lines());
+        t += h;
+        trace.push((
+            t,
+            plant.real("theta"),
+            plant.real("omega"),
+            plant.integer("sigma"),
+        ));
+    }
+    trace
+}
+
+/// One step of a deterministic measurement signal driving the controller alone; returns
+/// (u, f_hat, x_hat) read before the step.
+fn drive_step(controller: &Instance, t: f64, h: f64) -> [f64; 3] {
+    assert_eq!(controller.set_real("theta", 0.9 * t.sin()), OK);
+    assert_eq!(controller.set_real("omega", 0.8 * t.cos()), OK);
+    assert_eq!(
+        controller.set_integer("sigma", 1 + (t / 1.3) as i32 % 2),
+        OK
+    );
+    let sample = [
+        controller.real("u"),
+        controller.real("f_hat"),
+        controller.real("x_hat"),
+    ];
+    assert_eq!(controller.step(t, h), OK);
+    sample
+}
+
+fn drive_controller(controller: &Instance, t0: f64, steps: usize, h: f64) -> Vec<[f64; 3]> {
+    (0..steps)
+        .map(|k| drive_step(controller, t0 + k as f64 * h, h))
+        .collect()
+}
+
+#[test]
+fn invalid_gains_are_refused_when_initialization_ends_naming_the_parameter() {
+    let host = Host::new();
+    let model = Model::controller();
+    let cases = [
+        ("c", 0.0),
+        ("c", -2.5),
+        ("c", f64::NAN),
+        ("k_f", -0.25),
+        ("k_f", f64::INFINITY),
+        ("k1", 0.0),
+        ("k1", -1200.0),
+        ("k2", 0.0),
+        ("k2", f64::NEG_INFINITY),
+        ("a1", 0.0),
+        ("a2", -8.0),
+        ("b1", f64::NAN),
+    ];
+    for (name, value) in cases {
+        host.clear();
+        let controller = host.instantiate(&model, "ctrl");
+        assert_eq!(controller.setup(0.0, Some(20.0)), OK);
+        assert_eq!(
+            controller.set_real(name, value),
+            OK,
+            "parameters are checked at exit"
+        );
+        assert_eq!(controller.enter_initialization(), OK);
+        assert_eq!(controller.exit_initialization(), ERROR, "{name} = {value}");
+        let named = format!("{name} = {value:?}");
+        assert!(
+            host.logged_error("ctrl", &["fmi2ExitInitializationMode", &named]),
+            "{name}: {:?}",
+            host.lines()
+        );
+        // nothing is lost: the user fixes the value and goes on
+        let paper = if name == "k_f" { 0.25 } else { 1.0 };
+        assert_eq!(controller.set_real(name, paper), OK);
+        assert_eq!(controller.exit_initialization(), OK, "{:?}", host.lines());
+        assert_eq!(controller.step(0.0, 1e-3), OK);
+    }
+}
+
+#[test]
+fn plant_parameters_are_checked_too() {
+    let host = Host::new();
+    let plant = host.instantiate(&Model::plant(), "plant");
+    assert_eq!(plant.setup(0.0, None), OK);
+    assert_eq!(plant.set_real("tau_D", 0.0), OK);
+    assert_eq!(plant.enter_initialization(), OK);
+    assert_eq!(plant.exit_initialization(), ERROR);
+    assert!(host.logged_error("plant", &["tau_D = 0.0"]));
+    assert_eq!(plant.set_real("tau_D", 2.0), OK);
+    assert_eq!(plant.set_real("b2", -1.0), OK);
+    assert_eq!(plant.exit_initialization(), ERROR);
+    assert!(host.logged_error("plant", &["b2 = -1.0", "declared range"]));
+    // integer ranges are refused when set, keeping the old value
+    assert_eq!(plant.set_integer("mode_start", 3), ERROR);
+    assert_eq!(plant.set_integer("switching_law", 0), ERROR);
+    assert!(host.logged_error("plant", &["switching_law = 0", "keeps its value 1"]));
+}
+
+#[test]
+fn fmu_state_round_trips_continue_bit_identically_across_switching_instants() {
+    let host = Host::new();
+    for law in [1, 2] {
+        let plant = host.instantiate(&Model::plant(), "plant");
+        assert_eq!(plant.set_integer("switching_law", law), OK);
+        plant.initialize(0.0, None);
+        let h = 1e-3;
+        run_plant(&plant, &vec![h; 1500], 0.4, 0.0);
+        let t = 1.5;
+        let saved = plant.get_state();
+        let bytes = plant.serialize(saved);
+        let reference = run_plant(&plant, &vec![h; 4000], -0.3, t);
+        assert!(
+            reference.windows(2).any(|w| w[0].3 != w[1].3),
+            "no switch in the window"
+        );
+
+        assert_eq!(plant.set_state(saved), OK);
+        let again = run_plant(&plant, &vec![h; 4000], -0.3, t);
+        assert_eq!(bits(&again), bits(&reference), "law {law}: set state");
+
+        let other = host.instantiate(&Model::plant(), "other");
+        let (status, restored) = other.deserialize(&bytes);
+        assert_eq!(status, OK, "{:?}", host.lines());
+        assert_eq!(other.set_state(restored), OK);
+        let elsewhere = run_plant(&other, &vec![h; 4000], -0.3, t);
+        assert_eq!(
+            bits(&elsewhere),
+            bits(&reference),
+            "law {law}: other instance"
+        );
+        other.free_state(restored);
+        plant.free_state(saved);
+    }
+}
+
+fn bits(trace: &[(f64, f64, f64, i32)]) -> Vec<(u64, u64, u64, i32)> {
+    trace
+        .iter()
+        .map(|&(t, a, b, s)| (t.to_bits(), a.to_bits(), b.to_bits(), s))
+        .collect()
+}
+
+#[test]
+fn controller_state_round_trip_continues_bit_identically() {
+    let host = Host::new();
+    let controller = host.instantiate(&Model::controller(), "ctrl");
+    controller.initialize(0.0, None);
+    let h = 2e-3;
+    drive_controller(&controller, 0.0, 700, h);
+    let saved = controller.get_state();
+    let bytes = controller.serialize(saved);
+    let reference = drive_controller(&controller, 1.4, 900, h);
+    assert_eq!(controller.set_state(saved), OK);
+    assert_eq!(drive_controller(&controller, 1.4, 900, h), reference);
+    let other = host.instantiate(&Model::controller(), "other");
+    let (status, restored) = other.deserialize(&bytes);
+    assert_eq!(status, OK);
+    assert_eq!(other.set_state(restored), OK);
+    let elsewhere = drive_controller(&other, 1.4, 900, h);
+    let as_bits =
+        |v: &[[f64; 3]]| -> Vec<[u64; 3]> { v.iter().map(|s| s.map(f64::to_bits)).collect() };
+    assert_eq!(as_bits(&elsewhere), as_bits(&reference));
+}
+
+#[test]
+fn damaged_foreign_and_empty_serialized_states_are_refused() {
+    let host = Host::new();
+    let plant = host.instantiate(&Model::plant(), "plant");
+    plant.initialize(0.0, None);
+    run_plant(&plant, &[1e-3; 10], 1.0, 0.0);
+    let state = plant.get_state();
+    let bytes = plant.serialize(state);
+    let mut refused = 0;
+    for cut in [0, 1, 7, 8, 12, 20, bytes.len() / 2, bytes.len() - 1] {
+        host.clear();
+        let (status, handle) = plant.deserialize(&bytes[..cut]);
+        assert_eq!(status, ERROR, "truncated to {cut}");
+        assert!(handle.is_null());
+        assert!(
+            host.logged_error("plant", &["fmi2DeSerializeFMUstate"]),
+            "cut {cut}"
+        );
+        refused += 1;
+    }
+    for position in (0..bytes.len()).step_by(3) {
+        let mut corrupted = bytes.clone();
+        corrupted[position] ^= 0x5a;
+        assert_eq!(
+            plant.deserialize(&corrupted).0,
+            ERROR,
+            "byte {position} flipped"
+        );
+        refused += 1;
+    }
+    let mut longer = bytes.clone();
+    longer.push(0);
+    assert_eq!(plant.deserialize(&longer).0, ERROR);
+
+    let controller = host.instantiate(&Model::controller(), "ctrl");
+    host.clear();
+    assert_eq!(controller.deserialize(&bytes).0, ERROR);
+    assert!(host.logged_error("ctrl", &["saved by the model with GUID"]));
+    assert_eq!(controller.set_state(state), ERROR);
+    assert!(host.logged_error("ctrl", &["belongs to SwitchedManipulator"]));
+    // the refusals cost nothing: both instances go on
+    assert!(refused > 20);
+    assert_eq!(plant.step(0.01, 1e-3), OK);
+    plant.free_state(state);
+}
+
+#[test]
+fn several_instances_in_one_process_share_nothing() {
+    let host = Host::new();
+    let model = Model::controller();
+    let alone = |c: f64| {
+        let controller = host.instantiate(&model, "alone");
+        assert_eq!(controller.set_real("c", c), OK);
+        controller.initialize(0.0, None);
+        drive_controller(&controller, 0.0, 300, 1e-3)
+    };
+    let expected = [alone(2.5), alone(4.0)];
+    let first = host.instantiate(&model, "first");
+    let second = host.instantiate(&model, "second");
+    assert_eq!(second.set_real("c", 4.0), OK);
+    first.initialize(0.0, None);
+    second.initialize(0.0, None);
+    let mut interleaved = [Vec::new(), Vec::new()];
+    for k in 0..300 {
+        for (i, controller) in [&first, &second].into_iter().enumerate() {
+            interleaved[i].push(drive_step(controller, k as f64 * 1e-3, 1e-3));
+        }
+    }
+    assert_eq!(interleaved[0], expected[0]);
+    assert_eq!(interleaved[1], expected[1]);
+    assert_ne!(expected[0], expected[1]);
+}
+
+#[test]
+fn calls_in_the_wrong_state_are_refused_with_a_log_line() {
+    let host = Host::new();
+    let plant = host.instantiate(&Model::plant(), "plant");
+    assert_eq!(plant.step(0.0, 1e-3), ERROR);
+    assert!(host.logged_error("plant", &["fmi2DoStep", "illegal call sequence"]));
+    assert_eq!(plant.try_real("theta").0, ERROR);
+    assert_eq!(plant.exit_initialization(), ERROR);
+    plant.initialize(0.0, Some(1.0));
+    assert_eq!(plant.enter_initialization(), ERROR);
+    assert_eq!(plant.setup(0.0, None), ERROR);
+    assert_eq!(plant.terminate(), OK);
+    assert_eq!(plant.terminate(), ERROR);
+    assert_eq!(plant.step(0.0, 1e-3), ERROR);
+    assert!(host.logged_error("plant", &["fmi2Terminate", "state Terminated"]));
+    // values stay readable after terminate, and reset starts over
+    assert_eq!(plant.try_real("theta").0, OK);
+    assert_eq!(unsafe { fmi2Reset(plant.component) }, OK);
+    plant.initialize(0.0, None);
+    assert_eq!(plant.step(0.0, 1e-3), OK);
+    // NULL components are refused without a crash
+    assert_eq!(
+        unsafe { fmi2DoStep(std::ptr::null_mut(), 0.0, 1e-3, 0) },
+        ERROR
+    );
+}
+
+#[test]
+fn fixed_parameters_are_frozen_after_initialization_and_tunable_ones_are_checked() {
+    let host = Host::new();
+    let controller = host.instantiate(&Model::controller(), "ctrl");
+    controller.initialize(0.0, None);
+    assert_eq!(controller.set_real("theta", 0.1), OK);
+    let u = controller.real("u");
+    assert_eq!(controller.set_real("k1", 1000.0), ERROR);
+    assert!(host.logged_error("ctrl", &["k1", "fixed parameter"]));
+    assert_eq!(controller.set_real("c", -1.0), ERROR);
+    assert!(host.logged_error("ctrl", &["c = -1.0", "keep their previous values"]));
+    assert_eq!(controller.real("u").to_bits(), u.to_bits());
+    assert_eq!(controller.set_real("c", 5.0), OK);
+    assert_ne!(controller.real("u"), u);
+    assert_eq!(controller.set_real("u", 1.0), ERROR);
+    assert!(host.logged_error("ctrl", &["cannot set u", "output"]));
+    assert_eq!(controller.set_real("time", 1.0), ERROR);
+    assert!(host.logged_error("ctrl", &["independent variable time"]));
+    let unknown = 999;
+    let value = 0.0;
+    assert_eq!(
+        unsafe { fmi2SetReal(controller.component, &unknown, 1, &value) },
+        ERROR
+    );
+    assert!(host.logged_error("ctrl", &["999 is not the value reference of a Real"]));
+}
+
+#[test]
+fn non_finite_inputs_are_refused_and_the_previous_value_kept() {
+    let host = Host::new();
+    let plant = host.instantiate(&Model::plant(), "plant");
+    plant.initialize(0.0, None);
+    assert_eq!(plant.set_real("u", 1.5), OK);
+    for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+        assert_eq!(plant.set_real("u", bad), ERROR);
+    }
+    assert!(host.logged_error(
+        "plant",
+        &["u = NaN is not a finite number", "keeps its value 1.5"]
+    ));
+    assert_eq!(plant.real("u"), 1.5);
+    assert_eq!(plant.step(0.0, 0.1), OK);
+}
+
+#[test]
+fn a_state_that_would_turn_non_finite_fails_the_step_and_keeps_the_last_good_values() {
+    let host = Host::new();
+    let plant = host.instantiate(&Model::plant(), "plant");
+    plant.initialize(0.0, None);
+    assert_eq!(plant.set_real("u", 1e308), OK);
+    let theta = plant.real("theta");
+    assert_eq!(plant.step(0.0, 1.0), ERROR);
+    assert!(host.logged_error("plant", &["non-finite"]));
+    assert_eq!(plant.real("theta"), theta);
+    assert_eq!(
+        plant.step(0.0, 1.0),
+        ERROR,
+        "the instance is in the error state"
+    );
+    assert_eq!(unsafe { fmi2Reset(plant.component) }, OK);
+}
+
+#[test]
+fn step_sizes_and_communication_points_are_checked() {
+    let host = Host::new();
+    let plant = host.instantiate(&Model::plant(), "plant");
+    plant.initialize(0.0, Some(1.0));
+    for bad in [0.0, -1e-3, f64::NAN, f64::INFINITY] {
+        host.clear();
+        assert_eq!(plant.step(0.0, bad), ERROR, "h = {bad}");
+        assert!(host.logged_error("plant", &["communicationStepSize"]));
+    }
+    assert_eq!(plant.step(0.5, 1e-3), ERROR);
+    assert!(host.logged_error("plant", &["does not match the FMU's time"]));
+    assert_eq!(plant.step(0.0, 0.5), OK);
+    // floating-point noise on the communication point is accepted
+    assert_eq!(plant.step(0.5 + 1e-15, 0.25), OK);
+    assert_eq!(plant.step(0.75, 0.5), ERROR);
+    assert!(host.logged_error("plant", &["past the stop time"]));
+    assert_eq!(plant.step(0.75, 0.25), OK);
+}
+
+#[test]
+fn variable_step_sizes_land_on_the_switching_instants() {
+    let host = Host::new();
+    let model = Model::plant();
+    let regular = host.instantiate(&model, "regular");
+    regular.initialize(0.0, None);
+    let reference = run_plant(&regular, &[0.5; 20], 0.8, 0.0);
+    let irregular = host.instantiate(&model, "irregular");
+    irregular.initialize(0.0, None);
+    // steps of 0.3, 0.7, 1.3, ... that straddle the switches at 2, 4, 6, ...
+    let mut steps = Vec::new();
+    let mut t: f64 = 0.0;
+    let mut k = 0;
+    while t < 10.0 - 1e-12 {
+        let h = [0.3_f64, 0.7, 1.3, 0.05, 0.15][k % 5].min(10.0 - t);
+        steps.push(h);
+        t += h;
+        k += 1;
+    }
+    let trace = run_plant(&irregular, &steps, 0.8, 0.0);
+    let at = |trace: &[(f64, f64, f64, i32)], time: f64| {
+        *trace
+            .iter()
+            .find(|s| (s.0 - time).abs() < 1e-9)
+            .expect("sample at time")
+    };
+    for time in [2.5, 5.0, 7.5, 10.0] {
+        let (a, b) = (at(&reference, time), at(&trace, time));
+        assert!(
+            (a.1 - b.1).abs() < 1e-12 && (a.2 - b.2).abs() < 1e-12,
+            "t = {time}"
+        );
+        assert_eq!(a.3, b.3);
+    }
+}
+
+#[test]
+fn model_structure_dependencies_are_exactly_what_the_outputs_compute_from() {
+    for model in [Model::controller(), Model::plant()] {
+        let xml = std::fs::read_to_string(format!(
+            "{}/modelDescription/{}.xml",
+            env!("CARGO_MANIFEST_DIR"),
+            model.identifier
+        ))
+        .unwrap();
+        let doc = roxmltree::Document::parse(&xml).unwrap();
+        let variables: Vec<_> = doc
+            .descendants()
+            .filter(|n| n.has_tag_name("ScalarVariable"))
+            .collect();
+        let name = |index: usize| variables[index - 1].attribute("name").unwrap().to_owned();
+        let kind = |index: usize| {
+            variables[index - 1]
+                .children()
+                .find(|n| n.is_element())
+                .unwrap()
+                .tag_name()
+                .name()
+        };
+        let inputs: Vec<usize> = (1..=variables.len())
+            .filter(|&i| variables[i - 1].attribute("causality") == Some("input"))
+            .collect();
+        let outputs = doc
+            .descendants()
+            .find(|n| n.has_tag_name("Outputs"))
+            .unwrap();
+        for unknown in outputs.children().filter(|n| n.has_tag_name("Unknown")) {
+            let output: usize = unknown.attribute("index").unwrap().parse().unwrap();
+            let declared: Vec<usize> = unknown
+                .attribute("dependencies")
+                .unwrap()
+                .split_whitespace()
+                .map(|d| d.parse().unwrap())
+                .collect();
+            for &input in &inputs {
+                let moved = output_moves(&model, &name(output), &name(input), kind(input));
+                assert_eq!(
+                    moved,
+                    declared.contains(&input),
+                    "{}: does {} depend on {}?",
+                    model.identifier,
+                    name(output),
+                    name(input)
+                );
+            }
+        }
+    }
+}
+
+/// Whether changing `input` at a communication point changes `output` at that same point.
+/// Several new values are tried, since `u` depends on `r` and `theta` partly through `sgn(s)`.
+fn output_moves(model: &Model, output: &str, input: &str, input_type: &str) -> bool {
+    let trials: &[f64] = if input_type == "Integer" {
+        &[0.0]
+    } else {
+        &[0.77, -5.0, 50.0]
+    };
+    trials.iter().any(|&value| {
+        let host = Host::new();
+        let instance = host.instantiate(model, "probe");
+        if model.identifier == "SmcDoController" {
+            assert_eq!(instance.set_boolean("internal_reference", false), OK);
+            for (name, start) in [("theta", 0.3), ("omega", -0.2), ("r", 0.5), ("r_dot", 0.1)] {
+                assert_eq!(instance.set_real(name, start), OK);
+            }
+        } else {
+            assert_eq!(instance.set_integer("switching_law", 3), OK);
+            assert_eq!(instance.set_real("u", 1.0), OK);
+        }
+        instance.initialize(0.0, None);
+        assert_eq!(instance.step(0.0, 0.01), OK);
+        let before = read_as_real(&instance, output);
+        if input_type == "Integer" {
+            let mode = read_as_real(&instance, input) as i32;
+            assert_eq!(instance.set_integer(input, 3 - mode), OK);
+        } else {
+            assert_eq!(instance.set_real(input, value), OK);
+        }
+        read_as_real(&instance, output) != before
+    })
+}
+
+fn read_as_real(instance: &Instance, name: &str) -> f64 {
+    let vr = instance.vr(name);
+    let (mut real, mut integer): (f64, c_int) = (0.0, 0);
+    unsafe {
+        if fmi2GetReal(instance.component, &vr, 1, &mut real) == OK {
+            real
+        } else {
+            assert_eq!(fmi2GetInteger(instance.component, &vr, 1, &mut integer), OK);
+            f64::from(integer)
+        }
+    }
+}
+
+#[test]
+fn wrong_guid_missing_name_and_model_exchange_get_null_and_a_log_line() {
+    let host = Host::new();
+    assert!(host.instantiate_raw(Some("x"), "{wrong}", false).is_null());
+    assert!(host.logged_error("x", &["fmuGUID {wrong} matches none", "SmcDoController"]));
+    host.clear();
+    assert!(host
+        .instantiate_raw(None, &Model::plant().guid, false)
+        .is_null());
+    assert!(host
+        .lines()
+        .iter()
+        .any(|l| l.message.contains("instanceName is NULL")));
+    let guid = std::ffi::CString::new(Model::plant().guid).unwrap();
+    let model_exchange = unsafe {
+        fmi2Instantiate(
+            c"me".as_ptr(),
+            0,
+            guid.as_ptr(),
+            std::ptr::null(),
+            std::ptr::null(),
+            0,
+            0,
+        )
+    };
+    assert!(
+        model_exchange.is_null(),
+        "NULL callbacks: no logger, no instance"
+    );
+}
+
+#[test]
+fn debug_logging_controls_events_and_calls_but_never_errors() {
+    let host = Host::new();
+    let plant = host.instantiate(&Model::plant(), "plant");
+    plant.initialize(0.0, None);
+    run_plant(&plant, &[1.0; 3], 0.0, 0.0);
+    assert!(
+        host.lines().is_empty(),
+        "logging is off: {:?}",
+        host.lines()
+    );
+    assert_eq!(plant.step(7.0, 1.0), ERROR);
+    assert_eq!(host.lines().len(), 1, "errors are always logged");
+    host.clear();
+    let events = [c"logEvents".as_ptr()];
+    assert_eq!(
+        unsafe { fmi2SetDebugLogging(plant.component, 1, 1, events.as_ptr()) },
+        OK
+    );
+    run_plant(&plant, &[1.0; 2], 0.0, 3.0);
+    let lines = host.lines();
+    assert!(lines
+        .iter()
+        .any(|l| l.category == "logEvents" && l.message.contains("switched to mode 1 at t = 4")));
+    assert!(lines.iter().all(|l| l.category != "logCalls"));
+    let unknown = [c"logEverything".as_ptr()];
+    assert_eq!(
+        unsafe { fmi2SetDebugLogging(plant.component, 1, 1, unknown.as_ptr()) },
+        ERROR
+    );
+    assert!(host.logged_error("plant", &["unknown log category \"logEverything\""]));
+    assert_eq!(
+        unsafe { fmi2SetDebugLogging(plant.component, 1, 0, std::ptr::null()) },
+        OK
+    );
+    host.clear();
+    plant.real("theta");
+    assert!(host
+        .lines()
+        .iter()
+        .any(|l| l.category == "logCalls" && l.message.starts_with("fmi2GetReal")));
+}
+
+#[test]
+fn status_queries_answer_what_a_synchronous_slave_knows() {
+    let host = Host::new();
+    let plant = host.instantiate(&Model::plant(), "plant");
+    plant.initialize(0.0, None);
+    assert_eq!(plant.step(0.0, 0.25), OK);
+    let mut time = 0.0;
+    assert_eq!(
+        unsafe { fmi2GetRealStatus(plant.component, 2, &mut time) },
+        OK
+    );
+    assert_eq!(time, 0.25);
+    let mut terminated = 1;
+    assert_eq!(
+        unsafe { fmi2GetBooleanStatus(plant.component, 3, &mut terminated) },
+        OK
+    );
+    assert_eq!(terminated, 0);
+    let mut pending = std::ptr::null();
+    assert_eq!(
+        unsafe { fmi2GetStringStatus(plant.component, 1, &mut pending) },
+        DISCARD
+    );
+    assert_eq!(unsafe { fmi2CancelStep(plant.component) }, ERROR);
+}

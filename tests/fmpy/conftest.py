@@ -1,0 +1,21 @@
+"""Shared paths for the tests that work on the packaged archives only."""
+
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+DIST = ROOT / "dist"
+MODELS = ("SwitchedManipulator", "SmcDoController")
+
+
+def archive(model: str) -> Path:
+    path = DIST / f"{model}.fmu"
+    if not path.is_file():
+        pytest.fail(f"{path} is missing: run `cargo run --release -p fmu-package` first")
+    return path
+
+
+@pytest.fixture(params=MODELS)
+def model(request) -> str:
+    return request.param

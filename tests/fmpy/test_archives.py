@@ -1,0 +1,95 @@
+"""What an importer sees before it runs anything: the archive layout, the model description,
+the binary's exported symbols and library dependencies."""
+
+import re
+import subprocess
+import zipfile
+
+from fmpy import read_model_description
+from fmpy.validation import validate_fmu
+
+from conftest import ROOT, archive
+
+FMI2_CO_SIMULATION_FUNCTIONS = sorted(
+    """fmi2GetTypesPlatform fmi2GetVersion fmi2SetDebugLogging fmi2Instantiate fmi2FreeInstance
+    fmi2SetupExperiment fmi2EnterInitializationMode fmi2ExitInitializationMode fmi2Terminate
+    fmi2Reset fmi2GetReal fmi2GetInteger fmi2GetBoolean fmi2GetString fmi2SetReal
+    fmi2SetInteger fmi2SetBoolean fmi2SetString fmi2GetFMUstate fmi2SetFMUstate
+    fmi2FreeFMUstate fmi2SerializedFMUstateSize fmi2SerializeFMUstate fmi2DeSerializeFMUstate
+    fmi2GetDirectionalDerivative fmi2SetRealInputDerivatives fmi2GetRealOutputDerivatives
+    fmi2DoStep fmi2CancelStep fmi2GetStatus fmi2GetRealStatus fmi2GetIntegerStatus
+    fmi2GetBooleanStatus fmi2GetStringStatus""".split()
+)
+
+
+def extracted_binary(model, tmp_path):
+    with zipfile.ZipFile(archive(model)) as zf:
+        return zf.extract(f"binaries/linux64/{model}.so", tmp_path)
+
+
+def test_fmpy_validation_finds_no_problem(model):
+    assert validate_fmu(str(archive(model))) == []
+
+
+def test_archive_holds_the_committed_description_the_binary_and_documentation(model):
+    with zipfile.ZipFile(archive(model)) as zf:
+        names = set(zf.namelist())
+        assert names == {
+            "modelDescription.xml",
+            f"binaries/linux64/{model}.so",
+            "documentation/index.html",
+        }
+        committed = (ROOT / "modelDescription" / f"{model}.xml").read_bytes()
+        assert zf.read("modelDescription.xml") == committed
+        page = zf.read("documentation/index.html").decode()
+    for variable in read_model_description(str(archive(model))).modelVariables:
+        assert f"<td>{variable.name}</td>" in page
+
+
+def test_description_declares_the_paper_scenario_and_what_the_binary_can_do(model):
+    md = read_model_description(str(archive(model)))
+    cs = md.coSimulation
+    assert cs.modelIdentifier == model
+    assert cs.canHandleVariableCommunicationStepSize
+    assert cs.canGetAndSetFMUstate and cs.canSerializeFMUstate
+    assert cs.canNotUseMemoryManagementFunctions
+    assert (md.defaultExperiment.startTime, md.defaultExperiment.stopTime) == ("0", "20")
+    assert md.defaultExperiment.stepSize == "0.001"
+    for variable in md.modelVariables:
+        assert variable.description, f"{variable.name} has no description"
+        if variable.type == "Real" and variable.causality != "independent":
+            assert variable.unit, f"{variable.name} has no unit"
+
+
+def test_controller_output_u_depends_exactly_on_the_measurements_and_reference_inputs():
+    md = read_model_description(str(archive("SmcDoController")))
+    outputs = {u.variable.name: {d.name for d in u.dependencies} for u in md.outputs}
+    assert outputs["u"] == {"theta", "omega", "sigma", "r", "r_dot", "r_ddot"}
+    assert outputs["f_hat"] == set() and outputs["x_hat"] == set()
+
+
+def test_binary_exports_the_34_functions_and_nothing_else(model, tmp_path):
+    binary = extracted_binary(model, tmp_path)
+    listing = subprocess.run(
+        ["nm", "-D", "--defined-only", binary], capture_output=True, text=True, check=True
+    ).stdout
+    exported = sorted(line.split()[-1] for line in listing.splitlines() if line.strip())
+    assert exported == FMI2_CO_SIMULATION_FUNCTIONS
+
+
+def test_binary_needs_only_libc_libm_libgcc_and_the_glibc_the_readme_states(model, tmp_path):
+    binary = extracted_binary(model, tmp_path)
+    dynamic = subprocess.run(
+        ["objdump", "-p", binary], capture_output=True, text=True, check=True
+    ).stdout
+    needed = set(re.findall(r"NEEDED\s+(\S+)", dynamic))
+    assert needed <= {"libc.so.6", "libm.so.6", "libgcc_s.so.1", "ld-linux-x86-64.so.2"}
+    symbols = subprocess.run(
+        ["objdump", "-T", binary], capture_output=True, text=True, check=True
+    ).stdout
+    versions = {tuple(map(int, v.split("."))) for v in re.findall(r"GLIBC_([0-9.]+)", symbols)}
+    newest = ".".join(map(str, max(versions)))
+    readme = (ROOT / "README.md").read_text()
+    stated = re.search(r"glibc (\d+\.\d+) or newer", readme)
+    assert stated, "the README must state the oldest glibc the binary needs"
+    assert newest == stated.group(1)
