@@ -99,7 +99,6 @@ fn model_with_start_values<M: Model>() -> M {
         }
     }
     model.initialize(0.0);
-    model.update_outputs(0.0);
     model
 }
 
