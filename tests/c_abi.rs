@@ -595,3 +595,20 @@ fn status_queries_answer_what_a_synchronous_slave_knows() {
     );
     assert_eq!(unsafe { fmi2CancelStep(plant.component) }, ERROR);
 }
+
+#[test]
+fn a_state_taken_before_initialization_restores_and_the_run_goes_on() {
+    let host = Host::new();
+    for model in [Model::plant(), Model::controller()] {
+        let instance = host.instantiate(&model, "fresh");
+        let state = instance.get_state();
+        let bytes = instance.serialize(state);
+        let (status, restored) = instance.deserialize(&bytes);
+        assert_eq!(status, OK, "{}: {:?}", model.identifier, host.lines());
+        assert_eq!(instance.set_state(restored), OK);
+        instance.initialize(0.0, None);
+        assert_eq!(instance.step(0.0, 1e-3), OK);
+        instance.free_state(restored);
+        instance.free_state(state);
+    }
+}

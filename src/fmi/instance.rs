@@ -286,15 +286,23 @@ impl<M: Model> Instance<M> {
         if !times_finite {
             return Some("its time is not finite".into());
         }
+        // what could have been set must be admissible; outputs are recomputed on restore
         let mut model = snapshot.model.clone();
+        let settable = |causality| causality != Causality::Output;
         for &v in M::Integer::ALL {
-            if let Some(problem) = model.integer(v).refusal(v.info()) {
-                return Some(problem);
+            let info = v.info();
+            if settable(info.causality) {
+                if let Some(problem) = model.integer(v).refusal(info) {
+                    return Some(problem);
+                }
             }
         }
         for &v in M::Real::ALL {
-            if let Some(problem) = model.real(v).refusal(v.info()) {
-                return Some(problem);
+            let info = v.info();
+            if settable(info.causality) {
+                if let Some(problem) = model.real(v).refusal(info) {
+                    return Some(problem);
+                }
             }
         }
         if let Err(problem) = model.check_states() {
@@ -337,8 +345,11 @@ fn parameter_problem<M: Model>(model: &M) -> Option<String> {
         }
     }
     for &v in M::Integer::ALL {
-        if let Some(problem) = model.integer(v).parameter_problem(v.info()) {
-            return Some(problem);
+        let info = v.info();
+        if info.causality == Causality::Parameter {
+            if let Some(problem) = model.integer(v).parameter_problem(info) {
+                return Some(problem);
+            }
         }
     }
     model.check_parameters().err()
