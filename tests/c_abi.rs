@@ -51,6 +51,64 @@ fn drive_controller(controller: &Instance, t0: f64, steps: usize, h: f64) -> Vec
         .collect()
 }
 
+/// The plant's closed form over [t0, t] in one mode with u held, from the
+/// variation-of-constants formula: omega = w_ss + C e^{-b t} + y_p(t), theta its integral.
+fn closed_form(
+    mode: (f64, f64, f64, f64),
+    start: (f64, f64),
+    u: f64,
+    t0: f64,
+    t: f64,
+) -> (f64, f64) {
+    let (a, b, offset, amplitude) = mode;
+    let omega_ss = (a * u - offset) / b;
+    let p = -amplitude * b / (b * b + 1.0);
+    let q = amplitude / (b * b + 1.0);
+    let y = |t: f64| p * t.sin() + q * t.cos();
+    let y_integral = |t: f64| -p * t.cos() + q * t.sin();
+    let c = start.1 - omega_ss - y(t0);
+    let decay = (-b * (t - t0)).exp();
+    (
+        start.0 + omega_ss * (t - t0) + c * (1.0 - decay) / b + y_integral(t) - y_integral(t0),
+        omega_ss + c * decay + y(t),
+    )
+}
+
+#[test]
+fn plant_matches_the_closed_form_across_switches_at_every_step_size() {
+    let host = Host::new();
+    let modes = [(6.0, 12.0, 3.0, 0.3), (8.0, 15.0, 2.0, 0.2)];
+    let (u, start) = (0.7, (0.2, -1.0));
+    for h in [1e-4, 3e-4, 1e-3, 7e-3, 1e-2, 3e-2, 1e-1_f64] {
+        let plant = host.instantiate(&Model::plant(), "plant");
+        assert_eq!(plant.set_real("theta_start", start.0), OK);
+        assert_eq!(plant.set_real("omega_start", start.1), OK);
+        plant.initialize(0.0, None);
+        let steps = (20.0 / h).round() as usize;
+        let trace = run_plant(&plant, &vec![h; steps], u, 0.0);
+        // the exact trajectory, chained over the dwell intervals [2n, 2n + 2)
+        let mut state = start;
+        let mut worst: f64 = 0.0;
+        let mut segment_start = 0.0;
+        let mut k = 0;
+        for n in 0..11 {
+            let mode = modes[n % 2];
+            let segment_end = 2.0 * (n + 1) as f64;
+            while k < trace.len() && trace[k].0 <= segment_end + 1e-12 {
+                let exact = closed_form(mode, state, u, segment_start, trace[k].0);
+                worst = worst
+                    .max((trace[k].1 - exact.0).abs())
+                    .max((trace[k].2 - exact.1).abs());
+                k += 1;
+            }
+            state = closed_form(mode, state, u, segment_start, segment_end);
+            segment_start = segment_end;
+        }
+        assert_eq!(k, trace.len());
+        assert!(worst < 1e-9, "h = {h}: error {worst:e}");
+    }
+}
+
 #[test]
 fn invalid_gains_are_refused_when_initialization_ends_naming_the_parameter() {
     let host = Host::new();

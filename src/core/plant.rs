@@ -116,51 +116,30 @@ mod tests {
         },
     };
 
-    /// Closed form over [0, t] from the variation-of-constants formula, written independently
-    /// of `advance`: omega = w_ss + C e^{-bt} + y_p(t), theta = integral of omega.
-    fn closed_form(m: &ModeDynamics, start: JointState, u: f64, t: f64) -> JointState {
-        let (a, b) = (m.a, m.b);
-        let Disturbance {
-            offset,
-            amplitude,
-            frequency: w,
-        } = m.disturbance;
-        let omega_ss = (a * u - offset) / b;
-        let p = -amplitude * b / (b * b + w * w);
-        let q = amplitude * w / (b * b + w * w);
-        let y = |t: f64| p * (w * t).sin() + q * (w * t).cos();
-        let y_antiderivative = |t: f64| -p * (w * t).cos() / w + q * (w * t).sin() / w;
-        let c = start.omega - omega_ss - y(0.0);
-        JointState {
-            omega: omega_ss + c * (-b * t).exp() + y(t),
-            theta: start.theta
-                + omega_ss * t
-                + c * (1.0 - (-b * t).exp()) / b
-                + y_antiderivative(t)
-                - y_antiderivative(0.0),
-        }
-    }
-
+    /// Exact solutions compose: two steps equal one step over their sum. (The comparison
+    /// with an independently written closed form, with switching, is in tests/c_abi.rs.)
     #[test]
-    fn stepping_matches_the_closed_form_at_every_step_size() {
+    fn consecutive_steps_compose_into_one() {
         let start = JointState {
             theta: 0.2,
             omega: -1.0,
         };
-        let u = 0.7;
-        for h in [1e-4_f64, 3e-4, 1e-3, 7e-3, 1e-2, 3e-2, 1e-1] {
-            let steps = (20.0 / h).round() as usize;
-            let mut state = start;
-            let mut worst: f64 = 0.0;
-            for k in 0..steps {
-                let t = k as f64 * h;
-                state = MODE1.advance(state, u, t, h);
-                let exact = closed_form(&MODE1, start, u, (k + 1) as f64 * h);
-                worst = worst
-                    .max((state.theta - exact.theta).abs())
-                    .max((state.omega - exact.omega).abs());
-            }
-            assert!(worst < 1e-9, "h = {h}: error {worst:e}");
+        for (t0, first, second) in [(0.0, 0.3, 0.5), (7.1, 1e-4, 2.0), (19.0, 0.1, 1e-3)] {
+            let split = MODE1.advance(
+                MODE1.advance(start, 0.7, t0, first),
+                0.7,
+                t0 + first,
+                second,
+            );
+            let whole = MODE1.advance(start, 0.7, t0, first + second);
+            assert!(
+                (split.theta - whole.theta).abs() < 1e-14,
+                "{split:?} {whole:?}"
+            );
+            assert!(
+                (split.omega - whole.omega).abs() < 1e-14,
+                "{split:?} {whole:?}"
+            );
         }
     }
 
