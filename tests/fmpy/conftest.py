@@ -1,10 +1,13 @@
 """Shared paths for the tests that work on the packaged archives only."""
 
+import sys
 from pathlib import Path
 
 import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
+# the co-simulation package lives at the repository root
+sys.path.insert(0, str(ROOT))
 DIST = ROOT / "dist"
 MODELS = ("SwitchedManipulator", "SmcDoController")
 

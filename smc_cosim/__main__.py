@@ -1,0 +1,76 @@
+"""python -m smc_cosim [--scenario NAME ...] [--step H] [--stop T] [--set fmu.name=value ...]
+
+Runs the scenarios of scenarios/paper.toml (all by default) through dist/*.fmu and writes
+results/<scenario>/metrics.json and figures, and results/comparison/ for the cross-scenario
+figure. `--set plant.tau_D=3` or `--set controller.c=2` overrides one variable."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import tomllib
+from pathlib import Path
+
+from . import figures, master, scenarios
+from .metrics import metrics
+
+RESULTS = master.ROOT / "results"
+
+
+def parse_override(text: str) -> tuple[str, str, object]:
+    target, _, value = text.partition("=")
+    fmu, _, name = target.partition(".")
+    if fmu not in ("plant", "controller") or not name or not value:
+        raise argparse.ArgumentTypeError(f"{text!r}: expected plant.NAME=VALUE or controller.NAME=VALUE")
+    try:
+        parsed = tomllib.loads(f"v = {value}")["v"]
+    except tomllib.TOMLDecodeError:
+        parsed = value  # a bare word, such as an enumeration item
+    return fmu, name, parsed
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(prog="python -m smc_cosim", description=__doc__)
+    parser.add_argument("--scenario", action="append", help="a scenario name (repeatable)")
+    parser.add_argument("--scenario-file", type=Path, default=scenarios.SCENARIO_FILE)
+    parser.add_argument("--step", type=float, help="communication step in s (overrides)")
+    parser.add_argument("--stop", type=float, help="stop time in s (overrides)")
+    parser.add_argument("--set", type=parse_override, action="append", default=[], dest="overrides")
+    parser.add_argument("--results", type=Path, default=RESULTS)
+    args = parser.parse_args()
+
+    defined = scenarios.load(args.scenario_file)
+    chosen = args.scenario or list(defined)
+    unknown = [name for name in chosen if name not in defined]
+    if unknown:
+        parser.error(f"unknown scenario(s) {unknown}; defined: {', '.join(defined)}")
+
+    results = {}
+    for name in chosen:
+        scenario = defined[name]
+        values = {"plant": dict(scenario.plant), "controller": dict(scenario.controller)}
+        for fmu, variable, value in args.overrides:
+            values[fmu][variable] = value
+        result = master.run(
+            values["plant"],
+            values["controller"],
+            step=args.step or scenario.step,
+            stop=args.stop or scenario.stop,
+        )
+        directory = args.results / name
+        directory.mkdir(parents=True, exist_ok=True)
+        summary = metrics(result)
+        (directory / "metrics.json").write_text(json.dumps(summary, indent=2) + "\n")
+        (directory / "scenario.json").write_text(
+            json.dumps({"name": name, "version": scenario.version, **result.settings}, indent=2) + "\n"
+        )
+        figures.scenario_figures(result, name, directory)
+        results[name] = result
+        print(f"{name} (v{scenario.version}): " + ", ".join(f"{k} = {v:.4g}" for k, v in summary.items()))
+    comparison = args.results / "comparison"
+    comparison.mkdir(parents=True, exist_ok=True)
+    figures.compare_errors(results, comparison / "tracking_errors_log.png")
+
+
+if __name__ == "__main__":
+    main()

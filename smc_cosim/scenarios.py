@@ -1,0 +1,34 @@
+"""The named, versioned scenario definitions of scenarios/*.toml."""
+
+from __future__ import annotations
+
+import tomllib
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from .master import ROOT
+
+SCENARIO_FILE = ROOT / "scenarios" / "paper.toml"
+
+
+@dataclass
+class Scenario:
+    name: str
+    version: int
+    description: str
+    step: float = 1e-3
+    stop: float = 20.0
+    plant: dict = field(default_factory=dict)
+    controller: dict = field(default_factory=dict)
+
+
+def load(path: Path = SCENARIO_FILE) -> dict[str, Scenario]:
+    with open(path, "rb") as f:
+        table = tomllib.load(f)
+    scenarios = {}
+    for name, entry in table.items():
+        unknown = set(entry) - {"version", "description", "step", "stop", "plant", "controller"}
+        if unknown:
+            raise ValueError(f"{path}: scenario {name} has unknown keys {sorted(unknown)}")
+        scenarios[name] = Scenario(name=name, **entry)
+    return scenarios

@@ -1,0 +1,67 @@
+"""The paper's closed loop through the two archives with the fmpy master, against the
+paper's claims and against an independent monolithic simulation (monolithic.py)."""
+
+import functools
+
+import numpy as np
+import pytest
+
+import monolithic
+from smc_cosim import master, scenarios
+from smc_cosim.metrics import METRIC_KEYS, metrics
+
+SCENARIOS = scenarios.load()
+
+
+@functools.cache
+def run(name):
+    scenario = SCENARIOS[name]
+    return master.run(scenario.plant, scenario.controller, step=scenario.step, stop=scenario.stop)
+
+
+def test_every_scenario_is_named_versioned_and_runs_to_the_metrics_keys():
+    assert {"paper-with-observer", "paper-without-observer", "mode-1-with-observer",
+            "mode-1-without-observer", "random-dwell-with-observer"} <= set(SCENARIOS)
+    for scenario in SCENARIOS.values():
+        assert scenario.version >= 1 and scenario.description
+    summary = metrics(run("random-dwell-with-observer"))
+    assert tuple(summary) == METRIC_KEYS
+    sigma = run("random-dwell-with-observer")["sigma"]
+    assert np.count_nonzero(np.diff(sigma)) > 10, "the random law switches"
+
+
+def test_without_switching_the_observer_holds_the_error_below_1e_minus_4_and_below_the_other():
+    late = run("mode-1-with-observer")["time"] >= 10.0
+    with_observer = np.max(np.abs(run("mode-1-with-observer")["e"][late]))
+    without_observer = np.max(np.abs(run("mode-1-without-observer")["e"][late]))
+    assert with_observer < 1e-4
+    assert with_observer < without_observer
+
+
+@pytest.mark.parametrize("pair", [("paper-with-observer", "paper-without-observer"),
+                                  ("mode-1-with-observer", "mode-1-without-observer")])
+def test_the_observer_cuts_the_control_variation_below_a_fifth(pair):
+    with_observer, without_observer = (metrics(run(name))["u_total_variation_per_s"] for name in pair)
+    assert with_observer < without_observer / 5
+
+
+@pytest.mark.parametrize(
+    "name, c, k_f, use_observer, switching",
+    [
+        ("paper-with-observer", 2.5, 0.25, True, True),
+        ("paper-without-observer", 2.85, 5.0, False, True),
+        ("mode-1-with-observer", 2.5, 0.25, True, False),
+    ],
+)
+def test_co_simulation_agrees_with_an_independent_monolithic_simulation(name, c, k_f, use_observer, switching):
+    result = run(name)
+    reference = monolithic.simulate(c, k_f, use_observer, switching)
+    assert np.max(np.abs(result["theta"] - reference["theta"])) < 1e-6
+    ours, theirs = metrics(result), monolithic.metrics(reference)
+    for key, value in theirs.items():
+        assert ours[key] == pytest.approx(value, rel=0.01), key
+
+
+def test_master_rejects_a_run_that_is_not_a_whole_number_of_steps():
+    with pytest.raises(ValueError, match="whole number of steps"):
+        master.run(step=0.3, stop=1.0)
