@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# The main job: build both FMUs into dist/ and check them with fmpy.
+# The main job: build both FMUs into dist/, check them with fmpy, run the paper's scenarios
+# into results/ and build the closed-loop container dist/ClosedLoop.fmu.
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 
 package_fmus
@@ -8,3 +9,10 @@ for fmu in dist/SwitchedManipulator.fmu dist/SmcDoController.fmu; do
   step "fmpy validate $fmu"
   fmpy validate "$fmu"
 done
+
+step "Paper scenarios through the FMUs (results/)"
+python -m smc_cosim
+
+step "Closed-loop container FMU (dist/ClosedLoop.fmu)"
+python -m smc_cosim.container
+fmpy validate dist/ClosedLoop.fmu

@@ -13,6 +13,8 @@ step "cargo clippy"
 cargo clippy --workspace --all-targets --quiet -- -D warnings
 
 package_fmus
+step "Closed-loop container FMU (dist/ClosedLoop.fmu)"
+python -m smc_cosim.container
 
 step "cargo test"
 cargo test --workspace --quiet

@@ -65,3 +65,48 @@ def test_co_simulation_agrees_with_an_independent_monolithic_simulation(name, c,
 def test_master_rejects_a_run_that_is_not_a_whole_number_of_steps():
     with pytest.raises(ValueError, match="whole number of steps"):
         master.run(step=0.3, stop=1.0)
+
+
+CONTAINER = master.ROOT / "dist" / "ClosedLoop.fmu"
+
+
+def simulate_container_from_the_command_line(tmp_path, *start_values):
+    """`fmpy simulate dist/ClosedLoop.fmu` exactly as a user's CI would run it."""
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    from fmpy.util import read_csv
+
+    output = tmp_path / "closed_loop.csv"
+    fmpy = Path(sys.executable).parent / "fmpy"
+    command = [str(fmpy), "simulate", str(CONTAINER),
+               "--output-interval", "0.001", "--output-file", str(output)]
+    if start_values:
+        command += ["--start-values", *start_values]
+    subprocess.run(command, check=True, capture_output=True)
+    return read_csv(str(output))
+
+
+def test_container_archive_validates():
+    from fmpy.validation import validate_fmu
+
+    assert validate_fmu(str(CONTAINER)) == []
+
+
+@pytest.mark.parametrize(
+    "name, start_values",
+    [
+        ("paper-with-observer", ()),
+        ("paper-without-observer",
+         ("controller.c", "2.85", "controller.k_f", "5", "controller.use_observer", "false")),
+    ],
+)
+def test_fmpy_simulate_on_the_container_gives_the_python_masters_theta(tmp_path, name, start_values):
+    # fmpy's container applies its connections in order at the same communication point
+    # (plant outputs to the controller, then u to the plant) and steps both: the master's order
+    container = simulate_container_from_the_command_line(tmp_path, *start_values)
+    result = run(name)
+    assert len(container) == len(result["time"])
+    assert np.max(np.abs(container["plant.theta"] - result["theta"])) < 1e-9
+    assert np.array_equal(container["plant.sigma"], result["sigma"])

@@ -1,0 +1,164 @@
+"""dist/ClosedLoop.fmu: both FMUs and their connections in one co-simulation FMU, built with
+fmpy.container_fmu, so that `fmpy simulate dist/ClosedLoop.fmu` runs the paper's loop.
+
+The container exposes the loop's signals as outputs and the controller's gains and the
+plant's switching law as parameters; its defaults are the paper-with-observer scenario."""
+
+from __future__ import annotations
+
+import copy
+import tempfile
+import uuid
+import zipfile
+from pathlib import Path
+
+import fmpy.container_fmu
+from fmpy import read_model_description
+from fmpy.container_fmu import Configuration, write_configuration
+from fmpy.container_fmu.config import Component, Connection
+from fmpy.model_description import (
+    CoSimulation,
+    DefaultExperiment,
+    ModelDescription,
+    ModelVariable,
+    Unknown,
+    write_model_description,
+)
+
+from .master import CONTROLLER_FMU, PLANT_FMU, ROOT
+
+CONTAINER_FMU = ROOT / "dist" / "ClosedLoop.fmu"
+STEP = 1e-3
+
+# (plant output, controller input): the plant feeds the controller, u goes back
+CONNECTIONS = (
+    ("plant", "theta", "controller", "theta"),
+    ("plant", "omega", "controller", "omega"),
+    ("plant", "sigma", "controller", "sigma"),
+    ("controller", "u", "plant", "u"),
+)
+OUTPUTS = (
+    ("plant", "theta"),
+    ("plant", "omega"),
+    ("plant", "sigma"),
+    ("plant", "f"),
+    ("controller", "u"),
+    ("controller", "e"),
+    ("controller", "s"),
+    ("controller", "f_hat"),
+)
+PARAMETERS = (
+    ("controller", "c"),
+    ("controller", "k_f"),
+    ("controller", "use_observer"),
+    ("plant", "switching_law"),
+    ("plant", "tau_D"),
+)
+
+# the container's configuration names types the FMI 3 way
+CONTAINER_TYPES = {"Real": "Float64", "Integer": "Int32", "Enumeration": "Int32", "Boolean": "Boolean"}
+
+
+def _as_container_type(variable: ModelVariable) -> ModelVariable:
+    renamed = copy.copy(variable)
+    renamed.type = CONTAINER_TYPES[variable.type]
+    return renamed
+
+
+def build(path: Path = CONTAINER_FMU) -> Path:
+    components = {}
+    for name, fmu in (("plant", PLANT_FMU), ("controller", CONTROLLER_FMU)):
+        components[name] = Component(name=name, filename=fmu, modelDescription=read_model_description(str(fmu)))
+    variables = {
+        name: {v.name: v for v in component.modelDescription.modelVariables}
+        for name, component in components.items()
+    }
+
+    description = ModelDescription()
+    description.fmiVersion = "2.0"
+    description.modelName = "ClosedLoop"
+    description.description = (
+        "SwitchedManipulator and SmcDoController coupled: the paper's closed loop "
+        "(defaults: with observer, periodic switching tau_D = 2 s)"
+    )
+    description.guid = "{" + str(uuid.uuid5(uuid.NAMESPACE_URL, "smc-fmu/ClosedLoop/1")) + "}"
+    description.generationTool = "smc-fmu smc_cosim.container"
+    # the container steps its components at this fixed step, whatever the master's step
+    description.coSimulation = CoSimulation(modelIdentifier="container_fmu", fixedInternalStepSize=STEP)
+    description.defaultExperiment = DefaultExperiment(startTime="0", stopTime="20", stepSize=str(STEP))
+    units = {}
+    for component in components.values():
+        for unit in component.modelDescription.unitDefinitions:
+            units.setdefault(unit.name, unit)
+    description.unitDefinitions = list(units.values())
+
+    mappings = {}
+    for role, sources in (("output", OUTPUTS), ("parameter", PARAMETERS)):
+        for component, name in sources:
+            inner = variables[component][name]
+            outer = copy.copy(inner)
+            outer.name = f"{component}.{name}"
+            outer.causality = role
+            if role == "output":
+                outer.variability = "discrete" if inner.type == "Integer" else "continuous"
+                outer.initial = "calculated"
+                outer.start = None
+            else:
+                outer.variability = "fixed"
+                outer.initial = "exact"
+            outer.declaredType = None
+            if inner.type == "Enumeration":
+                outer.type = "Integer"
+            description.modelVariables.append(outer)
+            mappings[outer] = [(components[component], inner)]
+    for variable in description.modelVariables:
+        if variable.causality == "output":
+            unknown = Unknown(variable=variable, dependencies=[])
+            description.outputs.append(unknown)
+            description.initialUnknowns.append(Unknown(variable=variable))
+
+    connections = [
+        Connection(
+            startElement=components[source],
+            startConnectors=[_as_container_type(variables[source][output])],
+            endElement=components[target],
+            endConnectors=[_as_container_type(variables[target][input_])],
+        )
+        for source, output, target, input_ in CONNECTIONS
+    ]
+    configuration = Configuration(
+        parallelDoStep=False,
+        modelDescription=description,
+        components=list(components.values()),
+        connections=connections,
+        variableMappings=mappings,
+    )
+    # the container binary reserves value reference 0 (time) and maps n to its n-th variable
+    for index, variable in enumerate(description.modelVariables, start=1):
+        variable.valueReference = index
+    _write_archive(configuration, path)
+    return path
+
+
+def _write_archive(configuration: Configuration, path: Path) -> None:
+    """The archive fmpy's container builder would write, for linux64 only (the components
+    have no other binaries) and without its stray partial zip."""
+    container_binary = Path(fmpy.container_fmu.__file__).parent / "binaries" / "x86_64-linux" / "container_fmu.so"
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with tempfile.TemporaryDirectory() as work:
+        work = Path(work)
+        write_model_description(configuration.modelDescription, work / "modelDescription.xml")
+        write_configuration(configuration, work / "container.json")
+        with zipfile.ZipFile(path, "w", zipfile.ZIP_DEFLATED) as archive:
+            archive.write(work / "modelDescription.xml", "modelDescription.xml")
+            archive.write(work / "container.json", "resources/container.json")
+            archive.write(container_binary, "binaries/linux64/container_fmu.so")
+            for component in configuration.components:
+                with zipfile.ZipFile(component.filename) as inner:
+                    for entry in inner.infolist():
+                        folder = f"resources/{Path(component.filename).stem}/"
+                        archive.writestr(folder + entry.filename, inner.read(entry))
+
+
+if __name__ == "__main__":
+    print(f"wrote {build()}")
