@@ -3,8 +3,9 @@
 # the packaged archives) and the fmpy tests on the archives.
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 
-# libclang-dev: bindgen in the fmi crate; binutils: nm/objdump for the binary checks.
-ensure_debian_packages libclang-dev binutils
+# libclang-dev: bindgen in the fmi crate; binutils: nm/objdump for the binary checks;
+# libtbb12: the ecos engine.
+ensure_debian_packages libclang-dev binutils libtbb12
 ensure_python
 
 step "cargo fmt --check"
@@ -13,8 +14,9 @@ step "cargo clippy"
 cargo clippy --workspace --all-targets --quiet -- -D warnings
 
 package_fmus
-step "Closed-loop container FMU (dist/ClosedLoop.fmu)"
+step "Closed-loop container FMU and SSP (dist/ClosedLoop.fmu, dist/ClosedLoop.ssp)"
 python -m smc_cosim.container
+python -m smc_cosim.ssp
 
 step "cargo test"
 cargo test --workspace --quiet

@@ -12,7 +12,7 @@ import tomllib
 from pathlib import Path
 
 from . import figures, master, scenarios
-from .metrics import metrics
+from .metrics import diagnostics, metrics
 
 RESULTS = master.ROOT / "results"
 
@@ -70,6 +70,31 @@ def main() -> None:
     comparison = args.results / "comparison"
     comparison.mkdir(parents=True, exist_ok=True)
     figures.compare_errors(results, comparison / "tracking_errors_log.png")
+    (comparison / "summary.md").write_text(summary_table(results))
+
+
+def summary_table(results: dict) -> str:
+    """The metrics and diagnostics of every scenario run, as a Markdown table."""
+    columns = [
+        ("rms e, t>=2", "rms_e_after_2s", "{:.3g}"),
+        ("max abs e, t>=2", "max_abs_e_after_2s", "{:.3g}"),
+        ("max abs e, t>=10", "max_abs_e_after_10s", "{:.3g}"),
+        ("u variation /s", "u_total_variation_per_s", "{:.4g}"),
+        ("max abs u", "max_abs_u", "{:.3g}"),
+        ("rms (f - f_hat), t>=2", "rms_f_error_after_2s", "{:.3g}"),
+        ("k_f <= abs(f - f_hat used), share of t>=2", "sliding_condition_failing_after_2s", "{:.1%}"),
+        ("switches", "switches", "{}"),
+        ("wall s", "wall_seconds", "{:.2f}"),
+    ]
+    lines = [
+        "| scenario | " + " | ".join(title for title, _, _ in columns) + " |",
+        "|---|" + "---|" * len(columns),
+    ]
+    for name, result in results.items():
+        values = {**metrics(result), **diagnostics(result)}
+        cells = [style.format(values[key]) for _, key, style in columns]
+        lines.append(f"| {name} | " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"
 
 
 if __name__ == "__main__":

@@ -1,8 +1,12 @@
-"""A Gauss-Seidel co-simulation master for the plant and controller archives, on fmpy's
-FMU2Slave API.
+"""A co-simulation master for the plant and controller archives, on fmpy's FMU2Slave API.
 
-Per communication point t_k = t0 + k h: read the plant's outputs, set the controller's inputs,
-read u (direct feedthrough), set the plant's input, then doStep both over [t_k, t_k + h].
+Per communication point t_k = t0 + k h, with the default Gauss-Seidel coupling: read the
+plant's outputs, set the controller's inputs, read u (direct feedthrough), set the plant's
+input, then doStep both over [t_k, t_k + h].
+
+The Jacobi coupling reads every output before it sets any input, so the u read at t_k was
+computed from the measurements of t_(k-1): this is how libcosim and ecos move values along
+the SSP's connections, and the master can reproduce it for comparisons.
 """
 
 from __future__ import annotations
@@ -21,6 +25,7 @@ CONTROLLER_FMU = ROOT / "dist" / "SmcDoController.fmu"
 
 # what each communication point records, in this order
 SIGNALS = ("time", "theta", "omega", "sigma", "f", "r", "u", "e", "e_dot", "s", "f_hat", "x_hat")
+COUPLINGS = ("gauss-seidel", "jacobi")
 
 
 class Slave:
@@ -89,8 +94,11 @@ def run(
     step: float = 1e-3,
     stop: float = 20.0,
     start: float = 0.0,
+    coupling: str = "gauss-seidel",
 ) -> Result:
     """Runs the closed loop and records every communication point from start to stop."""
+    if coupling not in COUPLINGS:
+        raise ValueError(f"coupling {coupling!r}: choose one of {', '.join(COUPLINGS)}")
     plant_values = plant_values or {}
     controller_values = controller_values or {}
     steps = int(round((stop - start) / step))
@@ -105,17 +113,27 @@ def run(
                 slave.set(name, value)
             slave.fmu.enterInitializationMode()
             slave.fmu.exitInitializationMode()
+        # the gains in force, whether set here or left at the FMU's start values
+        effective = dict(zip(("c", "k_f"), controller.fmu.getReal([controller.vr("c"), controller.vr("k_f")])))
+        effective["use_observer"] = bool(controller.fmu.getBoolean([controller.vr("use_observer")])[0])
         began = clock.perf_counter()
-        record = _loop(plant, controller, start, step, steps)
+        record = _loop(plant, controller, start, step, steps, coupling == "jacobi")
         wall = clock.perf_counter() - began
     finally:
         plant.free()
         controller.free()
-    settings = {"plant": plant_values, "controller": controller_values, "step": step, "stop": stop}
+    settings = {
+        "plant": plant_values,
+        "controller": controller_values,
+        "step": step,
+        "stop": stop,
+        "coupling": coupling,
+        "controller_gains": effective,
+    }
     return Result(dict(zip(SIGNALS, record.T)), steps, stop, wall, settings)
 
 
-def _loop(plant: Slave, controller: Slave, start: float, step: float, steps: int) -> np.ndarray:
+def _loop(plant: Slave, controller: Slave, start: float, step: float, steps: int, jacobi: bool) -> np.ndarray:
     p, c = plant.fmu, controller.fmu
     plant_reals = [plant.vr(n) for n in ("theta", "omega", "f")]
     plant_sigma = [plant.vr("sigma")]
@@ -128,9 +146,12 @@ def _loop(plant: Slave, controller: Slave, start: float, step: float, steps: int
         t = start + k * step
         theta, omega, f = p.getReal(plant_reals)
         sigma = p.getInteger(plant_sigma)
+        if jacobi:
+            u, e, e_dot, s, f_hat, x_hat = c.getReal(controller_outputs)
         c.setReal(controller_measurements, [theta, omega])
         c.setInteger(controller_sigma, sigma)
-        u, e, e_dot, s, f_hat, x_hat = c.getReal(controller_outputs)
+        if not jacobi:
+            u, e, e_dot, s, f_hat, x_hat = c.getReal(controller_outputs)
         p.setReal(plant_u, [u])
         record[k] = (t, theta, omega, sigma[0], f, theta + e, u, e, e_dot, s, f_hat, x_hat)
         if k < steps:

@@ -30,3 +30,19 @@ def metrics(result: Result) -> dict:
         "steps": int(result.steps),
         "wall_seconds": float(result.wall_seconds),
     }
+
+
+def diagnostics(result: Result) -> dict:
+    """What explains the metrics: the steady error, and how often the sliding condition of
+    eq. (12), k_f > |f - f_hat| (f_hat taken as 0 when the law does not use it), fails."""
+    t = result["time"]
+    gains = result.settings["controller_gains"]
+    f_hat_used = result["f_hat"] if gains["use_observer"] else 0.0
+    unmatched = np.abs(result["f"] - f_hat_used)
+    late = t >= 2.0
+    return {
+        "max_abs_e_after_10s": float(np.max(np.abs(result["e"][t >= 10.0]))),
+        "sliding_condition_failing_after_2s": float(np.mean(unmatched[late] >= gains["k_f"])),
+        "max_unmatched_disturbance_after_2s": float(np.max(unmatched[late])),
+        "switches": int(np.count_nonzero(np.diff(result["sigma"]))),
+    }

@@ -110,3 +110,22 @@ def test_fmpy_simulate_on_the_container_gives_the_python_masters_theta(tmp_path,
     assert len(container) == len(result["time"])
     assert np.max(np.abs(container["plant.theta"] - result["theta"])) < 1e-9
     assert np.array_equal(container["plant.sigma"], result["sigma"])
+
+
+def test_the_runner_writes_metrics_figures_and_the_summary(tmp_path):
+    import json
+    import subprocess
+    import sys
+
+    subprocess.run(
+        [sys.executable, "-m", "smc_cosim", "--scenario", "mode-1-with-observer", "--stop", "1",
+         "--set", "controller.k_f=0.5", "--results", str(tmp_path)],
+        check=True, capture_output=True, cwd=master.ROOT,
+    )
+    written = tmp_path / "mode-1-with-observer"
+    assert tuple(json.loads((written / "metrics.json").read_text())) == METRIC_KEYS
+    settings = json.loads((written / "scenario.json").read_text())
+    assert settings["version"] == 1 and settings["controller_gains"]["k_f"] == 0.5
+    for figure in ("switching_signal", "tracking", "tracking_error", "control_input", "disturbance_estimate"):
+        assert (written / f"{figure}.png").stat().st_size > 1000
+    assert "| mode-1-with-observer |" in (tmp_path / "comparison" / "summary.md").read_text()
