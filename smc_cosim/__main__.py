@@ -66,7 +66,7 @@ def main() -> None:
         )
         figures.scenario_figures(result, name, directory)
         results[name] = result
-        print(f"{name} (v{scenario.version}): " + ", ".join(f"{k} = {v:.4g}" for k, v in summary.items()))
+        print(f"{name} (v{scenario.version}): " + ", ".join(f"{k} = {v}" for k, v in summary.items()))
     comparison = args.results / "comparison"
     comparison.mkdir(parents=True, exist_ok=True)
     figures.compare_errors(results, comparison / "tracking_errors_log.png")
@@ -92,7 +92,7 @@ def summary_table(results: dict) -> str:
     ]
     for name, result in results.items():
         values = {**metrics(result), **diagnostics(result)}
-        cells = [style.format(values[key]) for _, key, style in columns]
+        cells = ["-" if values[key] is None else style.format(values[key]) for _, key, style in columns]
         lines.append(f"| {name} | " + " | ".join(cells) + " |")
     return "\n".join(lines) + "\n"
 
