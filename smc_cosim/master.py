@@ -44,6 +44,15 @@ class Slave:
             instanceName=instance_name,
         )
         self.fmu.instantiate()
+        self.initialized = False
+
+    def initialize(self, start: float, stop: float, values: dict) -> None:
+        self.fmu.setupExperiment(startTime=start, stopTime=stop)
+        for name, value in values.items():
+            self.set(name, value)
+        self.fmu.enterInitializationMode()
+        self.fmu.exitInitializationMode()
+        self.initialized = True
 
     def vr(self, name: str) -> int:
         return self.variables[name].valueReference
@@ -70,7 +79,10 @@ class Slave:
             raise TypeError(f"{name} has type {kind}")
 
     def free(self) -> None:
-        self.fmu.terminate()
+        """Terminates only an initialized instance, so that a refused set-up is the error
+        the caller sees."""
+        if self.initialized:
+            self.fmu.terminate()
         self.fmu.freeInstance()
 
 
@@ -107,12 +119,8 @@ def run(
     plant = Slave(PLANT_FMU, "plant")
     controller = Slave(CONTROLLER_FMU, "controller")
     try:
-        for slave, values in ((plant, plant_values), (controller, controller_values)):
-            slave.fmu.setupExperiment(startTime=start, stopTime=stop)
-            for name, value in values.items():
-                slave.set(name, value)
-            slave.fmu.enterInitializationMode()
-            slave.fmu.exitInitializationMode()
+        plant.initialize(start, stop, plant_values)
+        controller.initialize(start, stop, controller_values)
         # the gains in force, whether set here or left at the FMU's start values
         effective = dict(zip(("c", "k_f"), controller.fmu.getReal([controller.vr("c"), controller.vr("k_f")])))
         effective["use_observer"] = bool(controller.fmu.getBoolean([controller.vr("use_observer")])[0])

@@ -67,6 +67,13 @@ def test_master_rejects_a_run_that_is_not_a_whole_number_of_steps():
         master.run(step=0.3, stop=1.0)
 
 
+def test_master_reports_the_users_mistake_not_a_follow_up_error():
+    with pytest.raises(KeyError, match="no variable 'tau_d'"):
+        master.run(plant_values={"tau_d": 3.0}, stop=0.01)
+    with pytest.raises(ValueError, match="the items are periodic, random, external"):
+        master.run(plant_values={"switching_law": "sometimes"}, stop=0.01)
+
+
 CONTAINER = master.ROOT / "dist" / "ClosedLoop.fmu"
 
 
