@@ -137,31 +137,40 @@ impl<M: Model> Instance<M> {
     }
 
     /// Brings the outputs up to date; in the initialization phases the internal states
-    /// follow the parameters too. A non-finite output is an error, never a silent NaN.
-    fn refresh(&mut self, function: &str) -> Result<(), Status> {
-        if !self.outputs_stale {
-            return Ok(());
+    /// follow the parameters too.
+    fn refresh(&mut self) {
+        if self.outputs_stale {
+            if matches!(
+                self.lifecycle,
+                Lifecycle::Instantiated | Lifecycle::InitializationMode
+            ) {
+                self.model.initialize(self.start_time);
+            }
+            self.model.update_outputs(self.time);
+            self.outputs_stale = false;
         }
-        if matches!(
-            self.lifecycle,
-            Lifecycle::Instantiated | Lifecycle::InitializationMode
-        ) {
-            self.model.initialize(self.start_time);
-        }
-        self.model.update_outputs(self.time);
+    }
+
+    /// The outputs brought up to date, or an error naming the first that is not finite:
+    /// nothing goes on from a NaN.
+    fn refresh_finite(&mut self, function: &str) -> Result<(), Status> {
+        self.refresh();
         for &v in M::Real::ALL {
             let info = v.info();
             let value = *self.model.real(v);
             if info.causality == Causality::Output && !value.is_finite() {
-                return Err(self.log.error(format_args!(
-                    "{function}: output {} = {value:?} at t = {} is not finite; \
-                     check the inputs and parameters",
-                    info.name, self.time
-                )));
+                return Err(self.non_finite(function, info.name, value));
             }
         }
-        self.outputs_stale = false;
         Ok(())
+    }
+
+    fn non_finite(&self, function: &str, name: &str, value: f64) -> Status {
+        self.log.error(format_args!(
+            "{function}: output {name} = {value:?} at t = {} is not finite; check the inputs \
+             and parameters",
+            self.time
+        ))
     }
 
     fn get_values<O>(
@@ -175,14 +184,14 @@ impl<M: Model> Instance<M> {
         if let Err(status) = self.check(Call::GetValues, function) {
             return status;
         }
-        let fresh = self.refresh(function);
+        self.refresh();
         for (&vr, value) in vrs.iter().zip(values.iter_mut()) {
             match lookup(self, vr) {
                 Some(v) => *value = v,
                 None => return self.unknown_reference(function, type_name, vr),
             }
         }
-        fresh.err().unwrap_or(Status::Ok)
+        Status::Ok
     }
 
     fn unknown_reference(&self, function: &str, type_name: &str, vr: u32) -> Status {
@@ -436,7 +445,7 @@ impl<M: Model> Slave for Instance<M> {
         self.model.initialize(self.start_time);
         self.outputs_stale = true;
         self.lifecycle = Lifecycle::StepComplete;
-        if let Err(status) = self.refresh(function) {
+        if let Err(status) = self.refresh_finite(function) {
             self.lifecycle = Lifecycle::InitializationMode;
             return status;
         }
@@ -471,13 +480,29 @@ impl<M: Model> Slave for Instance<M> {
     }
 
     fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Status {
-        self.get_values("fmi2GetReal", "Real", vrs, values, |s, vr| {
+        let function = "fmi2GetReal";
+        let status = self.get_values(function, "Real", vrs, values, |s, vr| {
             if vr == M::TIME_VALUE_REFERENCE {
                 Some(s.time)
             } else {
                 M::Real::from_value_reference(vr).map(|v| *s.model.real(v))
             }
-        })
+        });
+        if status != Status::Ok {
+            return status;
+        }
+        // a requested output that is not finite is an error, never a silent NaN
+        for (&vr, &value) in vrs.iter().zip(values.iter()) {
+            if !value.is_finite() {
+                if let Some(variable) = M::Real::from_value_reference(vr) {
+                    let info = variable.info();
+                    if info.causality == Causality::Output {
+                        return self.non_finite(function, info.name, value);
+                    }
+                }
+            }
+        }
+        Status::Ok
     }
 
     fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> Status {
@@ -618,7 +643,7 @@ impl<M: Model> Slave for Instance<M> {
             self.time = t;
             self.outputs_stale = true;
         }
-        if let Err(status) = self.refresh(function) {
+        if let Err(status) = self.refresh_finite(function) {
             self.lifecycle = Lifecycle::Error;
             return status;
         }

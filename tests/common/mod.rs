@@ -24,7 +24,7 @@ pub struct LogLine {
 }
 
 #[repr(C)]
-struct Callbacks {
+pub struct Callbacks {
     logger: Option<unsafe extern "C" fn()>,
     allocate: *mut c_void,
     free: *mut c_void,
@@ -119,6 +119,21 @@ impl Host {
         Host { log, callbacks }
     }
 
+    pub fn callbacks(&self) -> *const CallbackFunctions {
+        &*self.callbacks as *const Callbacks as *const CallbackFunctions
+    }
+
+    /// Callbacks as a careless host fills them: everything but the logger.
+    pub fn callbacks_without_logger(&self) -> Callbacks {
+        Callbacks {
+            logger: None,
+            allocate: null_mut(),
+            free: null_mut(),
+            step_finished: null_mut(),
+            environment: self.callbacks.environment,
+        }
+    }
+
     pub fn environment(&self) -> usize {
         self.callbacks.environment as usize
     }
@@ -152,7 +167,7 @@ impl Host {
                 1,
                 guid.as_ptr(),
                 c"file:///tmp/resources".as_ptr(),
-                &*self.callbacks as *const Callbacks as *const _,
+                self.callbacks(),
                 0,
                 c_int::from(logging_on),
             )
