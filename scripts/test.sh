@@ -4,8 +4,8 @@
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 
 # libclang-dev: bindgen in the fmi crate; binutils: nm/objdump for the binary checks;
-# libtbb12: the ecos engine.
-ensure_debian_packages libclang-dev binutils libtbb12
+# libtbb12: the ecos engine; gcc and valgrind: the C host and the leak check.
+ensure_debian_packages libclang-dev binutils libtbb12 gcc valgrind
 ensure_python
 
 step "cargo fmt --check"

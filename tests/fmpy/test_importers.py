@@ -1,0 +1,92 @@
+"""The importer matrix, each FMU alone: fmu-manipulation-toolbox's checker, libcosim and
+ecos. (fmpy and the fmi crate run them in test_simulate_alone.py and tests/fmi-importer;
+the closed loop in each engine is in test_ssp.py.)"""
+
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from conftest import MODELS, archive
+from smc_cosim import ssp
+
+
+@pytest.mark.parametrize("model", MODELS)
+def test_fmu_manipulation_toolbox_check_is_clean(model):
+    fmutool = Path(sys.executable).parent / "fmutool"
+    run = subprocess.run([str(fmutool), "-input", str(archive(model)), "-check"], capture_output=True, text=True)
+    output = run.stdout + run.stderr
+    assert run.returncode == 0, output
+    assert "This FMU seems to be compliant with FMI-2.0." in output
+    assert "No semantic error against the FMI-2 standard." in output
+    assert "ERROR" not in output and "WARNING" not in output, output
+
+
+def test_libcosim_runs_the_plant_alone_to_its_torque_balance():
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+    from libcosimpy.CosimObserver import CosimObserver
+    from libcosimpy.CosimSlave import CosimLocalSlave
+
+    log_output_level(CosimLogLevel.WARNING)
+    with ssp.one_cpu():
+        execution = CosimExecution.from_step_size(step_size=int(1e7))  # 10 ms, in ns
+        plant = execution.add_local_slave(CosimLocalSlave(fmu_path=str(archive("SwitchedManipulator")), instance_name="plant"))
+        refs = {v.name.decode(): v.reference for v in execution.slave_variables(plant)}
+        execution.real_initial_value(plant, refs["u"], 2.0)
+        execution.real_initial_value(plant, refs["f_amplitude1"], 0.0)
+        observer = CosimObserver.create_last_value()
+        execution.add_observer(observer)
+        execution.simulate_until(target_time=int(1.9e9))
+        omega = observer.last_real_values(plant, [refs["omega"]])[0]
+        sigma = observer.last_integer_values(plant, [refs["sigma"]])[0]
+    assert sigma == 1
+    assert omega == pytest.approx((6 * 2 - 3) / 12, abs=1e-9)
+
+
+def test_libcosim_runs_the_controller_alone_to_the_law():
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+    from libcosimpy.CosimObserver import CosimObserver
+    from libcosimpy.CosimSlave import CosimLocalSlave
+
+    log_output_level(CosimLogLevel.WARNING)
+    with ssp.one_cpu():
+        execution = CosimExecution.from_step_size(step_size=int(1e6))
+        controller = execution.add_local_slave(CosimLocalSlave(fmu_path=str(archive("SmcDoController")), instance_name="ctrl"))
+        refs = {v.name.decode(): v.reference for v in execution.slave_variables(controller)}
+        execution.real_initial_value(controller, refs["theta"], 0.25)
+        execution.real_initial_value(controller, refs["omega"], 0.5)
+        observer = CosimObserver.create_last_value()
+        execution.add_observer(observer)
+        execution.simulate_until(target_time=int(1e8))
+        t = 0.1
+        u, f_hat = observer.last_real_values(controller, [refs["u"], refs["f_hat"]])
+    e, e_dot = np.sin(t) - 0.25, np.cos(t) - 0.5
+    expected = (2.5 * e_dot - np.sin(t) + 12 * 0.5 + f_hat + 0.25 * np.sign(2.5 * e + e_dot)) / 6
+    assert u == pytest.approx(expected, abs=1e-12)
+
+
+def test_ecos_runs_each_fmu_alone():
+    from ecospy.EcosSimulation import EcosSimulation
+    from ecospy.EcosSimulationStructure import EcosSimulationStructure
+
+    structure = EcosSimulationStructure()
+    structure.add_model("plant", str(archive("SwitchedManipulator")))
+    structure.add_model("ctrl", str(archive("SmcDoController")))
+    with EcosSimulation(structure=structure, step_size=0.01) as simulation:
+        simulation.set_real("plant::u", 2.0)
+        simulation.set_real("plant::f_amplitude1", 0.0)
+        simulation.set_real("ctrl::theta", 0.25)
+        simulation.init()
+        simulation.step(190)
+        omega = simulation.get_real("plant::omega")
+        sigma = simulation.get_integer("plant::sigma")
+        e = simulation.get_real("ctrl::e")
+        t = simulation.get_time()
+        simulation.terminate()
+    assert sigma == 1
+    assert omega == pytest.approx((6 * 2 - 3) / 12, abs=1e-9)
+    assert e == pytest.approx(np.sin(t) - 0.25, abs=1e-12)
