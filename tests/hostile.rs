@@ -754,6 +754,12 @@ fn numerical_faults(cases: &mut Cases, host: &Host, model: &Model) {
             ERROR,
             "not finite",
         );
+        // legal values whose product overflows: refused at once, not spun on
+        let stiff = host.instantiate(model, "victim");
+        assert_eq!(stiff.set_real("k2", 1e300), OK);
+        stiff.initialize(0.0, None);
+        let status = stiff.step(0.0, 1e10);
+        cases.check(host, "victim", "k2 h overflows", status, ERROR, "overflows");
     }
     let status = instance.step(1.0, 1e-3);
     cases.check(

@@ -40,9 +40,10 @@ pub struct ObserverInputs {
     pub b: f64,
 }
 
+/// The observer's state. Its gains are the caller's parameters, passed at every step, so a
+/// saved state cannot carry gains of its own that disagree with them.
 #[derive(Clone, Debug, Default, Serialize, Deserialize)]
 pub struct DisturbanceObserver {
-    pub gains: ObserverGains,
     pub f_hat: f64,
     pub x_hat: f64,
     /// Derived from (gains, step) alone, so it is rebuilt rather than saved with FMU state.
@@ -59,7 +60,9 @@ struct Discretization {
 }
 
 impl Discretization {
-    fn new(gains: ObserverGains, step: f64) -> Self {
+    /// None when `A h` overflows: the exponential of an infinite matrix has no meaning (and
+    /// its scaling and squaring would never end).
+    fn new(gains: ObserverGains, step: f64) -> Option<Self> {
         let a = gains.system_matrix();
         let mut augmented = Matrix4::zeros();
         augmented
@@ -68,44 +71,53 @@ impl Discretization {
         augmented
             .fixed_view_mut::<2, 2>(0, 2)
             .copy_from(&(Matrix2::identity() * step));
+        if !augmented.iter().all(|x| x.is_finite()) {
+            return None;
+        }
         let exponential = augmented.exp();
-        Discretization {
+        Some(Discretization {
             gains,
             step,
             transition: exponential.fixed_view::<2, 2>(0, 0).into_owned(),
             input: exponential.fixed_view::<2, 2>(0, 2).into_owned(),
-        }
+        })
     }
 }
 
+/// The constant forcing `g` for inputs held over a step.
+fn forcing(gains: ObserverGains, i: &ObserverInputs) -> Vector2<f64> {
+    Vector2::new(
+        gains.k1 * i.e_dot,
+        gains.k2 * i.e_dot - i.a * i.u + i.r_ddot + i.b * i.omega,
+    )
+}
+
 impl DisturbanceObserver {
-    pub fn new(gains: ObserverGains, f_hat: f64, x_hat: f64) -> Self {
+    pub fn new(f_hat: f64, x_hat: f64) -> Self {
         DisturbanceObserver {
-            gains,
             f_hat,
             x_hat,
             discretization: None,
         }
     }
 
-    /// The constant forcing `g` for inputs held over a step.
-    fn forcing(&self, i: &ObserverInputs) -> Vector2<f64> {
-        Vector2::new(
-            self.gains.k1 * i.e_dot,
-            self.gains.k2 * i.e_dot - i.a * i.u + i.r_ddot + i.b * i.omega,
-        )
-    }
-
-    /// The estimate after `step` seconds with `inputs` held, without changing the observer.
-    pub fn propagated(&mut self, inputs: &ObserverInputs, step: f64) -> (f64, f64) {
-        let gains = self.gains;
+    /// The estimate after `step` seconds with `inputs` held, without changing the observer;
+    /// None when `gains` times `step` overflows.
+    pub fn propagated(
+        &mut self,
+        gains: ObserverGains,
+        inputs: &ObserverInputs,
+        step: f64,
+    ) -> Option<(f64, f64)> {
         let d = match self.discretization {
             Some(d) if d.step == step && d.gains == gains => d,
-            _ => *self.discretization.insert(Discretization::new(gains, step)),
+            _ => *self
+                .discretization
+                .insert(Discretization::new(gains, step)?),
         };
         let z =
-            d.transition * Vector2::new(self.f_hat, self.x_hat) + d.input * self.forcing(inputs);
-        (z[0], z[1])
+            d.transition * Vector2::new(self.f_hat, self.x_hat) + d.input * forcing(gains, inputs);
+        Some((z[0], z[1]))
     }
 }
 
@@ -138,7 +150,7 @@ mod tests {
     #[test]
     fn discrete_transition_has_the_sampled_poles_exp_lambda_h() {
         let h = 1e-3;
-        let mut observer = DisturbanceObserver::new(PAPER, 0.0, 0.0);
+        let mut observer = DisturbanceObserver::new(0.0, 0.0);
         let inputs = ObserverInputs {
             e_dot: 0.0,
             r_ddot: 0.0,
@@ -147,7 +159,7 @@ mod tests {
             a: 1.0,
             b: 0.0,
         };
-        observer.propagated(&inputs, h);
+        observer.propagated(PAPER, &inputs, h);
         let transition = observer
             .discretization
             .expect("built by the step")
@@ -180,9 +192,9 @@ mod tests {
             a,
             b,
         };
-        let mut observer = DisturbanceObserver::new(PAPER, 0.0, 0.0);
+        let mut observer = DisturbanceObserver::new(0.0, 0.0);
         for _ in 0..10_000 {
-            let (f_hat, x_hat) = observer.propagated(&inputs, 1e-3);
+            let (f_hat, x_hat) = observer.propagated(PAPER, &inputs, 1e-3).unwrap();
             observer.f_hat = f_hat;
             observer.x_hat = x_hat;
         }
@@ -208,11 +220,11 @@ mod tests {
             a: 8.0,
             b: 15.0,
         };
-        let mut coarse = DisturbanceObserver::new(PAPER, 1.0, -0.5);
-        let (f_coarse, x_coarse) = coarse.propagated(&inputs, 0.05);
-        let mut fine = DisturbanceObserver::new(PAPER, 1.0, -0.5);
+        let mut coarse = DisturbanceObserver::new(1.0, -0.5);
+        let (f_coarse, x_coarse) = coarse.propagated(PAPER, &inputs, 0.05).unwrap();
+        let mut fine = DisturbanceObserver::new(1.0, -0.5);
         for _ in 0..50_000 {
-            let (f, x) = fine.propagated(&inputs, 1e-6);
+            let (f, x) = fine.propagated(PAPER, &inputs, 1e-6).unwrap();
             fine.f_hat = f;
             fine.x_hat = x;
         }
@@ -230,9 +242,9 @@ mod tests {
             a: 6.0,
             b: 12.0,
         };
-        let mut observer = DisturbanceObserver::new(PAPER, 1.0, 1.0);
+        let mut observer = DisturbanceObserver::new(1.0, 1.0);
         for _ in 0..1000 {
-            let (f, x) = observer.propagated(&inputs, 0.1);
+            let (f, x) = observer.propagated(PAPER, &inputs, 0.1).unwrap();
             observer.f_hat = f;
             observer.x_hat = x;
         }
@@ -240,5 +252,21 @@ mod tests {
         // forward Euler's amplification at the fast pole for the same step
         let fast_pole = (-PAPER.k2 - (PAPER.k2 * PAPER.k2 - 4.0 * PAPER.k1).sqrt()) / 2.0;
         assert!((1.0 + fast_pole * 0.1).abs() > 1.0);
+    }
+
+    #[test]
+    fn a_gain_times_step_that_overflows_is_refused_not_spun_on() {
+        let huge = ObserverGains { k1: 1.0, k2: 1e300 };
+        let inputs = ObserverInputs {
+            e_dot: 0.0,
+            r_ddot: 0.0,
+            omega: 0.0,
+            u: 0.0,
+            a: 6.0,
+            b: 12.0,
+        };
+        let mut observer = DisturbanceObserver::new(0.0, 0.0);
+        assert_eq!(observer.propagated(huge, &inputs, 1e10), None);
+        assert!(observer.propagated(huge, &inputs, 1e-3).is_some());
     }
 }

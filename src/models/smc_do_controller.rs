@@ -187,11 +187,7 @@ impl Model for SmcDoController {
     }
 
     fn initialize(&mut self, _start_time: f64) {
-        let gains = ObserverGains {
-            k1: self.k1,
-            k2: self.k2,
-        };
-        self.observer = DisturbanceObserver::new(gains, self.f_hat_start, self.x_hat_start);
+        self.observer = DisturbanceObserver::new(self.f_hat_start, self.x_hat_start);
     }
 
     fn update_outputs(&mut self, time: f64) {
@@ -234,7 +230,17 @@ impl Model for SmcDoController {
             a: nominal.a,
             b: nominal.b,
         };
-        let (f_hat, x_hat) = self.observer.propagated(&inputs, step);
+        let gains = ObserverGains {
+            k1: self.k1,
+            k2: self.k2,
+        };
+        let Some((f_hat, x_hat)) = self.observer.propagated(gains, &inputs, step) else {
+            return Err(format!(
+                "the observer cannot be propagated over {step}: k1 = {}, k2 = {} times the \
+                 step overflows",
+                self.k1, self.k2
+            ));
+        };
         if !(f_hat.is_finite() && x_hat.is_finite()) {
             return Err(format!(
                 "the observer state became non-finite (f_hat {f_hat}, x_hat {x_hat}) with \
