@@ -180,6 +180,84 @@ fn state_table() -> Vec<(&'static str, Call, &'static [State])> {
             |i, _| unsafe { fmi2SetDebugLogging(i.component, 0, 0, null()) },
             &STATES,
         ),
+        // with nvr = 0 only the state decides
+        (
+            "fmi2GetBoolean",
+            |i, _| unsafe { fmi2GetBoolean(i.component, null(), 0, null_mut()) },
+            &[InitializationMode, StepComplete, Terminated, Error],
+        ),
+        (
+            "fmi2GetString",
+            |i, _| unsafe { fmi2GetString(i.component, null(), 0, null_mut()) },
+            &[InitializationMode, StepComplete, Terminated, Error],
+        ),
+        (
+            "fmi2SetInteger",
+            |i, _| unsafe { fmi2SetInteger(i.component, null(), 0, null()) },
+            &[Instantiated, InitializationMode, StepComplete],
+        ),
+        (
+            "fmi2SetBoolean",
+            |i, _| unsafe { fmi2SetBoolean(i.component, null(), 0, null()) },
+            &[Instantiated, InitializationMode, StepComplete],
+        ),
+        (
+            "fmi2SetString",
+            |i, _| unsafe { fmi2SetString(i.component, null(), 0, null()) },
+            &[Instantiated, InitializationMode, StepComplete],
+        ),
+        (
+            "fmi2GetStatus",
+            |i, _| unsafe { fmi2GetStatus(i.component, 0, &mut 0) },
+            &[StepComplete, Terminated],
+        ),
+        (
+            "fmi2GetBooleanStatus",
+            |i, _| unsafe { fmi2GetBooleanStatus(i.component, 3, &mut 0) },
+            &[StepComplete, Terminated],
+        ),
+        (
+            "fmi2FreeFMUstate",
+            |i, _| unsafe { fmi2FreeFMUstate(i.component, &mut null_mut()) },
+            &STATES,
+        ),
+        (
+            "fmi2SetFMUstate",
+            |i, _| {
+                let mut state = null_mut();
+                unsafe { fmi2GetFMUstate(i.component, &mut state) };
+                let status = unsafe { fmi2SetFMUstate(i.component, state) };
+                unsafe { fmi2FreeFMUstate(i.component, &mut state) };
+                status
+            },
+            &STATES,
+        ),
+        (
+            "fmi2SerializedFMUstateSize and fmi2SerializeFMUstate",
+            |i, _| {
+                let mut state = null_mut();
+                unsafe { fmi2GetFMUstate(i.component, &mut state) };
+                let mut size = 0;
+                let mut status =
+                    unsafe { fmi2SerializedFMUstateSize(i.component, state, &mut size) };
+                let mut bytes = vec![0u8; size];
+                if status == OK {
+                    status = unsafe {
+                        fmi2SerializeFMUstate(i.component, state, bytes.as_mut_ptr(), size)
+                    };
+                }
+                if status == OK {
+                    let mut copy = null_mut();
+                    status = unsafe {
+                        fmi2DeSerializeFMUstate(i.component, bytes.as_ptr(), size, &mut copy)
+                    };
+                    unsafe { fmi2FreeFMUstate(i.component, &mut copy) };
+                }
+                unsafe { fmi2FreeFMUstate(i.component, &mut state) };
+                status
+            },
+            &STATES,
+        ),
     ]
 }
 
