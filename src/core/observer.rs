@@ -51,6 +51,10 @@ pub struct DisturbanceObserver {
     discretization: Option<Discretization>,
 }
 
+/// The largest `|k1 h|`, `|k2 h|` or `h` the exact propagation accepts: (4e25)^10 is far
+/// below the largest double.
+pub const MAX_SCALED_ENTRY: f64 = 1e25;
+
 #[derive(Clone, Copy, Debug)]
 struct Discretization {
     gains: ObserverGains,
@@ -60,8 +64,9 @@ struct Discretization {
 }
 
 impl Discretization {
-    /// None when `A h` overflows: the exponential of an infinite matrix has no meaning (and
-    /// its scaling and squaring would never end).
+    /// None when `A h` is beyond the range of the exponential: nalgebra's scaling and
+    /// squaring estimates norms of powers of `A h` up to the tenth, and once those overflow it
+    /// would square forever. Entries up to `MAX_SCALED_ENTRY` keep them finite.
     fn new(gains: ObserverGains, step: f64) -> Option<Self> {
         let a = gains.system_matrix();
         let mut augmented = Matrix4::zeros();
@@ -71,7 +76,7 @@ impl Discretization {
         augmented
             .fixed_view_mut::<2, 2>(0, 2)
             .copy_from(&(Matrix2::identity() * step));
-        if !augmented.iter().all(|x| x.is_finite()) {
+        if !augmented.iter().all(|x| x.abs() <= MAX_SCALED_ENTRY) {
             return None;
         }
         let exponential = augmented.exp();
@@ -255,18 +260,27 @@ mod tests {
     }
 
     #[test]
-    fn a_gain_times_step_that_overflows_is_refused_not_spun_on() {
-        let huge = ObserverGains { k1: 1.0, k2: 1e300 };
+    fn gains_times_step_beyond_the_exponentials_range_are_refused_not_spun_on() {
         let inputs = ObserverInputs {
-            e_dot: 0.0,
+            e_dot: 0.1,
             r_ddot: 0.0,
             omega: 0.0,
             u: 0.0,
             a: 6.0,
             b: 12.0,
         };
+        // finite, but its tenth power overflows inside the exponential's norm estimates
+        let stiff = ObserverGains { k1: 1e60, k2: 1e60 };
         let mut observer = DisturbanceObserver::new(0.0, 0.0);
+        assert_eq!(observer.propagated(stiff, &inputs, 1.0), None);
+        // and one whose product is infinite
+        let huge = ObserverGains { k1: 1.0, k2: 1e300 };
         assert_eq!(observer.propagated(huge, &inputs, 1e10), None);
-        assert!(observer.propagated(huge, &inputs, 1e-3).is_some());
+        // the largest accepted scale still gives a finite, stable answer
+        let edge = ObserverGains { k1: 1e12, k2: 1e12 };
+        let (f_hat, x_hat) = observer
+            .propagated(edge, &inputs, 1.0)
+            .expect("within range");
+        assert!(f_hat.is_finite() && x_hat.is_finite());
     }
 }

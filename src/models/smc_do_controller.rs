@@ -6,7 +6,7 @@
 //! with `u` and the inputs held.
 
 use super::require;
-use crate::core::observer::{DisturbanceObserver, ObserverGains, ObserverInputs};
+use crate::core::observer::{DisturbanceObserver, ObserverGains, ObserverInputs, MAX_SCALED_ENTRY};
 use crate::core::reference::{ReferenceSample, SineReference};
 use crate::core::sliding_mode::{NominalMode, SlidingModeLaw};
 use crate::core::switching::Mode;
@@ -237,7 +237,7 @@ impl Model for SmcDoController {
         let Some((f_hat, x_hat)) = self.observer.propagated(gains, &inputs, step) else {
             return Err(format!(
                 "the observer cannot be propagated over {step}: k1 = {}, k2 = {} times the \
-                 step overflows",
+                 step overflows the exact propagation (limit {MAX_SCALED_ENTRY:e})",
                 self.k1, self.k2
             ));
         };
