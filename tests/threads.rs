@@ -24,7 +24,10 @@ fn scenario(index: usize) -> Vec<(u64, u64)> {
         controller.set_real("k_f", 0.25 * (1 + index % 4) as f64),
         OK
     );
-    assert_eq!(controller.set_boolean("use_observer", index % 2 == 0), OK);
+    assert_eq!(
+        controller.set_boolean("use_observer", index.is_multiple_of(2)),
+        OK
+    );
     plant.initialize(0.0, None);
     controller.initialize(0.0, None);
     let h = 1e-3;
