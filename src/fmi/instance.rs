@@ -81,7 +81,9 @@ pub struct Instance<M: Model> {
     model: M,
 }
 
-fn model_with_start_values<M: Model>() -> M {
+/// A model with the start values of its description, initialized for a start at t = 0: what
+/// `fmi2Instantiate` and `fmi2Reset` begin from.
+pub fn model_with_start_values<M: Model>() -> M {
     let mut model = M::default();
     for &v in M::Real::ALL {
         if let Some(start) = v.info().start {
@@ -638,11 +640,9 @@ impl<M: Model> Slave for Instance<M> {
                 ));
             }
         }
-        if t != self.time {
-            // adopt the master's clock: floating-point noise must not accumulate here
-            self.time = t;
-            self.outputs_stale = true;
-        }
+        // adopt the master's clock, so that floating-point noise cannot accumulate here; the
+        // outputs stay as the master read them, so the step uses the very u it handed on
+        self.time = t;
         if let Err(status) = self.refresh_finite(function) {
             self.lifecycle = Lifecycle::Error;
             return status;

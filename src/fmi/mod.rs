@@ -9,7 +9,7 @@ mod model;
 
 pub use ffi::Logger;
 pub use fmu_state::FmuState;
-pub use instance::{Instance, Slave, StatusAnswer, StatusQuery};
+pub use instance::{model_with_start_values, Instance, Slave, StatusAnswer, StatusQuery};
 pub use lifecycle::Lifecycle;
 pub use logging::Category;
 pub use model::{Causality, Model, Variability, Variable, VariableInfo, VariableValue};

@@ -127,8 +127,8 @@ pub trait Model: Default + Clone + Serialize + DeserializeOwned + 'static {
     /// Computes the outputs at `time` from the inputs and the internal states.
     fn update_outputs(&mut self, time: f64);
 
-    /// Advances from `time` (outputs are current for it) to `time + step` with the inputs
-    /// held. On error nothing has changed.
+    /// Advances from `time` to `time + step` with the inputs held. The outputs are current:
+    /// the step must use them as the master read them. On error nothing has changed.
     fn do_step(
         &mut self,
         time: f64,

@@ -5,8 +5,10 @@
 mod smc_do_controller;
 mod switched_manipulator;
 
-pub use smc_do_controller::SmcDoController;
-pub use switched_manipulator::SwitchedManipulator;
+pub use smc_do_controller::{
+    Integer as ControllerInteger, Real as ControllerReal, SmcDoController,
+};
+pub use switched_manipulator::{Integer as PlantInteger, Real as PlantReal, SwitchedManipulator};
 
 use crate::fmi::{Instance, Logger, Model, Slave};
 

@@ -49,6 +49,10 @@ pub struct SmcDoController {
     r_frequency: f64,
     r_phase: f64,
     observer: DisturbanceObserver,
+    /// The reference the outputs were computed from; the step propagates with it. Derived,
+    /// so recomputed after a restore rather than saved.
+    #[serde(skip)]
+    reference_used: ReferenceSample,
 }
 
 impl SmcDoController {
@@ -200,9 +204,10 @@ impl Model for SmcDoController {
         } else {
             0.0
         };
+        self.reference_used = self.reference(time);
         let action = law.control(
             self.nominal(),
-            self.reference(time),
+            self.reference_used,
             self.theta,
             self.omega,
             f_hat_used,
@@ -217,14 +222,14 @@ impl Model for SmcDoController {
 
     fn do_step(
         &mut self,
-        time: f64,
+        _time: f64,
         step: f64,
         _events: &mut dyn FnMut(fmt::Arguments),
     ) -> Result<(), String> {
         let nominal = self.nominal();
         let inputs = ObserverInputs {
             e_dot: self.e_dot,
-            r_ddot: self.reference(time).r_ddot,
+            r_ddot: self.reference_used.r_ddot,
             omega: self.omega,
             u: self.u,
             a: nominal.a,

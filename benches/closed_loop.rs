@@ -1,0 +1,299 @@
+//! The paper's closed loop (20 s at h = 1 ms, with observer, periodic switching), native:
+//! through the FMI C ABI of the two binaries loaded from dist/*.fmu, and through the model
+//! glue called directly (the same arithmetic with no FMI layer: the limit). Also how the
+//! cost grows with steps and with instances on threads, and memory per instance.
+//!
+//! `cargo bench --bench closed_loop` (after `scripts/main.sh` or the packager); medians of
+//! several runs, side by side in one run.
+
+#![allow(unsafe_code)]
+
+use smc_fmu::fmi::{model_with_start_values, Model};
+use smc_fmu::models::{SmcDoController, SwitchedManipulator};
+use std::ffi::{c_char, c_int, c_void, CString};
+use std::io::Read;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+type Component = *mut c_void;
+
+#[repr(C)]
+struct Callbacks {
+    logger: unsafe extern "C" fn(),
+    allocate: *mut c_void,
+    free: *mut c_void,
+    step_finished: *mut c_void,
+    environment: *mut c_void,
+}
+
+unsafe extern "C" fn discard(
+    _: *mut c_void,
+    _: *const c_char,
+    _: c_int,
+    _: *const c_char,
+    _: *const c_char,
+) {
+}
+
+/// The functions a co-simulation master needs, from one loaded binary.
+struct Binary {
+    _library: libloading::Library,
+    instantiate: unsafe extern "C" fn(
+        *const c_char,
+        c_int,
+        *const c_char,
+        *const c_char,
+        *const Callbacks,
+        c_int,
+        c_int,
+    ) -> Component,
+    setup: unsafe extern "C" fn(Component, c_int, f64, f64, c_int, f64) -> c_int,
+    enter: unsafe extern "C" fn(Component) -> c_int,
+    exit: unsafe extern "C" fn(Component) -> c_int,
+    get_real: unsafe extern "C" fn(Component, *const u32, usize, *mut f64) -> c_int,
+    get_integer: unsafe extern "C" fn(Component, *const u32, usize, *mut c_int) -> c_int,
+    set_real: unsafe extern "C" fn(Component, *const u32, usize, *const f64) -> c_int,
+    set_integer: unsafe extern "C" fn(Component, *const u32, usize, *const c_int) -> c_int,
+    do_step: unsafe extern "C" fn(Component, f64, f64, c_int) -> c_int,
+    free: unsafe extern "C" fn(Component),
+    guid: CString,
+}
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// Extracts `binaries/linux64/<model>.so` from the archive and loads it.
+fn load(model: &str, guid: &str, scratch: &Path) -> Binary {
+    let archive = root().join("dist").join(format!("{model}.fmu"));
+    let file = std::fs::File::open(&archive)
+        .unwrap_or_else(|e| panic!("{}: {e}; run the packager first", archive.display()));
+    let mut zip = zip::ZipArchive::new(file).unwrap();
+    let mut bytes = Vec::new();
+    zip.by_name(&format!("binaries/linux64/{model}.so"))
+        .unwrap()
+        .read_to_end(&mut bytes)
+        .unwrap();
+    let path = scratch.join(format!("{model}.so"));
+    std::fs::write(&path, bytes).unwrap();
+    unsafe {
+        let library = libloading::Library::new(&path).unwrap();
+        macro_rules! symbol {
+            ($name:literal) => {
+                *library.get($name).unwrap()
+            };
+        }
+        Binary {
+            instantiate: symbol!(b"fmi2Instantiate"),
+            setup: symbol!(b"fmi2SetupExperiment"),
+            enter: symbol!(b"fmi2EnterInitializationMode"),
+            exit: symbol!(b"fmi2ExitInitializationMode"),
+            get_real: symbol!(b"fmi2GetReal"),
+            get_integer: symbol!(b"fmi2GetInteger"),
+            set_real: symbol!(b"fmi2SetReal"),
+            set_integer: symbol!(b"fmi2SetInteger"),
+            do_step: symbol!(b"fmi2DoStep"),
+            free: symbol!(b"fmi2FreeInstance"),
+            guid: CString::new(guid).unwrap(),
+            _library: library,
+        }
+    }
+}
+
+fn callbacks() -> Callbacks {
+    Callbacks {
+        logger: unsafe {
+            std::mem::transmute::<*const (), unsafe extern "C" fn()>(discard as *const ())
+        },
+        allocate: std::ptr::null_mut(),
+        free: std::ptr::null_mut(),
+        step_finished: std::ptr::null_mut(),
+        environment: std::ptr::null_mut(),
+    }
+}
+
+fn start(binary: &Binary, callbacks: &Callbacks, stop: f64) -> Component {
+    unsafe {
+        let c = (binary.instantiate)(
+            c"bench".as_ptr(),
+            1,
+            binary.guid.as_ptr(),
+            std::ptr::null(),
+            callbacks,
+            0,
+            0,
+        );
+        assert!(!c.is_null());
+        assert_eq!((binary.setup)(c, 0, 0.0, 0.0, 1, stop), 0);
+        assert_eq!((binary.enter)(c), 0);
+        assert_eq!((binary.exit)(c), 0);
+        c
+    }
+}
+
+// value references, from modelDescription/*.xml
+const PLANT_THETA_OMEGA_F: [u32; 3] = [3, 4, 6];
+const PLANT_SIGMA: u32 = 5;
+const PLANT_U: u32 = 1;
+const CONTROLLER_THETA_OMEGA: [u32; 2] = [1, 2];
+const CONTROLLER_SIGMA: u32 = 3;
+const CONTROLLER_U: u32 = 7;
+
+/// The Gauss-Seidel loop through the C ABI; returns the final theta.
+fn fmi_loop(plant: &Binary, controller: &Binary, steps: usize) -> f64 {
+    let callbacks = callbacks();
+    let h = 1e-3;
+    let stop = steps as f64 * h;
+    let (p, c) = (
+        start(plant, &callbacks, stop),
+        start(controller, &callbacks, stop),
+    );
+    let mut measured = [0.0; 3];
+    let mut sigma = 0;
+    let mut u = 0.0;
+    unsafe {
+        for k in 0..steps {
+            let t = k as f64 * h;
+            (plant.get_real)(p, PLANT_THETA_OMEGA_F.as_ptr(), 3, measured.as_mut_ptr());
+            (plant.get_integer)(p, &PLANT_SIGMA, 1, &mut sigma);
+            (controller.set_real)(c, CONTROLLER_THETA_OMEGA.as_ptr(), 2, measured.as_ptr());
+            (controller.set_integer)(c, &CONTROLLER_SIGMA, 1, &sigma);
+            (controller.get_real)(c, &CONTROLLER_U, 1, &mut u);
+            (plant.set_real)(p, &PLANT_U, 1, &u);
+            (plant.do_step)(p, t, h, 1);
+            (controller.do_step)(c, t, h, 1);
+        }
+        (plant.get_real)(p, PLANT_THETA_OMEGA_F.as_ptr(), 3, measured.as_mut_ptr());
+        (plant.free)(p);
+        (controller.free)(c);
+    }
+    measured[0]
+}
+
+/// The same loop on the model glue directly: the arithmetic the FMUs must do, no FMI.
+fn direct_loop(steps: usize) -> f64 {
+    use smc_fmu::models::{ControllerInteger, ControllerReal as C, PlantInteger, PlantReal as P};
+    let mut plant = model_with_start_values::<SwitchedManipulator>();
+    let mut controller = model_with_start_values::<SmcDoController>();
+    let h = 1e-3;
+    let mut ignore = |_: std::fmt::Arguments| {};
+    // the FMUs' clock: the last communication point plus the step, as the FMI layer keeps it
+    let mut clock = 0.0;
+    for k in 0..steps {
+        let t = k as f64 * h;
+        plant.update_outputs(clock);
+        *controller.real(C::Theta) = *plant.real(P::Theta);
+        *controller.real(C::Omega) = *plant.real(P::Omega);
+        *controller.integer(ControllerInteger::Sigma) = *plant.integer(PlantInteger::Sigma);
+        controller.update_outputs(clock);
+        *plant.real(P::U) = *controller.real(C::U);
+        plant.do_step(t, h, &mut ignore).unwrap();
+        controller.do_step(t, h, &mut ignore).unwrap();
+        clock = t + h;
+    }
+    plant.update_outputs(clock);
+    *plant.real(P::Theta)
+}
+
+fn median(mut samples: Vec<f64>) -> f64 {
+    samples.sort_by(f64::total_cmp);
+    samples[samples.len() / 2]
+}
+
+fn time<F: FnMut() -> f64>(runs: usize, mut f: F) -> (f64, f64) {
+    let mut result = 0.0;
+    let seconds = (0..runs)
+        .map(|_| {
+            let began = Instant::now();
+            result = f();
+            began.elapsed().as_secs_f64()
+        })
+        .collect();
+    (median(seconds), result)
+}
+
+fn resident_bytes() -> f64 {
+    let statm = std::fs::read_to_string("/proc/self/statm").unwrap();
+    let pages: f64 = statm.split_whitespace().nth(1).unwrap().parse().unwrap();
+    pages * 4096.0
+}
+
+fn main() {
+    let scratch = std::env::temp_dir().join(format!("smc-fmu-bench-{}", std::process::id()));
+    std::fs::create_dir_all(&scratch).unwrap();
+    let plant = load("SwitchedManipulator", SwitchedManipulator::GUID, &scratch);
+    let controller = load("SmcDoController", SmcDoController::GUID, &scratch);
+    let steps = 20_000;
+    let runs = 7;
+
+    println!("| measurement | value |");
+    println!("|---|---|");
+    let (fmi, theta_fmi) = time(runs, || fmi_loop(&plant, &controller, steps));
+    let (direct, theta_direct) = time(runs, || direct_loop(steps));
+    assert_eq!(
+        theta_fmi.to_bits(),
+        theta_direct.to_bits(),
+        "both loops compute the same run"
+    );
+    println!(
+        "| paper scenario through the FMI C ABI (20,000 steps) | {:.2} ms, {:.0} ns per step |",
+        fmi * 1e3,
+        fmi / steps as f64 * 1e9
+    );
+    println!(
+        "| the same loop on the model glue directly | {:.2} ms, {:.0} ns per step |",
+        direct * 1e3,
+        direct / steps as f64 * 1e9
+    );
+    println!("| ratio FMI / direct | {:.2} |", fmi / direct);
+
+    for n in [1_000usize, 10_000, 100_000, 1_000_000, 10_000_000] {
+        let repeat = if n >= 1_000_000 { 3 } else { runs };
+        let (seconds, _) = time(repeat, || fmi_loop(&plant, &controller, n));
+        println!(
+            "| {n} steps through FMI | {:.4} s, {:.0} ns per step |",
+            seconds,
+            seconds / n as f64 * 1e9
+        );
+    }
+    let plant = std::sync::Arc::new(plant);
+    let controller = std::sync::Arc::new(controller);
+    for threads in [1usize, 2, 4, 8, 16] {
+        let (seconds, _) = time(3, || {
+            let handles: Vec<_> = (0..threads)
+                .map(|_| {
+                    let (p, c) = (plant.clone(), controller.clone());
+                    std::thread::spawn(move || fmi_loop(&p, &c, steps))
+                })
+                .collect();
+            handles.into_iter().map(|h| h.join().unwrap()).sum()
+        });
+        println!(
+            "| {threads} closed loops at once on threads (20,000 steps each) | {:.2} ms |",
+            seconds * 1e3
+        );
+    }
+
+    let callbacks = callbacks();
+    for (name, binary) in [
+        ("SwitchedManipulator", &*plant),
+        ("SmcDoController", &*controller),
+    ] {
+        let before = resident_bytes();
+        let instances: Vec<Component> =
+            (0..1000).map(|_| start(binary, &callbacks, 20.0)).collect();
+        let after = resident_bytes();
+        println!(
+            "| resident memory per {name} instance (1,000 instances) | {:.0} bytes |",
+            (after - before) / 1000.0
+        );
+        for c in instances {
+            unsafe { (binary.free)(c) };
+        }
+        let size = std::fs::metadata(root().join("dist").join(format!("{name}.fmu")))
+            .unwrap()
+            .len();
+        println!("| {name}.fmu archive | {size} bytes |");
+    }
+    std::fs::remove_dir_all(&scratch).ok();
+}

@@ -1,0 +1,86 @@
+//! The model cores alone, at the paper's h = 1 ms: one controller step (the sliding-mode law),
+//! one observer propagation, one plant step. `cargo bench --bench cores`.
+
+use criterion::{criterion_group, criterion_main, Criterion};
+use smc_fmu::core::observer::{DisturbanceObserver, ObserverGains, ObserverInputs};
+use smc_fmu::core::plant::{Disturbance, JointState, ModeDynamics};
+use smc_fmu::core::reference::SineReference;
+use smc_fmu::core::sliding_mode::{NominalMode, SlidingModeLaw};
+use std::hint::black_box;
+
+const H: f64 = 1e-3;
+
+fn cores(c: &mut Criterion) {
+    let law = SlidingModeLaw { c: 2.5, k_f: 0.25 };
+    let reference = SineReference {
+        amplitude: 1.0,
+        frequency: 1.0,
+        phase: 0.0,
+    };
+    c.bench_function("controller law (reference + eq. 6)", |b| {
+        let mut t = 0.0;
+        b.iter(|| {
+            t += H;
+            let sample = reference.sample(black_box(t));
+            black_box(law.control(NominalMode { a: 6.0, b: 12.0 }, sample, 0.3, 0.2, 3.0))
+        })
+    });
+
+    let gains = ObserverGains {
+        k1: 1200.0,
+        k2: 250.0,
+    };
+    let inputs = ObserverInputs {
+        e_dot: 0.1,
+        r_ddot: -0.5,
+        omega: 0.3,
+        u: 0.8,
+        a: 6.0,
+        b: 12.0,
+    };
+    c.bench_function("observer propagation (cached discretization)", |b| {
+        let mut observer = DisturbanceObserver::new(0.0, 0.0);
+        b.iter(|| {
+            let (f, x) = observer.propagated(gains, black_box(&inputs), H).unwrap();
+            observer.f_hat = f * 0.5;
+            observer.x_hat = x * 0.5;
+            black_box(f)
+        })
+    });
+    c.bench_function(
+        "observer discretization (matrix exponential, new step size)",
+        |b| {
+            let mut step = H;
+            b.iter(|| {
+                step = if step == H { H * 1.000_001 } else { H };
+                let mut observer = DisturbanceObserver::new(0.0, 0.0);
+                black_box(observer.propagated(gains, &inputs, black_box(step)))
+            })
+        },
+    );
+
+    let plant = ModeDynamics {
+        a: 6.0,
+        b: 12.0,
+        disturbance: Disturbance {
+            offset: 3.0,
+            amplitude: 0.3,
+            frequency: 1.0,
+        },
+    };
+    c.bench_function("plant step (closed form, one mode)", |b| {
+        let mut state = JointState {
+            theta: 0.0,
+            omega: 0.0,
+        };
+        let mut t = 0.0;
+        b.iter(|| {
+            state = plant.advance(state, black_box(0.8), t, H);
+            t += H;
+            black_box(state)
+        })
+    });
+}
+
+criterion_group!(benches, cores);
+criterion_main!(benches);
