@@ -23,6 +23,8 @@ struct Variable {
     start: Option<String>,
     min: Option<String>,
     max: Option<String>,
+    /// Some output's ModelStructure dependencies list it.
+    affects_outputs: bool,
 }
 
 #[derive(Default)]
@@ -76,12 +78,27 @@ fn generate(model: &str, path: &str, xml: &str) -> String {
         .filter_map(|n| n.attribute("name"))
         .collect();
 
+    // ModelVariables indices (1-based) that some output depends on
+    let output_dependencies: HashSet<usize> = root
+        .descendants()
+        .filter(|n| n.has_tag_name("Outputs"))
+        .flat_map(|outputs| outputs.children().filter(|n| n.has_tag_name("Unknown")))
+        .flat_map(|unknown| {
+            unknown
+                .attribute("dependencies")
+                .unwrap_or_default()
+                .split_whitespace()
+                .map(|d| d.parse::<usize>().expect("dependency index"))
+                .collect::<Vec<_>>()
+        })
+        .collect();
     let mut variables = Variables::default();
     let mut value_references = HashSet::new();
     let mut variants = HashSet::new();
-    for scalar in root
+    for (index, scalar) in root
         .descendants()
         .filter(|n| n.has_tag_name("ScalarVariable"))
+        .enumerate()
     {
         let attr = |name: &str| scalar.attribute(name).map(str::to_owned);
         let name = attr("name").expect("ScalarVariable/@name");
@@ -114,6 +131,7 @@ fn generate(model: &str, path: &str, xml: &str) -> String {
             start: type_attr("start"),
             min: type_attr("min"),
             max: type_attr("max"),
+            affects_outputs: output_dependencies.contains(&(index + 1)),
         };
         match type_node.tag_name().name() {
             "Real" => variables.real.push(variable),
@@ -216,6 +234,16 @@ fn emit_enum(
         "    const ALL: &'static [Self] = &[{}];",
         all.join(", ")
     );
+    let outputs: Vec<String> = variables
+        .iter()
+        .filter(|v| v.causality == "output")
+        .map(|v| format!("{type_name}::{}", v.variant))
+        .collect();
+    let _ = writeln!(
+        code,
+        "    const OUTPUTS: &'static [Self] = &[{}];",
+        outputs.join(", ")
+    );
     if variables.is_empty() {
         let _ = writeln!(
             code,
@@ -248,7 +276,7 @@ fn emit_enum(
             code,
             "            {type_name}::{} => &crate::fmi::VariableInfo {{ name: {:?}, value_reference: {}, \
              causality: crate::fmi::Causality::{}, variability: crate::fmi::Variability::{}, \
-             start: {}, min: {}, max: {} }},",
+             start: {}, min: {}, max: {}, affects_outputs: {} }},",
             v.variant,
             v.name,
             v.value_reference,
@@ -257,6 +285,7 @@ fn emit_enum(
             option(&v.start),
             option(&v.min),
             option(&v.max),
+            v.affects_outputs,
         );
     }
     let _ = writeln!(code, "        }}");

@@ -138,6 +138,7 @@ const PLANT_U: u32 = 1;
 const CONTROLLER_THETA_OMEGA: [u32; 2] = [1, 2];
 const CONTROLLER_SIGMA: u32 = 3;
 const CONTROLLER_U: u32 = 7;
+const INSTANCES: usize = 1000;
 
 /// The Gauss-Seidel loop through the C ABI; returns the final theta.
 fn fmi_loop(plant: &Binary, controller: &Binary, steps: usize) -> f64 {
@@ -212,6 +213,30 @@ fn time<F: FnMut() -> f64>(runs: usize, mut f: F) -> (f64, f64) {
     (median(seconds), result)
 }
 
+/// glibc's `struct mallinfo2`; the FMU binaries allocate through the same malloc.
+#[repr(C)]
+struct MallInfo2 {
+    arena: usize,
+    ordblks: usize,
+    smblks: usize,
+    hblks: usize,
+    hblkhd: usize,
+    usmblks: usize,
+    fsmblks: usize,
+    uordblks: usize,
+    fordblks: usize,
+    keepcost: usize,
+}
+
+extern "C" {
+    fn mallinfo2() -> MallInfo2;
+}
+
+fn heap_bytes_in_use() -> f64 {
+    let info = unsafe { mallinfo2() };
+    (info.uordblks + info.hblkhd) as f64
+}
+
 fn resident_bytes() -> f64 {
     let statm = std::fs::read_to_string("/proc/self/statm").unwrap();
     let pages: f64 = statm.split_whitespace().nth(1).unwrap().parse().unwrap();
@@ -228,6 +253,33 @@ fn main() {
 
     println!("| measurement | value |");
     println!("|---|---|");
+    // first, while the heap holds nothing freed that new instances could reuse
+    let callbacks = callbacks();
+    for (name, binary) in [
+        ("SwitchedManipulator", &plant),
+        ("SmcDoController", &controller),
+    ] {
+        let (before, heap_before) = (resident_bytes(), heap_bytes_in_use());
+        let instances: Vec<Component> = (0..INSTANCES)
+            .map(|_| start(binary, &callbacks, 20.0))
+            .collect();
+        let (after, heap_after) = (resident_bytes(), heap_bytes_in_use());
+        println!(
+            "| heap per {name} instance ({INSTANCES} instances, malloc in use) | {:.0} bytes |",
+            (heap_after - heap_before) / INSTANCES as f64
+        );
+        println!(
+            "| resident memory per {name} instance ({INSTANCES} instances) | {:.0} bytes |",
+            (after - before) / INSTANCES as f64
+        );
+        for c in instances {
+            unsafe { (binary.free)(c) };
+        }
+        let size = std::fs::metadata(root().join("dist").join(format!("{name}.fmu")))
+            .unwrap()
+            .len();
+        println!("| {name}.fmu archive | {size} bytes |");
+    }
     let (fmi, theta_fmi) = time(runs, || fmi_loop(&plant, &controller, steps));
     let (direct, theta_direct) = time(runs, || direct_loop(steps));
     assert_eq!(
@@ -274,26 +326,5 @@ fn main() {
         );
     }
 
-    let callbacks = callbacks();
-    for (name, binary) in [
-        ("SwitchedManipulator", &*plant),
-        ("SmcDoController", &*controller),
-    ] {
-        let before = resident_bytes();
-        let instances: Vec<Component> =
-            (0..1000).map(|_| start(binary, &callbacks, 20.0)).collect();
-        let after = resident_bytes();
-        println!(
-            "| resident memory per {name} instance (1,000 instances) | {:.0} bytes |",
-            (after - before) / 1000.0
-        );
-        for c in instances {
-            unsafe { (binary.free)(c) };
-        }
-        let size = std::fs::metadata(root().join("dist").join(format!("{name}.fmu")))
-            .unwrap()
-            .len();
-        println!("| {name}.fmu archive | {size} bytes |");
-    }
     std::fs::remove_dir_all(&scratch).ok();
 }

@@ -157,11 +157,10 @@ impl<M: Model> Instance<M> {
     /// nothing goes on from a NaN.
     fn refresh_finite(&mut self, function: &str) -> Result<(), Status> {
         self.refresh();
-        for &v in M::Real::ALL {
-            let info = v.info();
+        for &v in M::Real::OUTPUTS {
             let value = *self.model.real(v);
-            if info.causality == Causality::Output && !value.is_finite() {
-                return Err(self.non_finite(function, info.name, value));
+            if !value.is_finite() {
+                return Err(self.non_finite(function, v.info().name, value));
             }
         }
         Ok(())
@@ -230,6 +229,7 @@ impl<M: Model> Instance<M> {
             return status;
         }
         let mut retunes = false;
+        let mut stales = false;
         for (&vr, &value) in vrs.iter().zip(values) {
             if vr == M::TIME_VALUE_REFERENCE {
                 return self.log.error(format_args!(
@@ -257,6 +257,7 @@ impl<M: Model> Instance<M> {
             }
             retunes |=
                 info.causality == Causality::Parameter && self.lifecycle == Lifecycle::StepComplete;
+            stales |= info.causality != Causality::Input || info.affects_outputs;
         }
         let before = retunes.then(|| self.model.clone());
         for (&vr, &value) in vrs.iter().zip(values) {
@@ -272,7 +273,7 @@ impl<M: Model> Instance<M> {
                 ));
             }
         }
-        self.outputs_stale = true;
+        self.outputs_stale |= stales;
         Status::Ok
     }
 

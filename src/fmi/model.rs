@@ -30,12 +30,17 @@ pub struct VariableInfo<T: 'static> {
     pub start: Option<T>,
     pub min: Option<T>,
     pub max: Option<T>,
+    /// Whether some output depends on it (ModelStructure); an input that none depends on
+    /// can change without the outputs being recomputed.
+    pub affects_outputs: bool,
 }
 
 /// A generated enum of the variables of one FMI type (Real, Integer or Boolean).
 pub trait Variable: Copy + 'static {
     type Value: VariableValue;
     const ALL: &'static [Self];
+    /// The outputs among them, checked after every change.
+    const OUTPUTS: &'static [Self];
     fn from_value_reference(vr: u32) -> Option<Self>;
     fn info(self) -> &'static VariableInfo<Self::Value>;
 }
