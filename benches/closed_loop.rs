@@ -4,7 +4,8 @@
 //! cost grows with steps and with instances on threads, and memory per instance.
 //!
 //! `cargo bench --bench closed_loop` (after `scripts/main.sh` or the packager); medians of
-//! several runs, side by side in one run.
+//! several runs, side by side in one run. With `SMC_BENCH_KEEP=1` the binaries extracted
+//! from the archives stay in the temporary folder, for profilers.
 
 #![allow(unsafe_code)]
 
@@ -326,5 +327,8 @@ fn main() {
         );
     }
 
-    std::fs::remove_dir_all(&scratch).ok();
+    // SMC_BENCH_KEEP keeps the extracted binaries, so that a profiler can resolve symbols
+    if std::env::var_os("SMC_BENCH_KEEP").is_none() {
+        std::fs::remove_dir_all(&scratch).ok();
+    }
 }

@@ -692,6 +692,7 @@ impl<M: Model> Slave for Instance<M> {
         self.log.error(message)
     }
 
+    #[inline]
     fn trace(&self, message: fmt::Arguments) {
         self.log.emit(Category::Calls, Status::Ok, message);
     }

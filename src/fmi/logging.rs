@@ -66,15 +66,24 @@ impl InstanceLog {
         self.enabled[category as usize] = on;
     }
 
+    #[inline]
     pub fn is_on(&self, category: Category) -> bool {
         category.always_on() || self.enabled[category as usize]
     }
 
-    /// Formats only when the category is on, so that logging off costs a branch.
+    /// Formats only when the category is on: with logging off, a call costs one inlined
+    /// branch, and the formatting stays out of the hot path.
+    #[inline]
     pub fn emit(&self, category: Category, status: Status, message: fmt::Arguments) {
         if self.is_on(category) {
-            self.logger.log(status, category, &message.to_string());
+            self.send(category, status, message);
         }
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn send(&self, category: Category, status: Status, message: fmt::Arguments) {
+        self.logger.log(status, category, &message.to_string());
     }
 
     pub fn error(&self, message: fmt::Arguments) -> Status {
