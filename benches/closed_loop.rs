@@ -77,8 +77,12 @@ fn load(model: &str, guid: &str, scratch: &Path) -> Binary {
         .unwrap();
     let path = scratch.join(format!("{model}.so"));
     std::fs::write(&path, bytes).unwrap();
+    load_from(&path, guid)
+}
+
+fn load_from(path: &Path, guid: &str) -> Binary {
     unsafe {
-        let library = libloading::Library::new(&path).unwrap();
+        let library = libloading::Library::new(path).unwrap();
         macro_rules! symbol {
             ($name:literal) => {
                 *library.get($name).unwrap()
@@ -197,6 +201,111 @@ fn direct_loop(steps: usize) -> f64 {
     *plant.real(P::Theta)
 }
 
+/// The value references of `names` in a model description.
+fn references(description: &str, names: [&str; 3]) -> [u32; 3] {
+    let doc = roxmltree::Document::parse(description).unwrap();
+    names.map(|name| {
+        doc.descendants()
+            .find(|n| n.has_tag_name("ScalarVariable") && n.attribute("name") == Some(name))
+            .and_then(|n| n.attribute("valueReference"))
+            .and_then(|vr| vr.parse().ok())
+            .unwrap_or_else(|| panic!("no variable {name}"))
+    })
+}
+
+/// One controller's `fmi2DoStep` alone, its inputs set before each call: ns per call.
+/// `vrs` are the controller's theta, omega and u.
+fn do_step_cost(binary: &Binary, vrs: [u32; 3], resources: Option<&CString>, steps: usize) -> f64 {
+    let callbacks = callbacks();
+    let h = 1e-3;
+    unsafe {
+        let c = (binary.instantiate)(
+            c"bench".as_ptr(),
+            1,
+            binary.guid.as_ptr(),
+            resources.map_or(std::ptr::null(), |r| r.as_ptr()),
+            &callbacks,
+            0,
+            0,
+        );
+        assert!(!c.is_null(), "instantiation failed");
+        assert_eq!((binary.setup)(c, 0, 0.0, 0.0, 0, 0.0), 0);
+        assert_eq!((binary.enter)(c), 0);
+        assert_eq!((binary.exit)(c), 0);
+        let mut u = 0.0;
+        let began = Instant::now();
+        for k in 0..steps {
+            let t = k as f64 * h;
+            let measured = [0.9 * t.sin(), 0.8 * t.cos()];
+            (binary.set_real)(c, vrs.as_ptr(), 2, measured.as_ptr());
+            (binary.get_real)(c, &vrs[2], 1, &mut u);
+            (binary.do_step)(c, t, h, 1);
+        }
+        let seconds = began.elapsed().as_secs_f64();
+        (binary.free)(c);
+        seconds / steps as f64 * 1e9
+    }
+}
+
+/// Our controller against the PythonFMU peer (dist/peer/SmcDoControllerPeer.fmu, built by
+/// scripts/bench.sh), both driven natively: set the measurements, get u, step. The peer's
+/// binary embeds Python, so libpython (SMC_LIBPYTHON) is loaded globally first.
+#[allow(non_snake_case)]
+fn peer_doStep_comparison(ours: &Binary, scratch: &Path) -> Result<String, String> {
+    let archive = root().join("dist/peer/SmcDoControllerPeer.fmu");
+    let libpython = std::env::var("SMC_LIBPYTHON").map_err(|_| "SMC_LIBPYTHON is not set")?;
+    if !archive.is_file() {
+        return Err(format!("{} is missing", archive.display()));
+    }
+    let _python = unsafe {
+        libloading::os::unix::Library::open(
+            Some(&libpython),
+            libloading::os::unix::RTLD_NOW | libloading::os::unix::RTLD_GLOBAL,
+        )
+        .map_err(|e| format!("{libpython}: {e}"))?
+    };
+    let folder = scratch.join("peer");
+    let file = std::fs::File::open(&archive).map_err(|e| e.to_string())?;
+    let mut zip = zip::ZipArchive::new(file).map_err(|e| e.to_string())?;
+    zip.extract(&folder).map_err(|e| e.to_string())?;
+    let description =
+        std::fs::read_to_string(folder.join("modelDescription.xml")).map_err(|e| e.to_string())?;
+    let guid = description
+        .split("guid=\"")
+        .nth(1)
+        .and_then(|rest| rest.split('"').next())
+        .ok_or("no guid in the peer's model description")?
+        .to_owned();
+    let peer = load_from(
+        &folder.join("binaries/linux64/SmcDoControllerPeer.so"),
+        &guid,
+    );
+    let location = format!("file://{}", folder.join("resources").display());
+    let resources = CString::new(location).map_err(|e| e.to_string())?;
+    let steps = 20_000;
+    let names = ["theta", "omega", "u"];
+    let our_description =
+        std::fs::read_to_string(root().join("modelDescription/SmcDoController.xml")).unwrap();
+    let (our_vrs, peer_vrs) = (
+        references(&our_description, names),
+        references(&description, names),
+    );
+    let mine = median(
+        (0..5)
+            .map(|_| do_step_cost(ours, our_vrs, None, steps))
+            .collect(),
+    );
+    let theirs = median(
+        (0..5)
+            .map(|_| do_step_cost(&peer, peer_vrs, Some(&resources), steps))
+            .collect(),
+    );
+    Ok(format!(
+        "| controller alone, natively: set inputs, get u, doStep | ours {mine:.0} ns, PythonFMU peer {theirs:.0} ns per step, ratio {:.0} |",
+        theirs / mine
+    ))
+}
+
 fn median(mut samples: Vec<f64>) -> f64 {
     samples.sort_by(f64::total_cmp);
     samples[samples.len() / 2]
@@ -281,8 +390,23 @@ fn main() {
             .len();
         println!("| {name}.fmu archive | {size} bytes |");
     }
-    let (fmi, theta_fmi) = time(runs, || fmi_loop(&plant, &controller, steps));
-    let (direct, theta_direct) = time(runs, || direct_loop(steps));
+    // interleaved, so that the machine's load drifts over both alike
+    let (mut fmi_runs, mut direct_runs) = (Vec::new(), Vec::new());
+    let (mut theta_fmi, mut theta_direct) = (0.0, 0.0);
+    for _ in 0..runs {
+        let (seconds, theta) = time(1, || fmi_loop(&plant, &controller, steps));
+        fmi_runs.push(seconds);
+        theta_fmi = theta;
+        let (seconds, theta) = time(1, || direct_loop(steps));
+        direct_runs.push(seconds);
+        theta_direct = theta;
+    }
+    let ratios: Vec<f64> = fmi_runs
+        .iter()
+        .zip(&direct_runs)
+        .map(|(f, d)| f / d)
+        .collect();
+    let (fmi, direct) = (median(fmi_runs), median(direct_runs));
     assert_eq!(
         theta_fmi.to_bits(),
         theta_direct.to_bits(),
@@ -298,7 +422,10 @@ fn main() {
         direct * 1e3,
         direct / steps as f64 * 1e9
     );
-    println!("| ratio FMI / direct | {:.2} |", fmi / direct);
+    println!(
+        "| ratio FMI / direct (median of the {runs} interleaved pairs) | {:.2} |",
+        median(ratios)
+    );
 
     for n in [1_000usize, 10_000, 100_000, 1_000_000, 10_000_000] {
         let repeat = if n >= 1_000_000 { 3 } else { runs };
@@ -325,6 +452,13 @@ fn main() {
             "| {threads} closed loops at once on threads (20,000 steps each) | {:.2} ms |",
             seconds * 1e3
         );
+    }
+
+    match peer_doStep_comparison(&controller, &scratch) {
+        Ok(line) => println!("{line}"),
+        Err(why) => {
+            println!("| controller alone against the PythonFMU peer | not measured: {why} |")
+        }
     }
 
     // SMC_BENCH_KEEP keeps the extracted binaries, so that a profiler can resolve symbols

@@ -1,6 +1,8 @@
 """Timings of the Python side on the paper scenario (20 s at h = 1 ms, 20,000 steps): the
-fmpy master (smc_cosim), and fmpy's simulate_fmu on the container dist/ClosedLoop.fmu, in
-process and as the `fmpy simulate` command. Medians of several runs. Prints a table."""
+fmpy master (smc_cosim) with our controller and with the PythonFMU peer
+(dist/peer/SmcDoControllerPeer.fmu, same plant, results checked equal to 1e-9), and fmpy's
+simulate_fmu on the container dist/ClosedLoop.fmu, in process and as the `fmpy simulate`
+command. Medians of several runs. Prints a table."""
 
 import statistics
 import subprocess
@@ -35,6 +37,18 @@ def main():
         loops.append(master.run({"switching_law": "periodic"}, {}).wall_seconds)
 
     whole = median_seconds(paper)
+    peer = ROOT / "dist" / "peer" / "SmcDoControllerPeer.fmu"
+    peer_loops = []
+
+    def with_peer():
+        peer_loops.append(master.run({"switching_law": "periodic"}, {}, controller_fmu=peer).wall_seconds)
+
+    peer_whole = median_seconds(with_peer) if peer.is_file() else None
+    if peer_whole is not None:
+        ours = master.run({"switching_law": "periodic"}, {})
+        theirs = master.run({"switching_law": "periodic"}, {}, controller_fmu=peer)
+        agreement = max(abs(a - b) for a, b in zip(ours["theta"], theirs["theta"]))
+        assert agreement < 1e-9, f"the peer computes another run: theta differs by {agreement}"
     container = ROOT / "dist" / "ClosedLoop.fmu"
     in_process = median_seconds(lambda: simulate_fmu(str(container), output_interval=1e-3))
     fmpy = Path(sys.executable).parent / "fmpy"
@@ -51,6 +65,13 @@ def main():
     print(f"| fmpy master, paper scenario: the coupling loop | {statistics.median(loops):.3f} s, "
           f"{statistics.median(loops) / 20_000 * 1e6:.1f} us per step |")
     print(f"| fmpy master, paper scenario: with loading and initialization | {whole:.3f} s |")
+    if peer_whole is not None:
+        loop, peer_loop = statistics.median(loops), statistics.median(peer_loops)
+        print(f"| the same with the PythonFMU peer as controller: the coupling loop | {peer_loop:.3f} s |")
+        print(f"| the same with the peer, with loading and initialization | {peer_whole:.3f} s |")
+        print(f"| end to end, peer / ours (with loading) | {peer_whole / whole:.2f} |")
+        print(f"| coupling loop, peer / ours | {peer_loop / loop:.2f} |")
+        print(f"| theta, ours against the peer, over the run | {agreement:.1e} rad |")
     print(f"| simulate_fmu on dist/ClosedLoop.fmu, in process | {in_process:.3f} s |")
     print(f"| `fmpy simulate dist/ClosedLoop.fmu` command, with Python's start | {command:.3f} s |")
 

@@ -6,6 +6,14 @@ source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 package_fmus
 ensure_python
 python -m smc_cosim.container > /dev/null
+step "The PythonFMU peer (dist/peer/SmcDoControllerPeer.fmu)"
+mkdir -p dist/peer
+pythonfmu build -f benches/peer/SmcDoControllerPeer.py -d dist/peer
+# the peer's binary embeds Python: a native host loads libpython first, and the peer's
+# script imports numpy and scipy from the virtual environment
+SMC_LIBPYTHON="$(python -c 'import os, sysconfig; print(os.path.join(sysconfig.get_config_var("LIBDIR"), sysconfig.get_config_var("LDLIBRARY")))')"
+PYTHONPATH="$(python -c 'import sysconfig; print(sysconfig.get_paths()["purelib"])')"
+export SMC_LIBPYTHON PYTHONPATH
 
 step "Model cores (criterion)"
 cargo bench --quiet --bench cores

@@ -107,8 +107,10 @@ def run(
     stop: float = 20.0,
     start: float = 0.0,
     coupling: str = "gauss-seidel",
+    controller_fmu: Path = CONTROLLER_FMU,
 ) -> Result:
-    """Runs the closed loop and records every communication point from start to stop."""
+    """Runs the closed loop and records every communication point from start to stop; any
+    controller archive with the same variable names can stand in for SmcDoController."""
     if coupling not in COUPLINGS:
         raise ValueError(f"coupling {coupling!r}: choose one of {', '.join(COUPLINGS)}")
     plant_values = plant_values or {}
@@ -117,7 +119,7 @@ def run(
     if steps <= 0 or abs(start + steps * step - stop) > 1e-9 * max(1.0, abs(stop)):
         raise ValueError(f"the run from {start} to {stop} is not a whole number of steps of {step}")
     plant = Slave(PLANT_FMU, "plant")
-    controller = Slave(CONTROLLER_FMU, "controller")
+    controller = Slave(controller_fmu, "controller")
     try:
         plant.initialize(start, stop, plant_values)
         controller.initialize(start, stop, controller_values)
