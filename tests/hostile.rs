@@ -475,80 +475,47 @@ fn bad_arrays_and_references(cases: &mut Cases, host: &Host, model: &Model) {
     let mut text = [null::<c_char>()];
     let vr = [model.vr("u")];
     let unknown = [4096u32];
-    macro_rules! both_nulls {
-        ($name:literal, $f:ident, $values:expr) => {{
+    // the same four cases for every getter and setter; `$null` makes the value array NULL
+    macro_rules! array_cases {
+        ($name:literal, $f:ident, $values:expr, $null:path) => {{
             let status = unsafe { $f(c, null(), 1, $values) };
-            cases.check(
-                host,
-                "victim",
-                concat!($name, " vr NULL"),
-                status,
-                ERROR,
-                "NULL with nvr = 1",
-            );
-            let status = unsafe { $f(c, vr.as_ptr(), 1, std::ptr::null_mut()) };
-            cases.check(
-                host,
-                "victim",
-                concat!($name, " value NULL"),
-                status,
-                ERROR,
-                "NULL with nvr = 1",
-            );
-            let status = unsafe { $f(c, null(), 0, std::ptr::null_mut()) };
+            let label = concat!($name, " vr NULL");
+            cases.check(host, "victim", label, status, ERROR, "NULL with nvr = 1");
+            let status = unsafe { $f(c, vr.as_ptr(), 1, $null()) };
+            let label = concat!($name, " value NULL");
+            cases.check(host, "victim", label, status, ERROR, "NULL with nvr = 1");
+            let status = unsafe { $f(c, null(), 0, $null()) };
             cases.check(host, "victim", concat!($name, " nvr 0"), status, OK, "");
             let status = unsafe { $f(c, unknown.as_ptr(), 1, $values) };
+            let label = concat!($name, " unknown vr");
             cases.check(
                 host,
                 "victim",
-                concat!($name, " unknown vr"),
+                label,
                 status,
                 ERROR,
                 "4096 is not the value reference",
             );
         }};
     }
-    both_nulls!("fmi2GetReal", fmi2GetReal, real.as_mut_ptr());
-    both_nulls!("fmi2GetInteger", fmi2GetInteger, integer.as_mut_ptr());
-    both_nulls!("fmi2GetBoolean", fmi2GetBoolean, integer.as_mut_ptr());
-    both_nulls!("fmi2GetString", fmi2GetString, text.as_mut_ptr());
-    macro_rules! both_nulls_set {
-        ($name:literal, $f:ident, $values:expr) => {{
-            let status = unsafe { $f(c, null(), 1, $values) };
-            cases.check(
-                host,
-                "victim",
-                concat!($name, " vr NULL"),
-                status,
-                ERROR,
-                "NULL with nvr = 1",
-            );
-            let status = unsafe { $f(c, vr.as_ptr(), 1, std::ptr::null()) };
-            cases.check(
-                host,
-                "victim",
-                concat!($name, " value NULL"),
-                status,
-                ERROR,
-                "NULL with nvr = 1",
-            );
-            let status = unsafe { $f(c, null(), 0, std::ptr::null()) };
-            cases.check(host, "victim", concat!($name, " nvr 0"), status, OK, "");
-            let status = unsafe { $f(c, unknown.as_ptr(), 1, $values) };
-            cases.check(
-                host,
-                "victim",
-                concat!($name, " unknown vr"),
-                status,
-                ERROR,
-                "4096 is not the value reference",
-            );
-        }};
-    }
-    both_nulls_set!("fmi2SetReal", fmi2SetReal, real.as_ptr());
-    both_nulls_set!("fmi2SetInteger", fmi2SetInteger, integer.as_ptr());
-    both_nulls_set!("fmi2SetBoolean", fmi2SetBoolean, integer.as_ptr());
-    both_nulls_set!("fmi2SetString", fmi2SetString, text.as_ptr());
+    array_cases!("fmi2GetReal", fmi2GetReal, real.as_mut_ptr(), null_mut);
+    array_cases!(
+        "fmi2GetInteger",
+        fmi2GetInteger,
+        integer.as_mut_ptr(),
+        null_mut
+    );
+    array_cases!(
+        "fmi2GetBoolean",
+        fmi2GetBoolean,
+        integer.as_mut_ptr(),
+        null_mut
+    );
+    array_cases!("fmi2GetString", fmi2GetString, text.as_mut_ptr(), null_mut);
+    array_cases!("fmi2SetReal", fmi2SetReal, real.as_ptr(), null);
+    array_cases!("fmi2SetInteger", fmi2SetInteger, integer.as_ptr(), null);
+    array_cases!("fmi2SetBoolean", fmi2SetBoolean, integer.as_ptr(), null);
+    array_cases!("fmi2SetString", fmi2SetString, text.as_ptr(), null);
     // a valid reference of another type
     let status = unsafe { fmi2GetInteger(c, vr.as_ptr(), 1, integer.as_mut_ptr()) };
     cases.check(
