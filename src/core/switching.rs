@@ -218,14 +218,17 @@ mod tests {
         let mut signal =
             SwitchingSignal::new(SwitchingLaw::Periodic { dwell: 2.0 }, Mode::One, 0.0);
         let mut modes = vec![signal.mode()];
-        let times = instants(&mut signal, 20.0);
-        assert_eq!(times, (1..=10).map(|k| 2.0 * k as f64).collect::<Vec<_>>());
-        let mut check = SwitchingSignal::new(SwitchingLaw::Periodic { dwell: 2.0 }, Mode::One, 0.0);
-        for _ in 0..3 {
-            check.switch();
-            modes.push(check.mode());
+        let mut times = Vec::new();
+        while signal.next_switch() <= 20.0 {
+            times.push(signal.next_switch());
+            signal.switch();
+            modes.push(signal.mode());
         }
-        assert_eq!(modes, vec![Mode::One, Mode::Two, Mode::One, Mode::Two]);
+        assert_eq!(times, (1..=10).map(|k| 2.0 * k as f64).collect::<Vec<_>>());
+        let alternating: Vec<Mode> = (0..=10)
+            .map(|k| if k % 2 == 0 { Mode::One } else { Mode::Two })
+            .collect();
+        assert_eq!(modes, alternating);
     }
 
     #[test]
