@@ -24,7 +24,9 @@ def test_fmu_manipulation_toolbox_check_is_clean(model):
     assert "ERROR" not in output and "WARNING" not in output, output
 
 
-def test_libcosim_runs_the_plant_alone_to_its_torque_balance():
+def libcosim_alone(model, step_ns, start_values, until_ns, reals=(), integers=()):
+    """Runs one FMU alone in libcosim from the given start values; returns the last values
+    of the named Real and Integer variables."""
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
     from libcosimpy.CosimObserver import CosimObserver
@@ -32,38 +34,34 @@ def test_libcosim_runs_the_plant_alone_to_its_torque_balance():
 
     log_output_level(CosimLogLevel.WARNING)
     with ssp.one_cpu():
-        execution = CosimExecution.from_step_size(step_size=int(1e7))  # 10 ms, in ns
-        plant = execution.add_local_slave(CosimLocalSlave(fmu_path=str(archive("SwitchedManipulator")), instance_name="plant"))
-        refs = {v.name.decode(): v.reference for v in execution.slave_variables(plant)}
-        execution.real_initial_value(plant, refs["u"], 2.0)
-        execution.real_initial_value(plant, refs["f_amplitude1"], 0.0)
+        execution = CosimExecution.from_step_size(step_size=step_ns)
+        slave = execution.add_local_slave(CosimLocalSlave(fmu_path=str(archive(model)), instance_name="alone"))
+        refs = {v.name.decode(): v.reference for v in execution.slave_variables(slave)}
+        for name, value in start_values.items():
+            execution.real_initial_value(slave, refs[name], value)
         observer = CosimObserver.create_last_value()
         execution.add_observer(observer)
-        execution.simulate_until(target_time=int(1.9e9))
-        omega = observer.last_real_values(plant, [refs["omega"]])[0]
-        sigma = observer.last_integer_values(plant, [refs["sigma"]])[0]
+        execution.simulate_until(target_time=until_ns)
+        last_reals = observer.last_real_values(slave, [refs[n] for n in reals]) if reals else []
+        last_integers = observer.last_integer_values(slave, [refs[n] for n in integers]) if integers else []
+    return list(last_reals), list(last_integers)
+
+
+def test_libcosim_runs_the_plant_alone_to_its_torque_balance():
+    # 10 ms steps until 1.9 s (libcosim counts in nanoseconds), still in mode 1
+    (omega,), (sigma,) = libcosim_alone(
+        "SwitchedManipulator", int(1e7), {"u": 2.0, "f_amplitude1": 0.0}, int(1.9e9),
+        reals=["omega"], integers=["sigma"],
+    )
     assert sigma == 1
     assert omega == pytest.approx((6 * 2 - 3) / 12, abs=1e-9)
 
 
 def test_libcosim_runs_the_controller_alone_to_the_law():
-    from libcosimpy.CosimExecution import CosimExecution
-    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
-    from libcosimpy.CosimObserver import CosimObserver
-    from libcosimpy.CosimSlave import CosimLocalSlave
-
-    log_output_level(CosimLogLevel.WARNING)
-    with ssp.one_cpu():
-        execution = CosimExecution.from_step_size(step_size=int(1e6))
-        controller = execution.add_local_slave(CosimLocalSlave(fmu_path=str(archive("SmcDoController")), instance_name="ctrl"))
-        refs = {v.name.decode(): v.reference for v in execution.slave_variables(controller)}
-        execution.real_initial_value(controller, refs["theta"], 0.25)
-        execution.real_initial_value(controller, refs["omega"], 0.5)
-        observer = CosimObserver.create_last_value()
-        execution.add_observer(observer)
-        execution.simulate_until(target_time=int(1e8))
-        t = 0.1
-        u, f_hat = observer.last_real_values(controller, [refs["u"], refs["f_hat"]])
+    (u, f_hat), _ = libcosim_alone(
+        "SmcDoController", int(1e6), {"theta": 0.25, "omega": 0.5}, int(1e8), reals=["u", "f_hat"],
+    )
+    t = 0.1
     e, e_dot = np.sin(t) - 0.25, np.cos(t) - 0.5
     expected = (2.5 * e_dot - np.sin(t) + 12 * 0.5 + f_hat + 0.25 * np.sign(2.5 * e + e_dot)) / 6
     assert u == pytest.approx(expected, abs=1e-12)
