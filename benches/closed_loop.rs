@@ -145,7 +145,9 @@ const CONTROLLER_SIGMA: u32 = 3;
 const CONTROLLER_U: u32 = 7;
 const INSTANCES: usize = 1000;
 
-/// The Gauss-Seidel loop through the C ABI; returns the final theta.
+/// The Gauss-Seidel loop through the C ABI; returns the final theta. Never inlined, so that
+/// a profiler can single it out.
+#[inline(never)]
 fn fmi_loop(plant: &Binary, controller: &Binary, steps: usize) -> f64 {
     let callbacks = callbacks();
     let h = 1e-3;
@@ -177,6 +179,7 @@ fn fmi_loop(plant: &Binary, controller: &Binary, steps: usize) -> f64 {
 }
 
 /// The same loop on the model glue directly: the arithmetic the FMUs must do, no FMI.
+#[inline(never)]
 fn direct_loop(steps: usize) -> f64 {
     use smc_fmu::models::{ControllerInteger, ControllerReal as C, PlantInteger, PlantReal as P};
     let mut plant = model_with_start_values::<SwitchedManipulator>();
@@ -282,7 +285,7 @@ fn peer_doStep_comparison(ours: &Binary, scratch: &Path) -> Result<String, Strin
     );
     let location = format!("file://{}", folder.join("resources").display());
     let resources = CString::new(location).map_err(|e| e.to_string())?;
-    let steps = 20_000;
+    let steps = STEPS;
     let names = ["theta", "omega", "u"];
     let our_description =
         std::fs::read_to_string(root().join("modelDescription/SmcDoController.xml")).unwrap();
@@ -353,21 +356,64 @@ fn resident_bytes() -> f64 {
     pages * 4096.0
 }
 
+/// The sections of this bench; `cargo bench --bench closed_loop -- ratio` runs only those
+/// named (for a profiler), no name runs them all.
+const SECTIONS: [&str; 5] = ["memory", "ratio", "scaling", "threads", "peer"];
+
 fn main() {
+    let chosen: Vec<String> = std::env::args()
+        .skip(1)
+        .filter(|a| !a.starts_with("--"))
+        .collect();
+    if let Some(unknown) = chosen.iter().find(|c| !SECTIONS.contains(&c.as_str())) {
+        panic!("unknown section {unknown:?}; the sections are {SECTIONS:?}");
+    }
+    let runs_section = |name: &str| chosen.is_empty() || chosen.iter().any(|c| c == name);
     let scratch = std::env::temp_dir().join(format!("smc-fmu-bench-{}", std::process::id()));
     std::fs::create_dir_all(&scratch).unwrap();
     let plant = load("SwitchedManipulator", SwitchedManipulator::GUID, &scratch);
     let controller = load("SmcDoController", SmcDoController::GUID, &scratch);
-    let steps = 20_000;
-    let runs = 7;
 
     println!("| measurement | value |");
     println!("|---|---|");
     // first, while the heap holds nothing freed that new instances could reuse
+    if runs_section("memory") {
+        memory(&plant, &controller);
+    }
+    if runs_section("ratio") {
+        ratio(&plant, &controller);
+    }
+    if runs_section("scaling") {
+        scaling(&plant, &controller);
+    }
+    let plant = std::sync::Arc::new(plant);
+    let controller = std::sync::Arc::new(controller);
+    if runs_section("threads") {
+        threads(&plant, &controller);
+    }
+    if runs_section("peer") {
+        match peer_doStep_comparison(&controller, &scratch) {
+            Ok(line) => println!("{line}"),
+            Err(why) => {
+                println!("| controller alone against the PythonFMU peer | not measured: {why} |")
+            }
+        }
+    }
+
+    // SMC_BENCH_KEEP keeps the extracted binaries, so that a profiler can resolve symbols
+    if std::env::var_os("SMC_BENCH_KEEP").is_none() {
+        std::fs::remove_dir_all(&scratch).ok();
+    }
+}
+
+const STEPS: usize = 20_000;
+const RUNS: usize = 21;
+
+fn memory(plant: &Binary, controller: &Binary) {
     let callbacks = callbacks();
     for (name, binary) in [
-        ("SwitchedManipulator", &plant),
-        ("SmcDoController", &controller),
+        ("SwitchedManipulator", plant),
+        ("SmcDoController", controller),
     ] {
         let (before, heap_before) = (resident_bytes(), heap_bytes_in_use());
         let instances: Vec<Component> = (0..INSTANCES)
@@ -390,14 +436,17 @@ fn main() {
             .len();
         println!("| {name}.fmu archive | {size} bytes |");
     }
-    // interleaved, so that the machine's load drifts over both alike
+}
+
+/// FMI and direct runs interleaved, so that the machine's load drifts over both alike.
+fn ratio(plant: &Binary, controller: &Binary) {
     let (mut fmi_runs, mut direct_runs) = (Vec::new(), Vec::new());
     let (mut theta_fmi, mut theta_direct) = (0.0, 0.0);
-    for _ in 0..runs {
-        let (seconds, theta) = time(1, || fmi_loop(&plant, &controller, steps));
+    for _ in 0..RUNS {
+        let (seconds, theta) = time(1, || fmi_loop(plant, controller, STEPS));
         fmi_runs.push(seconds);
         theta_fmi = theta;
-        let (seconds, theta) = time(1, || direct_loop(steps));
+        let (seconds, theta) = time(1, || direct_loop(STEPS));
         direct_runs.push(seconds);
         theta_direct = theta;
     }
@@ -415,35 +464,38 @@ fn main() {
     println!(
         "| paper scenario through the FMI C ABI (20,000 steps) | {:.2} ms, {:.0} ns per step |",
         fmi * 1e3,
-        fmi / steps as f64 * 1e9
+        fmi / STEPS as f64 * 1e9
     );
     println!(
         "| the same loop on the model glue directly | {:.2} ms, {:.0} ns per step |",
         direct * 1e3,
-        direct / steps as f64 * 1e9
+        direct / STEPS as f64 * 1e9
     );
     println!(
-        "| ratio FMI / direct (median of the {runs} interleaved pairs) | {:.2} |",
+        "| ratio FMI / direct (median of the {RUNS} interleaved pairs) | {:.2} |",
         median(ratios)
     );
+}
 
+fn scaling(plant: &Binary, controller: &Binary) {
     for n in [1_000usize, 10_000, 100_000, 1_000_000, 10_000_000] {
-        let repeat = if n >= 1_000_000 { 3 } else { runs };
-        let (seconds, _) = time(repeat, || fmi_loop(&plant, &controller, n));
+        let repeat = if n >= 1_000_000 { 3 } else { RUNS };
+        let (seconds, _) = time(repeat, || fmi_loop(plant, controller, n));
         println!(
             "| {n} steps through FMI | {:.4} s, {:.0} ns per step |",
             seconds,
             seconds / n as f64 * 1e9
         );
     }
-    let plant = std::sync::Arc::new(plant);
-    let controller = std::sync::Arc::new(controller);
+}
+
+fn threads(plant: &std::sync::Arc<Binary>, controller: &std::sync::Arc<Binary>) {
     for threads in [1usize, 2, 4, 8, 16] {
         let (seconds, _) = time(3, || {
             let handles: Vec<_> = (0..threads)
                 .map(|_| {
                     let (p, c) = (plant.clone(), controller.clone());
-                    std::thread::spawn(move || fmi_loop(&p, &c, steps))
+                    std::thread::spawn(move || fmi_loop(&p, &c, STEPS))
                 })
                 .collect();
             handles.into_iter().map(|h| h.join().unwrap()).sum()
@@ -452,17 +504,5 @@ fn main() {
             "| {threads} closed loops at once on threads (20,000 steps each) | {:.2} ms |",
             seconds * 1e3
         );
-    }
-
-    match peer_doStep_comparison(&controller, &scratch) {
-        Ok(line) => println!("{line}"),
-        Err(why) => {
-            println!("| controller alone against the PythonFMU peer | not measured: {why} |")
-        }
-    }
-
-    // SMC_BENCH_KEEP keeps the extracted binaries, so that a profiler can resolve symbols
-    if std::env::var_os("SMC_BENCH_KEEP").is_none() {
-        std::fs::remove_dir_all(&scratch).ok();
     }
 }

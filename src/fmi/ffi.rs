@@ -15,6 +15,7 @@ use super::logging::Category;
 use super::Status;
 use crate::models;
 use std::ffi::{c_char, c_int, c_void, CStr, CString};
+use std::ops::{Deref, DerefMut};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 type Component = *mut c_void;
@@ -86,26 +87,70 @@ fn c_text(text: &str) -> CString {
     CString::new(text.replace('\0', " ")).unwrap_or_default()
 }
 
+/// What a component points to: the instance, and whether it traces calls (`logCalls`). The
+/// switch is kept here, beside the pointer, so that with tracing off a call neither builds its
+/// trace message nor makes a virtual call to drop it (see [`trace!`]).
+struct Handle {
+    slave: Box<dyn Slave>,
+    traces_calls: bool,
+}
+
+impl Handle {
+    fn new(slave: Box<dyn Slave>) -> Self {
+        let traces_calls = slave.traces_calls();
+        Handle {
+            slave,
+            traces_calls,
+        }
+    }
+}
+
+/// The instance's own functions are reached through the handle.
+impl Deref for Handle {
+    type Target = dyn Slave;
+    fn deref(&self) -> &(dyn Slave + 'static) {
+        self.slave.as_ref()
+    }
+}
+
+impl DerefMut for Handle {
+    fn deref_mut(&mut self) -> &mut (dyn Slave + 'static) {
+        self.slave.as_mut()
+    }
+}
+
+/// Traces a call under `logCalls`; the message is formatted only when that category is on.
+macro_rules! trace {
+    ($handle:expr, $($message:tt)+) => {
+        if $handle.traces_calls {
+            $handle.slave.trace(format_args!($($message)+));
+        }
+    };
+}
+
 /// SAFETY: `c` is NULL or a component from `fmi2Instantiate` not yet freed.
-unsafe fn slave<'a>(c: Component) -> Option<&'a mut dyn Slave> {
-    // SAFETY: as the caller promises; the handle is a leaked `Box<Box<dyn Slave>>`.
-    unsafe { (c as *mut Box<dyn Slave>).as_mut() }.map(|boxed| boxed.as_mut())
+unsafe fn handle_of<'a>(c: Component) -> Option<&'a mut Handle> {
+    // SAFETY: as the caller promises; the component is a leaked `Box<Handle>`.
+    unsafe { (c as *mut Handle).as_mut() }
 }
 
 /// Runs `body` on the instance behind a component; NULL gets `fmi2Error` (there is no
 /// logger to tell), a panic gets `fmi2Fatal` and a log line.
+#[inline(always)]
 fn guarded(
-    slave: Option<&mut dyn Slave>,
+    handle: Option<&mut Handle>,
     function: &'static str,
-    body: impl FnOnce(&mut dyn Slave) -> Status,
+    body: impl FnOnce(&mut Handle) -> Status,
 ) -> c_int {
-    let Some(slave) = slave else {
+    let Some(handle) = handle else {
         return Status::Error as c_int;
     };
-    match catch_unwind(AssertUnwindSafe(|| body(&mut *slave))) {
+    match catch_unwind(AssertUnwindSafe(|| body(&mut *handle))) {
         Ok(status) => status as c_int,
         Err(payload) => {
-            let _ = catch_unwind(AssertUnwindSafe(|| slave.report_panic(function, &*payload)));
+            let _ = catch_unwind(AssertUnwindSafe(|| {
+                handle.report_panic(function, &*payload)
+            }));
             Status::Fatal as c_int
         }
     }
@@ -215,10 +260,12 @@ pub unsafe extern "C" fn fmi2Instantiate(
             ));
         };
         let slave = (model.create)(logger, logging_on != 0);
-        slave.trace(format_args!(
+        let handle = Handle::new(slave);
+        trace!(
+            handle,
             "fmi2Instantiate(instanceName = {name:?}, fmuResourceLocation = {resources:?})"
-        ));
-        Some(Box::into_raw(Box::new(slave)) as Component)
+        );
+        Some(Box::into_raw(Box::new(handle)) as Component)
     });
     created.ok().flatten().unwrap_or(std::ptr::null_mut())
 }
@@ -232,9 +279,9 @@ pub unsafe extern "C" fn fmi2FreeInstance(c: Component) {
     }
     let _ = catch_unwind(|| {
         // SAFETY: as the host promises; the component was leaked from this very box type.
-        let slave = unsafe { Box::from_raw(c as *mut Box<dyn Slave>) };
-        slave.trace(format_args!("fmi2FreeInstance()"));
-        drop(slave);
+        let handle = unsafe { Box::from_raw(c as *mut Handle) };
+        trace!(handle, "fmi2FreeInstance()");
+        drop(handle);
     });
 }
 
@@ -248,10 +295,10 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     categories: *const *const c_char,
 ) -> c_int {
     // SAFETY: `c` is NULL or a live component, as the host promises.
-    guarded(unsafe { slave(c) }, "fmi2SetDebugLogging", |slave| {
+    guarded(unsafe { handle_of(c) }, "fmi2SetDebugLogging", |handle| {
         // SAFETY: as the host promises.
         let Some(pointers) = (unsafe { input_slice(categories, n_categories) }) else {
-            return slave.refuse(format_args!(
+            return handle.refuse(format_args!(
                 "fmi2SetDebugLogging: categories is NULL with nCategories = {n_categories}"
             ));
         };
@@ -261,13 +308,15 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
             match unsafe { text(pointer) } {
                 Some(name) => names.push(name),
                 None => {
-                    return slave.refuse(format_args!(
+                    return handle.refuse(format_args!(
                         "fmi2SetDebugLogging: a category is NULL or not UTF-8"
                     ))
                 }
             }
         }
-        slave.set_debug_logging(logging_on != 0, &names)
+        let status = handle.set_debug_logging(logging_on != 0, &names);
+        handle.traces_calls = handle.slave.traces_calls();
+        status
     })
 }
 
@@ -283,12 +332,13 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
     stop_time: f64,
 ) -> c_int {
     // SAFETY: `c` is NULL or a live component, as the host promises.
-    guarded(unsafe { slave(c) }, "fmi2SetupExperiment", |slave| {
-        slave.trace(format_args!(
+    guarded(unsafe { handle_of(c) }, "fmi2SetupExperiment", |handle| {
+        trace!(
+            handle,
             "fmi2SetupExperiment(startTime = {start_time}, stopTimeDefined = {stop_time_defined}, \
              stopTime = {stop_time})"
-        ));
-        slave.setup_experiment(start_time, (stop_time_defined != 0).then_some(stop_time))
+        );
+        handle.setup_experiment(start_time, (stop_time_defined != 0).then_some(stop_time))
     })
 }
 
@@ -298,11 +348,11 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
 pub unsafe extern "C" fn fmi2EnterInitializationMode(c: Component) -> c_int {
     // SAFETY: `c` is NULL or a live component, as the host promises.
     guarded(
-        unsafe { slave(c) },
+        unsafe { handle_of(c) },
         "fmi2EnterInitializationMode",
-        |slave| {
-            slave.trace(format_args!("fmi2EnterInitializationMode()"));
-            slave.enter_initialization_mode()
+        |handle| {
+            trace!(handle, "fmi2EnterInitializationMode()");
+            handle.enter_initialization_mode()
         },
     )
 }
@@ -312,10 +362,14 @@ pub unsafe extern "C" fn fmi2EnterInitializationMode(c: Component) -> c_int {
 #[no_mangle]
 pub unsafe extern "C" fn fmi2ExitInitializationMode(c: Component) -> c_int {
     // SAFETY: `c` is NULL or a live component, as the host promises.
-    guarded(unsafe { slave(c) }, "fmi2ExitInitializationMode", |slave| {
-        slave.trace(format_args!("fmi2ExitInitializationMode()"));
-        slave.exit_initialization_mode()
-    })
+    guarded(
+        unsafe { handle_of(c) },
+        "fmi2ExitInitializationMode",
+        |handle| {
+            trace!(handle, "fmi2ExitInitializationMode()");
+            handle.exit_initialization_mode()
+        },
+    )
 }
 
 /// # Safety
@@ -323,9 +377,9 @@ pub unsafe extern "C" fn fmi2ExitInitializationMode(c: Component) -> c_int {
 #[no_mangle]
 pub unsafe extern "C" fn fmi2Terminate(c: Component) -> c_int {
     // SAFETY: `c` is NULL or a live component, as the host promises.
-    guarded(unsafe { slave(c) }, "fmi2Terminate", |slave| {
-        slave.trace(format_args!("fmi2Terminate()"));
-        slave.terminate()
+    guarded(unsafe { handle_of(c) }, "fmi2Terminate", |handle| {
+        trace!(handle, "fmi2Terminate()");
+        handle.terminate()
     })
 }
 
@@ -334,9 +388,9 @@ pub unsafe extern "C" fn fmi2Terminate(c: Component) -> c_int {
 #[no_mangle]
 pub unsafe extern "C" fn fmi2Reset(c: Component) -> c_int {
     // SAFETY: `c` is NULL or a live component, as the host promises.
-    guarded(unsafe { slave(c) }, "fmi2Reset", |slave| {
-        slave.trace(format_args!("fmi2Reset()"));
-        slave.reset()
+    guarded(unsafe { handle_of(c) }, "fmi2Reset", |handle| {
+        trace!(handle, "fmi2Reset()");
+        handle.reset()
     })
 }
 
@@ -344,22 +398,23 @@ pub unsafe extern "C" fn fmi2Reset(c: Component) -> c_int {
 ///
 /// # Safety
 /// `vr` and `value` point to `nvr` elements when `nvr > 0`.
+#[inline]
 unsafe fn get_values<T>(
     c: Component,
     function: &'static str,
     vr: *const u32,
     nvr: usize,
     value: *mut T,
-    get: fn(&mut dyn Slave, &[u32], &mut [T]) -> Status,
+    get: impl FnOnce(&mut dyn Slave, &[u32], &mut [T]) -> Status,
 ) -> c_int {
     // SAFETY: `c` is NULL or a live component, as the host promises.
-    guarded(unsafe { slave(c) }, function, |slave| {
-        slave.trace(format_args!("{function}(nvr = {nvr})"));
+    guarded(unsafe { handle_of(c) }, function, |handle| {
+        trace!(handle, "{function}(nvr = {nvr})");
         // SAFETY: as the host promises.
         let (vrs, values) = unsafe { (input_slice(vr, nvr), output_slice(value, nvr)) };
         match (vrs, values) {
-            (Some(vrs), Some(values)) => get(slave, vrs, values),
-            _ => slave.refuse(format_args!(
+            (Some(vrs), Some(values)) => get(&mut **handle, vrs, values),
+            _ => handle.refuse(format_args!(
                 "{function}: vr or value is NULL with nvr = {nvr}"
             )),
         }
@@ -370,22 +425,23 @@ unsafe fn get_values<T>(
 ///
 /// # Safety
 /// `vr` and `value` point to `nvr` elements when `nvr > 0`.
+#[inline]
 unsafe fn set_values<T>(
     c: Component,
     function: &'static str,
     vr: *const u32,
     nvr: usize,
     value: *const T,
-    set: fn(&mut dyn Slave, &[u32], &[T]) -> Status,
+    set: impl FnOnce(&mut dyn Slave, &[u32], &[T]) -> Status,
 ) -> c_int {
     // SAFETY: `c` is NULL or a live component, as the host promises.
-    guarded(unsafe { slave(c) }, function, |slave| {
-        slave.trace(format_args!("{function}(nvr = {nvr})"));
+    guarded(unsafe { handle_of(c) }, function, |handle| {
+        trace!(handle, "{function}(nvr = {nvr})");
         // SAFETY: as the host promises.
         let (vrs, values) = unsafe { (input_slice(vr, nvr), input_slice(value, nvr)) };
         match (vrs, values) {
-            (Some(vrs), Some(values)) => set(slave, vrs, values),
-            _ => slave.refuse(format_args!(
+            (Some(vrs), Some(values)) => set(&mut **handle, vrs, values),
+            _ => handle.refuse(format_args!(
                 "{function}: vr or value is NULL with nvr = {nvr}"
             )),
         }
@@ -548,12 +604,12 @@ unsafe fn state_ref<'a>(state: FmuStateHandle) -> Option<&'a FmuState> {
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetFMUstate(c: Component, state: *mut FmuStateHandle) -> c_int {
     // SAFETY: `c` is NULL or a live component, as the host promises.
-    guarded(unsafe { slave(c) }, "fmi2GetFMUstate", |slave| {
-        slave.trace(format_args!("fmi2GetFMUstate()"));
+    guarded(unsafe { handle_of(c) }, "fmi2GetFMUstate", |handle| {
+        trace!(handle, "fmi2GetFMUstate()");
         if state.is_null() {
-            return slave.refuse(format_args!("fmi2GetFMUstate: FMUstate is NULL"));
+            return handle.refuse(format_args!("fmi2GetFMUstate: FMUstate is NULL"));
         }
-        match slave.get_fmu_state() {
+        match handle.get_fmu_state() {
             Ok(snapshot) => {
                 // SAFETY: as the host promises.
                 unsafe { store_state(state, snapshot, true) };
@@ -569,12 +625,12 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: Component, state: *mut FmuStateHandl
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetFMUstate(c: Component, state: FmuStateHandle) -> c_int {
     // SAFETY: `c` is NULL or a live component, as the host promises.
-    guarded(unsafe { slave(c) }, "fmi2SetFMUstate", |slave| {
-        slave.trace(format_args!("fmi2SetFMUstate()"));
+    guarded(unsafe { handle_of(c) }, "fmi2SetFMUstate", |handle| {
+        trace!(handle, "fmi2SetFMUstate()");
         // SAFETY: as the host promises.
         match unsafe { state_ref(state) } {
-            Some(state) => slave.set_fmu_state(state),
-            None => slave.refuse(format_args!("fmi2SetFMUstate: FMUstate is NULL")),
+            Some(state) => handle.set_fmu_state(state),
+            None => handle.refuse(format_args!("fmi2SetFMUstate: FMUstate is NULL")),
         }
     })
 }
@@ -584,12 +640,12 @@ pub unsafe extern "C" fn fmi2SetFMUstate(c: Component, state: FmuStateHandle) ->
 #[no_mangle]
 pub unsafe extern "C" fn fmi2FreeFMUstate(c: Component, state: *mut FmuStateHandle) -> c_int {
     // SAFETY: `c` is NULL or a live component, as the host promises.
-    guarded(unsafe { slave(c) }, "fmi2FreeFMUstate", |slave| {
-        slave.trace(format_args!("fmi2FreeFMUstate()"));
+    guarded(unsafe { handle_of(c) }, "fmi2FreeFMUstate", |handle| {
+        trace!(handle, "fmi2FreeFMUstate()");
         if state.is_null() {
-            return slave.refuse(format_args!("fmi2FreeFMUstate: FMUstate is NULL"));
+            return handle.refuse(format_args!("fmi2FreeFMUstate: FMUstate is NULL"));
         }
-        let allowed = slave.check_fmu_state_call("fmi2FreeFMUstate");
+        let allowed = handle.check_fmu_state_call("fmi2FreeFMUstate");
         if allowed != Status::Ok {
             return allowed;
         }
@@ -613,23 +669,27 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     size: *mut usize,
 ) -> c_int {
     // SAFETY: `c` is NULL or a live component, as the host promises.
-    guarded(unsafe { slave(c) }, "fmi2SerializedFMUstateSize", |slave| {
-        slave.trace(format_args!("fmi2SerializedFMUstateSize()"));
-        // SAFETY: as the host promises.
-        let (state, size) = unsafe { (state_ref(state), size.as_mut()) };
-        let (Some(state), Some(size)) = (state, size) else {
-            return slave.refuse(format_args!(
-                "fmi2SerializedFMUstateSize: FMUstate or size is NULL"
-            ));
-        };
-        match slave.serialize_fmu_state(state) {
-            Ok(bytes) => {
-                *size = bytes.len();
-                Status::Ok
+    guarded(
+        unsafe { handle_of(c) },
+        "fmi2SerializedFMUstateSize",
+        |handle| {
+            trace!(handle, "fmi2SerializedFMUstateSize()");
+            // SAFETY: as the host promises.
+            let (state, size) = unsafe { (state_ref(state), size.as_mut()) };
+            let (Some(state), Some(size)) = (state, size) else {
+                return handle.refuse(format_args!(
+                    "fmi2SerializedFMUstateSize: FMUstate or size is NULL"
+                ));
+            };
+            match handle.serialize_fmu_state(state) {
+                Ok(bytes) => {
+                    *size = bytes.len();
+                    Status::Ok
+                }
+                Err(status) => status,
             }
-            Err(status) => status,
-        }
-    })
+        },
+    )
 }
 
 /// # Safety
@@ -642,21 +702,21 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     size: usize,
 ) -> c_int {
     // SAFETY: `c` is NULL or a live component, as the host promises.
-    guarded(unsafe { slave(c) }, "fmi2SerializeFMUstate", |slave| {
-        slave.trace(format_args!("fmi2SerializeFMUstate(size = {size})"));
+    guarded(unsafe { handle_of(c) }, "fmi2SerializeFMUstate", |handle| {
+        trace!(handle, "fmi2SerializeFMUstate(size = {size})");
         // SAFETY: as the host promises.
         let (state, buffer) = unsafe { (state_ref(state), output_slice(buffer, size)) };
         let (Some(state), Some(buffer)) = (state, buffer) else {
-            return slave.refuse(format_args!(
+            return handle.refuse(format_args!(
                 "fmi2SerializeFMUstate: FMUstate or serializedState is NULL"
             ));
         };
-        match slave.serialize_fmu_state(state) {
+        match handle.serialize_fmu_state(state) {
             Ok(bytes) if bytes.len() == buffer.len() => {
                 buffer.copy_from_slice(&bytes);
                 Status::Ok
             }
-            Ok(bytes) => slave.refuse(format_args!(
+            Ok(bytes) => handle.refuse(format_args!(
                 "fmi2SerializeFMUstate: size = {size}, but the state takes {} bytes (ask \
                  fmi2SerializedFMUstateSize)",
                 bytes.len()
@@ -676,24 +736,28 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     state: *mut FmuStateHandle,
 ) -> c_int {
     // SAFETY: `c` is NULL or a live component, as the host promises.
-    guarded(unsafe { slave(c) }, "fmi2DeSerializeFMUstate", |slave| {
-        slave.trace(format_args!("fmi2DeSerializeFMUstate(size = {size})"));
-        // SAFETY: as the host promises.
-        let bytes = unsafe { input_slice(buffer, size) };
-        let Some(bytes) = bytes.filter(|_| !state.is_null()) else {
-            return slave.refuse(format_args!(
-                "fmi2DeSerializeFMUstate: serializedState or FMUstate is NULL"
-            ));
-        };
-        match slave.deserialize_fmu_state(bytes) {
-            Ok(snapshot) => {
-                // SAFETY: `state` is writable, as the host promises; a new state is made.
-                unsafe { store_state(state, snapshot, false) };
-                Status::Ok
+    guarded(
+        unsafe { handle_of(c) },
+        "fmi2DeSerializeFMUstate",
+        |handle| {
+            trace!(handle, "fmi2DeSerializeFMUstate(size = {size})");
+            // SAFETY: as the host promises.
+            let bytes = unsafe { input_slice(buffer, size) };
+            let Some(bytes) = bytes.filter(|_| !state.is_null()) else {
+                return handle.refuse(format_args!(
+                    "fmi2DeSerializeFMUstate: serializedState or FMUstate is NULL"
+                ));
+            };
+            match handle.deserialize_fmu_state(bytes) {
+                Ok(snapshot) => {
+                    // SAFETY: `state` is writable, as the host promises; a new state is made.
+                    unsafe { store_state(state, snapshot, false) };
+                    Status::Ok
+                }
+                Err(status) => status,
             }
-            Err(status) => status,
-        }
-    })
+        },
+    )
 }
 
 /// # Safety
@@ -710,10 +774,10 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
 ) -> c_int {
     // SAFETY: `c` is NULL or a live component, as the host promises.
     guarded(
-        unsafe { slave(c) },
+        unsafe { handle_of(c) },
         "fmi2GetDirectionalDerivative",
-        |slave| {
-            slave.refuse(format_args!(
+        |handle| {
+            handle.refuse(format_args!(
             "fmi2GetDirectionalDerivative is not supported (providesDirectionalDerivative=\"false\")"
         ))
         },
@@ -732,10 +796,10 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
 ) -> c_int {
     // SAFETY: `c` is NULL or a live component, as the host promises.
     guarded(
-        unsafe { slave(c) },
+        unsafe { handle_of(c) },
         "fmi2SetRealInputDerivatives",
-        |slave| {
-            slave.refuse(format_args!(
+        |handle| {
+            handle.refuse(format_args!(
                 "fmi2SetRealInputDerivatives is not supported (canInterpolateInputs=\"false\"): \
              inputs are held over each step"
             ))
@@ -755,10 +819,10 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
 ) -> c_int {
     // SAFETY: `c` is NULL or a live component, as the host promises.
     guarded(
-        unsafe { slave(c) },
+        unsafe { handle_of(c) },
         "fmi2GetRealOutputDerivatives",
-        |slave| {
-            slave.refuse(format_args!(
+        |handle| {
+            handle.refuse(format_args!(
                 "fmi2GetRealOutputDerivatives is not supported (maxOutputDerivativeOrder=\"0\")"
             ))
         },
@@ -775,12 +839,13 @@ pub unsafe extern "C" fn fmi2DoStep(
     _no_set_fmu_state_prior_to_current_point: Boolean,
 ) -> c_int {
     // SAFETY: `c` is NULL or a live component, as the host promises.
-    guarded(unsafe { slave(c) }, "fmi2DoStep", |slave| {
-        slave.trace(format_args!(
+    guarded(unsafe { handle_of(c) }, "fmi2DoStep", |handle| {
+        trace!(
+            handle,
             "fmi2DoStep(currentCommunicationPoint = {current_communication_point}, \
              communicationStepSize = {communication_step_size})"
-        ));
-        slave.do_step(current_communication_point, communication_step_size)
+        );
+        handle.do_step(current_communication_point, communication_step_size)
     })
 }
 
@@ -789,8 +854,8 @@ pub unsafe extern "C" fn fmi2DoStep(
 #[no_mangle]
 pub unsafe extern "C" fn fmi2CancelStep(c: Component) -> c_int {
     // SAFETY: `c` is NULL or a live component, as the host promises.
-    guarded(unsafe { slave(c) }, "fmi2CancelStep", |slave| {
-        slave.refuse(format_args!(
+    guarded(unsafe { handle_of(c) }, "fmi2CancelStep", |handle| {
+        handle.refuse(format_args!(
             "fmi2CancelStep: illegal call sequence: steps are synchronous, none is in progress"
         ))
     })
@@ -807,13 +872,13 @@ unsafe fn get_status<T>(
     convert: fn(StatusAnswer) -> Option<T>,
 ) -> c_int {
     // SAFETY: `c` is NULL or a live component, as the host promises.
-    guarded(unsafe { slave(c) }, query.function, |slave| {
-        slave.trace(format_args!("{}(kind = {})", query.function, query.kind));
+    guarded(unsafe { handle_of(c) }, query.function, |handle| {
+        trace!(handle, "{}(kind = {})", query.function, query.kind);
         // SAFETY: as the host promises.
         let Some(value) = (unsafe { value.as_mut() }) else {
-            return slave.refuse(format_args!("{}: value is NULL", query.function));
+            return handle.refuse(format_args!("{}: value is NULL", query.function));
         };
-        match slave.status(query).map(convert) {
+        match handle.status(query).map(convert) {
             Ok(Some(answer)) => {
                 *value = answer;
                 Status::Ok

@@ -64,7 +64,10 @@ pub trait Slave {
     fn status(&mut self, query: StatusQuery) -> Result<StatusAnswer, Status>;
     /// Logs a refused call (bad pointer, unsupported function) and returns `fmi2Error`.
     fn refuse(&mut self, message: fmt::Arguments) -> Status;
-    /// Traces a call under `logCalls`; formats nothing when that category is off.
+    /// Whether calls are traced (`logCalls` is on); the FFI layer asks after every change of
+    /// the logging settings and skips [`Slave::trace`] while it is off.
+    fn traces_calls(&self) -> bool;
+    /// Traces a call under `logCalls`.
     fn trace(&self, message: fmt::Arguments);
     /// After a panic was caught: the instance is unusable until freed.
     fn report_panic(&mut self, function: &str, payload: &(dyn Any + Send));
@@ -78,6 +81,9 @@ pub struct Instance<M: Model> {
     stop_time: Option<f64>,
     /// Set by anything that may change the outputs; they are recomputed on the next read.
     outputs_stale: bool,
+    /// The first output that was not finite when the outputs were last computed, so that the
+    /// check runs once per computation rather than on every read and step.
+    non_finite_output: Option<M::Real>,
     model: M,
 }
 
@@ -113,6 +119,7 @@ impl<M: Model> Instance<M> {
             start_time: 0.0,
             stop_time: None,
             outputs_stale: true,
+            non_finite_output: None,
             model: model_with_start_values(),
         };
         instance.event(format_args!(
@@ -150,6 +157,11 @@ impl<M: Model> Instance<M> {
             }
             self.model.update_outputs(self.time);
             self.outputs_stale = false;
+            let model = &mut self.model;
+            self.non_finite_output = M::Real::OUTPUTS
+                .iter()
+                .copied()
+                .find(|&v| !model.real(v).is_finite());
         }
     }
 
@@ -157,13 +169,13 @@ impl<M: Model> Instance<M> {
     /// nothing goes on from a NaN.
     fn refresh_finite(&mut self, function: &str) -> Result<(), Status> {
         self.refresh();
-        for &v in M::Real::OUTPUTS {
-            let value = *self.model.real(v);
-            if !value.is_finite() {
-                return Err(self.non_finite(function, v.info().name, value));
+        match self.non_finite_output {
+            Some(v) => {
+                let value = *self.model.real(v);
+                Err(self.non_finite(function, v.info().name, value))
             }
+            None => Ok(()),
         }
-        Ok(())
     }
 
     fn non_finite(&self, function: &str, name: &str, value: f64) -> Status {
@@ -215,9 +227,43 @@ impl<M: Model> Instance<M> {
         }
     }
 
+    /// Sets the values, all or none. The master's every-step case, inputs with admissible
+    /// values, costs one check per value here; everything else takes [`Self::set_checked`],
+    /// which applies the full rules and says what is wrong.
+    #[inline]
+    fn set_values<V: Variable, I: Copy>(
+        &mut self,
+        function: &str,
+        vrs: &[u32],
+        values: &[I],
+        convert: fn(I) -> V::Value,
+        slot: fn(&mut M, V) -> &mut V::Value,
+    ) -> Status {
+        let inputs_only = Call::SetValues.allowed_in(self.lifecycle)
+            && vrs.iter().zip(values).all(|(&vr, &value)| {
+                V::from_value_reference(vr).is_some_and(|variable| {
+                    let info = variable.info();
+                    info.causality == Causality::Input && convert(value).admissible(info)
+                })
+            });
+        if !inputs_only {
+            return self.set_checked(function, vrs, values, convert, slot);
+        }
+        let mut stales = false;
+        for (&vr, &value) in vrs.iter().zip(values) {
+            if let Some(variable) = V::from_value_reference(vr) {
+                stales |= variable.info().affects_outputs;
+                *slot(&mut self.model, variable) = convert(value);
+            }
+        }
+        self.outputs_stale |= stales;
+        Status::Ok
+    }
+
     /// Checks every value first and changes nothing unless all are accepted; a tunable
     /// parameter changed during the run must also pass the model's parameter check.
-    fn set_values<V: Variable, I: Copy>(
+    #[inline(never)]
+    fn set_checked<V: Variable, I: Copy>(
         &mut self,
         function: &str,
         vrs: &[u32],
@@ -491,7 +537,7 @@ impl<M: Model> Slave for Instance<M> {
                 M::Real::from_value_reference(vr).map(|v| *s.model.real(v))
             }
         });
-        if status != Status::Ok {
+        if status != Status::Ok || self.non_finite_output.is_none() {
             return status;
         }
         // a requested output that is not finite is an error, never a silent NaN
@@ -620,12 +666,15 @@ impl<M: Model> Slave for Instance<M> {
             return status;
         }
         let t = current_communication_point;
-        if !(step.is_finite() && step > 0.0) {
+        // each check compares exactly first, so that a regular step pays no tolerance
+        if !(step > 0.0 && step < f64::INFINITY) {
             return self.log.error(format_args!(
                 "{function}: communicationStepSize = {step:?} must be finite and > 0"
             ));
         }
-        if !t.is_finite() || (t - self.time).abs() > same_instant_tolerance(self.time, step) {
+        if t != self.time
+            && !(t.is_finite() && (t - self.time).abs() <= same_instant_tolerance(self.time, step))
+        {
             return self.log.error(format_args!(
                 "{function}: currentCommunicationPoint = {t:?} does not match the FMU's \
                  time {:?}",
@@ -633,7 +682,7 @@ impl<M: Model> Slave for Instance<M> {
             ));
         }
         if let Some(stop) = self.stop_time {
-            if t + step > stop + same_instant_tolerance(stop, step) {
+            if t + step > stop && t + step > stop + same_instant_tolerance(stop, step) {
                 return self.log.error(format_args!(
                     "{function}: a step to t = {:?} goes past the stop time {stop:?} set \
                      in fmi2SetupExperiment",
@@ -692,7 +741,10 @@ impl<M: Model> Slave for Instance<M> {
         self.log.error(message)
     }
 
-    #[inline]
+    fn traces_calls(&self) -> bool {
+        self.log.is_on(Category::Calls)
+    }
+
     fn trace(&self, message: fmt::Arguments) {
         self.log.emit(Category::Calls, Status::Ok, message);
     }

@@ -49,7 +49,11 @@ pub trait Variable: Copy + 'static {
 pub trait VariableValue: Copy + PartialOrd + fmt::Debug + 'static {
     /// The FMI type's name, for messages.
     const TYPE_NAME: &'static str;
-    /// Why `self` cannot be set at all (so the previous value is kept), if it cannot.
+    /// Whether `self` can be set at all; a value that cannot keeps the previous one.
+    fn admissible(self, info: &VariableInfo<Self>) -> bool;
+    /// Why `self` cannot be set, if it cannot: the message for a refused [`admissible`].
+    ///
+    /// [`admissible`]: VariableValue::admissible
     fn refusal(self, info: &VariableInfo<Self>) -> Option<String>;
     /// Why `self` cannot start a simulation, checked when initialization ends.
     fn parameter_problem(self, info: &VariableInfo<Self>) -> Option<String> {
@@ -57,10 +61,12 @@ pub trait VariableValue: Copy + PartialOrd + fmt::Debug + 'static {
     }
 }
 
+fn in_range<T: VariableValue>(value: T, info: &VariableInfo<T>) -> bool {
+    info.min.is_none_or(|min| value >= min) && info.max.is_none_or(|max| value <= max)
+}
+
 fn out_of_range<T: VariableValue>(value: T, info: &VariableInfo<T>) -> Option<String> {
-    let below = info.min.is_some_and(|min| value < min);
-    let above = info.max.is_some_and(|max| value > max);
-    (below || above).then(|| {
+    (!in_range(value, info)).then(|| {
         let bound = |b: Option<T>| b.map_or("..".to_owned(), |b| format!("{b:?}"));
         format!(
             "{} = {value:?} is outside its declared range [{}, {}]",
@@ -75,9 +81,13 @@ impl VariableValue for f64 {
     const TYPE_NAME: &'static str = "Real";
     /// Real inputs must be finite when set; Real parameters are checked as a whole when
     /// initialization ends, so a tool may set them in any order.
+    #[inline]
+    fn admissible(self, info: &VariableInfo<f64>) -> bool {
+        info.causality != Causality::Input || self.is_finite()
+    }
+
     fn refusal(self, info: &VariableInfo<f64>) -> Option<String> {
-        (info.causality == Causality::Input && !self.is_finite())
-            .then(|| format!("{} = {self:?} is not a finite number", info.name))
+        (!self.admissible(info)).then(|| format!("{} = {self:?} is not a finite number", info.name))
     }
 
     fn parameter_problem(self, info: &VariableInfo<f64>) -> Option<String> {
@@ -92,6 +102,11 @@ impl VariableValue for f64 {
 impl VariableValue for i32 {
     const TYPE_NAME: &'static str = "Integer";
     /// Integers and enumerations outside their declared range never reach the model.
+    #[inline]
+    fn admissible(self, info: &VariableInfo<i32>) -> bool {
+        in_range(self, info)
+    }
+
     fn refusal(self, info: &VariableInfo<i32>) -> Option<String> {
         out_of_range(self, info)
     }
@@ -99,6 +114,11 @@ impl VariableValue for i32 {
 
 impl VariableValue for bool {
     const TYPE_NAME: &'static str = "Boolean";
+    #[inline]
+    fn admissible(self, _: &VariableInfo<bool>) -> bool {
+        true
+    }
+
     fn refusal(self, _: &VariableInfo<bool>) -> Option<String> {
         None
     }
