@@ -475,6 +475,13 @@ fn ratio(plant: &Binary, controller: &Binary) {
         "| ratio FMI / direct (median of the {RUNS} interleaved pairs) | {:.2} |",
         median(ratios)
     );
+    // for benches/fmpy_master.py, which puts it against the Python master's time per step
+    let figures = format!(
+        "{{\"fmi_ns_per_step\": {}, \"direct_ns_per_step\": {}}}\n",
+        fmi / STEPS as f64 * 1e9,
+        direct / STEPS as f64 * 1e9
+    );
+    std::fs::write(root().join("target/closed_loop.json"), figures).unwrap();
 }
 
 fn scaling(plant: &Binary, controller: &Binary) {

@@ -12,12 +12,15 @@ the SSP's connections, and the master can reproduce it for comparisons.
 from __future__ import annotations
 
 import time as clock
+from ctypes import c_double, c_int, c_size_t, c_void_p
+from functools import partial
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 from fmpy import extract, read_model_description
-from fmpy.fmi2 import FMU2Slave
+from fmpy.fmi1 import FMICallException
+from fmpy.fmi2 import FMU2Slave, fmi2Integer, fmi2Real, fmi2True, fmi2ValueReference, fmi2Warning
 
 ROOT = Path(__file__).resolve().parents[1]
 PLANT_FMU = ROOT / "dist" / "SwitchedManipulator.fmu"
@@ -78,10 +81,10 @@ class Slave:
         else:
             raise TypeError(f"{name} has type {kind}")
 
-    def free(self) -> None:
+    def free(self, terminate: bool = True) -> None:
         """Terminates only an initialized instance, so that a refused set-up is the error
-        the caller sees."""
-        if self.initialized:
+        the caller sees; fmi2FreeInstance is allowed in every state."""
+        if terminate and self.initialized:
             self.fmu.terminate()
         self.fmu.freeInstance()
 
@@ -129,9 +132,14 @@ def run(
         began = clock.perf_counter()
         record = _loop(plant, controller, start, step, steps, coupling == "jacobi")
         wall = clock.perf_counter() - began
-    finally:
-        plant.free()
-        controller.free()
+    except BaseException:
+        # an instance whose call failed is in state Error, where fmi2Terminate is illegal:
+        # free both without it, so that the failure is the error the caller sees
+        plant.free(terminate=False)
+        controller.free(terminate=False)
+        raise
+    plant.free()
+    controller.free()
     settings = {
         "plant": plant_values,
         "controller": controller_values,
@@ -143,28 +151,84 @@ def run(
     return Result(dict(zip(SIGNALS, record.T)), steps, stop, wall, settings)
 
 
+# the values that cross the connections each step, in one buffer that the FMUs read and write
+# in place: a getter writes a run of it, the setter downstream reads the start of that run
+EXCHANGED = ("theta", "omega", "f", "u", "e", "e_dot", "s", "f_hat", "x_hat")
+
+
+class _Exchange:
+    """The loop's FMI calls with their arguments converted to C values once.
+
+    FMU2Slave.getReal and friends allocate two ctypes arrays and a list per call, and the
+    prototypes behind them convert every argument again; at 8 calls per step that was most of
+    the master's own cost. Here each call is a ``functools.partial`` of the same C function of
+    the same loaded library, taken as a function object of its own (``dll[name]`` is a new
+    one, so fmpy's keep their prototypes), with arguments that are already C values: a
+    component pointer, value references, a size and a pointer into the exchange buffer."""
+
+    def __init__(self, buffer: np.ndarray):
+        self.buffer = buffer
+        self.mode = (fmi2Integer * 1)()
+
+    def real(self, slave: Slave, name: str, variables: tuple[str, ...]):
+        """Gets or sets `variables`, which sit in this order in the buffer."""
+        first = EXCHANGED.index(variables[0])
+        assert EXCHANGED[first:first + len(variables)] == variables
+        pointer = c_void_p(self.buffer.ctypes.data + first * self.buffer.itemsize)
+        return _call(slave, name, variables, pointer)
+
+    def sigma(self, slave: Slave, name: str):
+        return _call(slave, name, ("sigma",), self.mode)
+
+
+def _call(slave: Slave, name: str, variables: tuple[str, ...], values):
+    function = slave.fmu.dll[name]
+    function.restype = c_int
+    references = (fmi2ValueReference * len(variables))(*(slave.vr(v) for v in variables))
+    return name, partial(function, c_void_p(slave.fmu.component), references, c_size_t(len(variables)), values)
+
+
 def _loop(plant: Slave, controller: Slave, start: float, step: float, steps: int, jacobi: bool) -> np.ndarray:
-    p, c = plant.fmu, controller.fmu
-    plant_reals = [plant.vr(n) for n in ("theta", "omega", "f")]
-    plant_sigma = [plant.vr("sigma")]
-    controller_measurements = [controller.vr("theta"), controller.vr("omega")]
-    controller_sigma = [controller.vr("sigma")]
-    controller_outputs = [controller.vr(n) for n in ("u", "e", "e_dot", "s", "f_hat", "x_hat")]
-    plant_u = [plant.vr("u")]
-    record = np.empty((steps + 1, len(SIGNALS)))
+    exchanged = np.zeros(len(EXCHANGED))
+    exchange = _Exchange(exchanged)
+    get_measured = exchange.real(plant, "fmi2GetReal", ("theta", "omega", "f"))
+    get_mode = exchange.sigma(plant, "fmi2GetInteger")
+    set_measured = exchange.real(controller, "fmi2SetReal", ("theta", "omega"))
+    set_mode = exchange.sigma(controller, "fmi2SetInteger")
+    get_control = exchange.real(controller, "fmi2GetReal", ("u", "e", "e_dot", "s", "f_hat", "x_hat"))
+    set_control = exchange.real(plant, "fmi2SetReal", ("u",))
+    if jacobi:
+        calls = (get_measured, get_mode, get_control, set_measured, set_mode, set_control)
+    else:
+        calls = (get_measured, get_mode, set_measured, set_mode, get_control, set_control)
+    do_steps = []
+    for slave in (plant, controller):
+        function = slave.fmu.dll["fmi2DoStep"]
+        function.restype = c_int
+        do_steps.append(partial(function, c_void_p(slave.fmu.component)))
+    h, no_prior_state = c_double(step), c_int(fmi2True)
+
+    record = np.empty((steps + 1, len(EXCHANGED)))
+    modes = np.empty(steps + 1, dtype=np.int32)
+    mode = exchange.mode
     for k in range(steps + 1):
-        t = start + k * step
-        theta, omega, f = p.getReal(plant_reals)
-        sigma = p.getInteger(plant_sigma)
-        if jacobi:
-            u, e, e_dot, s, f_hat, x_hat = c.getReal(controller_outputs)
-        c.setReal(controller_measurements, [theta, omega])
-        c.setInteger(controller_sigma, sigma)
-        if not jacobi:
-            u, e, e_dot, s, f_hat, x_hat = c.getReal(controller_outputs)
-        p.setReal(plant_u, [u])
-        record[k] = (t, theta, omega, sigma[0], f, theta + e, u, e, e_dot, s, f_hat, x_hat)
+        for name, call in calls:
+            status = call()
+            if status > fmi2Warning:
+                raise FMICallException(function=name, status=status)
+        record[k] = exchanged
+        modes[k] = mode[0]
         if k < steps:
-            p.doStep(t, step)
-            c.doStep(t, step)
-    return record
+            t = c_double(start + k * step)
+            for do_step in do_steps:
+                status = do_step(t, h, no_prior_state)
+                if status > fmi2Warning:
+                    raise FMICallException(function="fmi2DoStep", status=status)
+    column = dict(zip(EXCHANGED, record.T))
+    signals = {
+        "time": start + np.arange(steps + 1) * step,
+        "sigma": modes.astype(float),
+        "r": column["theta"] + column["e"],
+        **column,
+    }
+    return np.column_stack([signals[name] for name in SIGNALS])

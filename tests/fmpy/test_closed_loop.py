@@ -5,6 +5,7 @@ import functools
 
 import numpy as np
 import pytest
+from fmpy.fmi1 import FMICallException
 
 import monolithic
 from smc_cosim import master, scenarios
@@ -72,6 +73,12 @@ def test_master_reports_the_users_mistake_not_a_follow_up_error():
         master.run(plant_values={"tau_d": 3.0}, stop=0.01)
     with pytest.raises(ValueError, match="the items are periodic, random, external"):
         master.run(plant_values={"switching_law": "sometimes"}, stop=0.01)
+
+    # k1 h beyond what the observer can propagate: the first step fails, and that failure,
+    # not the refused fmi2Terminate of an instance in state Error, reaches the caller
+    with pytest.raises(FMICallException, match="fmi2DoStep failed with status 3") as failure:
+        master.run(controller_values={"k1": 1e30}, stop=0.01)
+    assert failure.value.function == "fmi2DoStep"
 
 
 CONTAINER = master.ROOT / "dist" / "ClosedLoop.fmu"
