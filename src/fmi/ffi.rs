@@ -13,7 +13,7 @@ use super::fmu_state::FmuState;
 use super::instance::{AnswerType, Slave, StatusAnswer, StatusQuery};
 use super::logging::Category;
 use super::Status;
-use crate::models;
+use crate::models::{self, AnyInstance};
 use std::ffi::{c_char, c_int, c_void, CStr, CString};
 use std::ops::{Deref, DerefMut};
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -88,15 +88,15 @@ fn c_text(text: &str) -> CString {
 }
 
 /// What a component points to: the instance, and whether it traces calls (`logCalls`). The
-/// switch is kept here, beside the pointer, so that with tracing off a call neither builds its
-/// trace message nor makes a virtual call to drop it (see [`trace!`]).
+/// switch is kept here, beside the instance, so that with tracing off a call does not even
+/// build its trace message (see [`trace!`]).
 struct Handle {
-    slave: Box<dyn Slave>,
+    slave: AnyInstance,
     traces_calls: bool,
 }
 
 impl Handle {
-    fn new(slave: Box<dyn Slave>) -> Self {
+    fn new(slave: AnyInstance) -> Self {
         let traces_calls = slave.traces_calls();
         Handle {
             slave,
@@ -107,15 +107,15 @@ impl Handle {
 
 /// The instance's own functions are reached through the handle.
 impl Deref for Handle {
-    type Target = dyn Slave;
-    fn deref(&self) -> &(dyn Slave + 'static) {
-        self.slave.as_ref()
+    type Target = AnyInstance;
+    fn deref(&self) -> &AnyInstance {
+        &self.slave
     }
 }
 
 impl DerefMut for Handle {
-    fn deref_mut(&mut self) -> &mut (dyn Slave + 'static) {
-        self.slave.as_mut()
+    fn deref_mut(&mut self) -> &mut AnyInstance {
+        &mut self.slave
     }
 }
 
@@ -405,15 +405,15 @@ unsafe fn get_values<T>(
     vr: *const u32,
     nvr: usize,
     value: *mut T,
-    get: impl FnOnce(&mut dyn Slave, &[u32], &mut [T]) -> Status,
+    get: impl FnOnce(&mut AnyInstance, &[u32], &mut [T]) -> Status,
 ) -> c_int {
     // SAFETY: `c` is NULL or a live component, as the host promises.
-    guarded(unsafe { handle_of(c) }, function, |handle| {
+    guarded(unsafe { handle_of(c) }, function, move |handle| {
         trace!(handle, "{function}(nvr = {nvr})");
         // SAFETY: as the host promises.
         let (vrs, values) = unsafe { (input_slice(vr, nvr), output_slice(value, nvr)) };
         match (vrs, values) {
-            (Some(vrs), Some(values)) => get(&mut **handle, vrs, values),
+            (Some(vrs), Some(values)) => get(handle, vrs, values),
             _ => handle.refuse(format_args!(
                 "{function}: vr or value is NULL with nvr = {nvr}"
             )),
@@ -432,15 +432,15 @@ unsafe fn set_values<T>(
     vr: *const u32,
     nvr: usize,
     value: *const T,
-    set: impl FnOnce(&mut dyn Slave, &[u32], &[T]) -> Status,
+    set: impl FnOnce(&mut AnyInstance, &[u32], &[T]) -> Status,
 ) -> c_int {
     // SAFETY: `c` is NULL or a live component, as the host promises.
-    guarded(unsafe { handle_of(c) }, function, |handle| {
+    guarded(unsafe { handle_of(c) }, function, move |handle| {
         trace!(handle, "{function}(nvr = {nvr})");
         // SAFETY: as the host promises.
         let (vrs, values) = unsafe { (input_slice(vr, nvr), input_slice(value, nvr)) };
         match (vrs, values) {
-            (Some(vrs), Some(values)) => set(&mut **handle, vrs, values),
+            (Some(vrs), Some(values)) => set(handle, vrs, values),
             _ => handle.refuse(format_args!(
                 "{function}: vr or value is NULL with nvr = {nvr}"
             )),

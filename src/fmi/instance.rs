@@ -38,7 +38,8 @@ const DO_STEP_STATUS: i32 = 0;
 const LAST_SUCCESSFUL_TIME: i32 = 2;
 const TERMINATED: i32 = 3;
 
-/// What the FFI layer calls; object safe, so one binary can serve several models.
+/// What the FFI layer calls. One binary serves several models through an enum of their
+/// instances made by [`slave_enum!`], so that every call is a match and no virtual call.
 pub trait Slave {
     fn set_debug_logging(&mut self, logging_on: bool, categories: &[&str]) -> Status;
     fn setup_experiment(&mut self, start_time: f64, stop_time: Option<f64>) -> Status;
@@ -71,6 +72,91 @@ pub trait Slave {
     fn trace(&self, message: fmt::Arguments);
     /// After a panic was caught: the instance is unusable until freed.
     fn report_panic(&mut self, function: &str, payload: &(dyn Any + Send));
+}
+
+/// Declares an enum with one variant per model, `Model(Instance<Model>)`, and implements
+/// [`Slave`] for it by forwarding each call to the variant's instance. The match inlines, so
+/// an FMI function costs what the instance's own code costs. A method added to [`Slave`] must
+/// be added here too; the compiler says so.
+#[macro_export]
+macro_rules! slave_enum {
+    ($(#[$meta:meta])* $vis:vis enum $name:ident { $($model:ident),+ $(,)? }) => {
+        $(#[$meta])*
+        $vis enum $name {
+            $($model($crate::fmi::Instance<$model>)),+
+        }
+
+        $(
+            impl From<$crate::fmi::Instance<$model>> for $name {
+                fn from(instance: $crate::fmi::Instance<$model>) -> Self {
+                    $name::$model(instance)
+                }
+            }
+        )+
+
+        impl $crate::fmi::Slave for $name {
+            $crate::slave_enum!(@forward_mut $name [$($model),+]
+                fn set_debug_logging(logging_on: bool, categories: &[&str]) -> $crate::fmi::Status;
+                fn setup_experiment(start_time: f64, stop_time: Option<f64>) -> $crate::fmi::Status;
+                fn enter_initialization_mode() -> $crate::fmi::Status;
+                fn exit_initialization_mode() -> $crate::fmi::Status;
+                fn terminate() -> $crate::fmi::Status;
+                fn reset() -> $crate::fmi::Status;
+                fn get_real(vrs: &[u32], values: &mut [f64]) -> $crate::fmi::Status;
+                fn get_integer(vrs: &[u32], values: &mut [i32]) -> $crate::fmi::Status;
+                fn get_boolean(vrs: &[u32], values: &mut [i32]) -> $crate::fmi::Status;
+                fn get_string(vrs: &[u32]) -> $crate::fmi::Status;
+                fn set_real(vrs: &[u32], values: &[f64]) -> $crate::fmi::Status;
+                fn set_integer(vrs: &[u32], values: &[i32]) -> $crate::fmi::Status;
+                fn set_boolean(vrs: &[u32], values: &[i32]) -> $crate::fmi::Status;
+                fn set_string(vrs: &[u32]) -> $crate::fmi::Status;
+                fn get_fmu_state() -> Result<$crate::fmi::FmuState, $crate::fmi::Status>;
+                fn set_fmu_state(state: &$crate::fmi::FmuState) -> $crate::fmi::Status;
+                fn check_fmu_state_call(function: &str) -> $crate::fmi::Status;
+                fn serialize_fmu_state(
+                    state: &$crate::fmi::FmuState
+                ) -> Result<Vec<u8>, $crate::fmi::Status>;
+                fn deserialize_fmu_state(
+                    bytes: &[u8]
+                ) -> Result<$crate::fmi::FmuState, $crate::fmi::Status>;
+                fn do_step(current_communication_point: f64, step: f64) -> $crate::fmi::Status;
+                fn status(
+                    query: $crate::fmi::StatusQuery
+                ) -> Result<$crate::fmi::StatusAnswer, $crate::fmi::Status>;
+                fn refuse(message: ::std::fmt::Arguments) -> $crate::fmi::Status;
+                fn report_panic(function: &str, payload: &(dyn ::std::any::Any + Send)) -> ();
+            );
+            $crate::slave_enum!(@forward_ref $name [$($model),+]
+                fn traces_calls() -> bool;
+                fn trace(message: ::std::fmt::Arguments) -> ();
+            );
+        }
+    };
+    (@forward_mut $name:ident $models:tt
+        $(fn $method:ident($($arg:ident: $type:ty),*) -> $result:ty;)+
+    ) => {
+        $(
+            #[inline]
+            fn $method(&mut self $(, $arg: $type)*) -> $result {
+                $crate::slave_enum!(@match self $name $models $method ($($arg),*))
+            }
+        )+
+    };
+    (@forward_ref $name:ident $models:tt
+        $(fn $method:ident($($arg:ident: $type:ty),*) -> $result:ty;)+
+    ) => {
+        $(
+            #[inline]
+            fn $method(&self $(, $arg: $type)*) -> $result {
+                $crate::slave_enum!(@match self $name $models $method ($($arg),*))
+            }
+        )+
+    };
+    (@match $instance:ident $name:ident [$($model:ident),+] $method:ident $arguments:tt) => {
+        match $instance {
+            $($name::$model(instance) => instance.$method $arguments),+
+        }
+    };
 }
 
 pub struct Instance<M: Model> {
@@ -147,26 +233,32 @@ impl<M: Model> Instance<M> {
 
     /// Brings the outputs up to date; in the initialization phases the internal states
     /// follow the parameters too.
+    #[inline]
     fn refresh(&mut self) {
         if self.outputs_stale {
-            if matches!(
-                self.lifecycle,
-                Lifecycle::Instantiated | Lifecycle::InitializationMode
-            ) {
-                self.model.initialize(self.start_time);
-            }
-            self.model.update_outputs(self.time);
-            self.outputs_stale = false;
-            let model = &mut self.model;
-            self.non_finite_output = M::Real::OUTPUTS
-                .iter()
-                .copied()
-                .find(|&v| !model.real(v).is_finite());
+            self.recompute_outputs();
         }
+    }
+
+    fn recompute_outputs(&mut self) {
+        if matches!(
+            self.lifecycle,
+            Lifecycle::Instantiated | Lifecycle::InitializationMode
+        ) {
+            self.model.initialize(self.start_time);
+        }
+        self.model.update_outputs(self.time);
+        self.outputs_stale = false;
+        let model = &mut self.model;
+        self.non_finite_output = M::Real::OUTPUTS
+            .iter()
+            .copied()
+            .find(|&v| !model.real(v).is_finite());
     }
 
     /// The outputs brought up to date, or an error naming the first that is not finite:
     /// nothing goes on from a NaN.
+    #[inline]
     fn refresh_finite(&mut self, function: &str) -> Result<(), Status> {
         self.refresh();
         match self.non_finite_output {
@@ -667,7 +759,7 @@ impl<M: Model> Slave for Instance<M> {
         }
         let t = current_communication_point;
         // each check compares exactly first, so that a regular step pays no tolerance
-        if !(step > 0.0 && step < f64::INFINITY) {
+        if !(step > 0.0 && step <= f64::MAX) {
             return self.log.error(format_args!(
                 "{function}: communicationStepSize = {step:?} must be finite and > 0"
             ));

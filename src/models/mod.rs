@@ -1,6 +1,7 @@
 //! The FMUs this binary implements. The packager copies the one library into each archive
 //! under the model's identifier; `fmi2Instantiate` picks the model by the GUID it is given.
-//! Adding a model means a glue module and a line in [`MODELS`]; the FMI layer is untouched.
+//! Adding a model means a glue module, its name in [`AnyInstance`] and a line in [`MODELS`];
+//! the FMI layer is untouched.
 
 mod smc_do_controller;
 mod switched_manipulator;
@@ -10,16 +11,24 @@ pub use smc_do_controller::{
 };
 pub use switched_manipulator::{Integer as PlantInteger, Real as PlantReal, SwitchedManipulator};
 
-use crate::fmi::{Instance, Logger, Model, Slave};
+use crate::fmi::{Instance, Logger, Model};
+
+crate::slave_enum! {
+    /// An instance of any model of this binary; what the FFI layer holds behind a component.
+    pub enum AnyInstance { SwitchedManipulator, SmcDoController }
+}
 
 pub struct ModelEntry {
     pub identifier: &'static str,
     pub guid: &'static str,
     pub log_categories: &'static [&'static str],
-    pub create: fn(Logger, bool) -> Box<dyn Slave>,
+    pub create: fn(Logger, bool) -> AnyInstance,
 }
 
-const fn entry<M: Model>() -> ModelEntry {
+const fn entry<M: Model>() -> ModelEntry
+where
+    Instance<M>: Into<AnyInstance>,
+{
     ModelEntry {
         identifier: M::MODEL_IDENTIFIER,
         guid: M::GUID,
@@ -28,8 +37,11 @@ const fn entry<M: Model>() -> ModelEntry {
     }
 }
 
-fn create<M: Model>(logger: Logger, logging_on: bool) -> Box<dyn Slave> {
-    Box::new(Instance::<M>::new(logger, logging_on))
+fn create<M: Model>(logger: Logger, logging_on: bool) -> AnyInstance
+where
+    Instance<M>: Into<AnyInstance>,
+{
+    Instance::<M>::new(logger, logging_on).into()
 }
 
 pub const MODELS: &[ModelEntry] = &[entry::<SwitchedManipulator>(), entry::<SmcDoController>()];
