@@ -357,8 +357,9 @@ fn resident_bytes() -> f64 {
 }
 
 /// The sections of this bench; `cargo bench --bench closed_loop -- ratio` runs only those
-/// named (for a profiler), no name runs them all.
-const SECTIONS: [&str; 5] = ["memory", "ratio", "scaling", "threads", "peer"];
+/// named, no name runs them all but `once`, which runs each loop once for an instruction
+/// counter (benches/instructions.sh).
+const SECTIONS: [&str; 6] = ["memory", "ratio", "scaling", "threads", "peer", "once"];
 
 fn main() {
     let chosen: Vec<String> = std::env::args()
@@ -368,7 +369,8 @@ fn main() {
     if let Some(unknown) = chosen.iter().find(|c| !SECTIONS.contains(&c.as_str())) {
         panic!("unknown section {unknown:?}; the sections are {SECTIONS:?}");
     }
-    let runs_section = |name: &str| chosen.is_empty() || chosen.iter().any(|c| c == name);
+    let runs_section =
+        |name: &str| (chosen.is_empty() && name != "once") || chosen.iter().any(|c| c == name);
     let scratch = std::env::temp_dir().join(format!("smc-fmu-bench-{}", std::process::id()));
     std::fs::create_dir_all(&scratch).unwrap();
     let plant = load("SwitchedManipulator", SwitchedManipulator::GUID, &scratch);
@@ -382,6 +384,11 @@ fn main() {
     }
     if runs_section("ratio") {
         ratio(&plant, &controller);
+    }
+    if runs_section("once") {
+        let theta = fmi_loop(&plant, &controller, STEPS);
+        assert_eq!(theta.to_bits(), direct_loop(STEPS).to_bits());
+        println!("| steps in one run of each loop | {STEPS} |");
     }
     if runs_section("scaling") {
         scaling(&plant, &controller);

@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
 # The benchmarks, apart from the tests: the model cores (criterion), the native closed loop
-# through the FMI C ABI against the direct loop, scaling and memory, and the Python side.
+# through the FMI C ABI against the direct loop (times, and instructions counted by
+# callgrind), scaling and memory, and the Python side.
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 
+# valgrind: the instruction counts of the native loops
+ensure_debian_packages valgrind
 package_fmus
 ensure_python
 python -m smc_cosim.container > /dev/null
@@ -19,5 +22,7 @@ step "Model cores (criterion)"
 cargo bench --quiet --bench cores
 step "Native closed loop, scaling, memory"
 cargo bench --quiet --bench closed_loop
+step "Instructions per step of the native loops (callgrind)"
+bash benches/instructions.sh
 step "Python side"
 python benches/fmpy_master.py
