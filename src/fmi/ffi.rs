@@ -414,11 +414,18 @@ unsafe fn get_values<T>(
         let (vrs, values) = unsafe { (input_slice(vr, nvr), output_slice(value, nvr)) };
         match (vrs, values) {
             (Some(vrs), Some(values)) => get(handle, vrs, values),
-            _ => handle.refuse(format_args!(
-                "{function}: vr or value is NULL with nvr = {nvr}"
-            )),
+            _ => refuse_null_arrays(handle, function, nvr),
         }
     })
+}
+
+/// Out of line, so that the getters and setters keep nothing in memory for this message.
+#[cold]
+#[inline(never)]
+fn refuse_null_arrays(handle: &mut Handle, function: &str, nvr: usize) -> Status {
+    handle.refuse(format_args!(
+        "{function}: vr or value is NULL with nvr = {nvr}"
+    ))
 }
 
 /// Shared shape of the setters.
@@ -441,9 +448,7 @@ unsafe fn set_values<T>(
         let (vrs, values) = unsafe { (input_slice(vr, nvr), input_slice(value, nvr)) };
         match (vrs, values) {
             (Some(vrs), Some(values)) => set(handle, vrs, values),
-            _ => handle.refuse(format_args!(
-                "{function}: vr or value is NULL with nvr = {nvr}"
-            )),
+            _ => refuse_null_arrays(handle, function, nvr),
         }
     })
 }

@@ -38,6 +38,14 @@ const DO_STEP_STATUS: i32 = 0;
 const LAST_SUCCESSFUL_TIME: i32 = 2;
 const TERMINATED: i32 = 3;
 
+/// Why `fmi2DoStep` refuses a step before taking it.
+#[derive(Clone, Copy, Debug)]
+enum StepRefusal {
+    StepSize,
+    NotTheFmusTime,
+    PastTheStopTime(f64),
+}
+
 /// What the FFI layer calls. One binary serves several models through an enum of their
 /// instances made by [`slave_enum!`], so that every call is a match and no virtual call.
 pub trait Slave {
@@ -220,15 +228,22 @@ impl<M: Model> Instance<M> {
         self.log.emit(Category::Events, Status::Ok, message);
     }
 
+    #[inline]
     fn check(&self, call: Call, function: &str) -> Result<(), Status> {
         if call.allowed_in(self.lifecycle) {
             Ok(())
         } else {
-            Err(self.log.error(format_args!(
-                "{function}: illegal call sequence: not allowed in state {:?}",
-                self.lifecycle
-            )))
+            Err(self.illegal_call(function))
         }
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn illegal_call(&self, function: &str) -> Status {
+        self.log.error(format_args!(
+            "{function}: illegal call sequence: not allowed in state {:?}",
+            self.lifecycle
+        ))
     }
 
     /// Brings the outputs up to date; in the initialization phases the internal states
@@ -270,6 +285,8 @@ impl<M: Model> Instance<M> {
         }
     }
 
+    #[cold]
+    #[inline(never)]
     fn non_finite(&self, function: &str, name: &str, value: f64) -> Status {
         self.log.error(format_args!(
             "{function}: output {name} = {value:?} at t = {} is not finite; check the inputs \
@@ -299,6 +316,8 @@ impl<M: Model> Instance<M> {
         Status::Ok
     }
 
+    #[cold]
+    #[inline(never)]
     fn unknown_reference(&self, function: &str, type_name: &str, vr: u32) -> Status {
         self.log.error(format_args!(
             "{function}: {vr} is not the value reference of a {type_name} variable of {}",
@@ -413,6 +432,60 @@ impl<M: Model> Instance<M> {
         }
         self.outputs_stale |= stales;
         Status::Ok
+    }
+
+    /// What is wrong with a step from `t` by `step`, if anything. Each check compares exactly
+    /// first, so that a regular step pays no tolerance.
+    #[inline]
+    fn step_refusal(&self, t: f64, step: f64) -> Option<StepRefusal> {
+        if !(step > 0.0 && step <= f64::MAX) {
+            return Some(StepRefusal::StepSize);
+        }
+        if t != self.time
+            && !(t.is_finite() && (t - self.time).abs() <= same_instant_tolerance(self.time, step))
+        {
+            return Some(StepRefusal::NotTheFmusTime);
+        }
+        match self.stop_time {
+            Some(stop)
+                if t + step > stop && t + step > stop + same_instant_tolerance(stop, step) =>
+            {
+                Some(StepRefusal::PastTheStopTime(stop))
+            }
+            _ => None,
+        }
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn refuse_step(&self, refusal: StepRefusal, t: f64, step: f64) -> Status {
+        let function = "fmi2DoStep";
+        match refusal {
+            StepRefusal::StepSize => self.log.error(format_args!(
+                "{function}: communicationStepSize = {step:?} must be finite and > 0"
+            )),
+            StepRefusal::NotTheFmusTime => self.log.error(format_args!(
+                "{function}: currentCommunicationPoint = {t:?} does not match the FMU's \
+                 time {:?}",
+                self.time
+            )),
+            StepRefusal::PastTheStopTime(stop) => self.log.error(format_args!(
+                "{function}: a step to t = {:?} goes past the stop time {stop:?} set \
+                 in fmi2SetupExperiment",
+                t + step
+            )),
+        }
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn step_failed(&mut self, t: f64, step: f64, why: &str) -> Status {
+        self.lifecycle = Lifecycle::Error;
+        self.log.error(format_args!(
+            "fmi2DoStep: the step from t = {t:?} by {step:?} failed: {why}; the FMU keeps its \
+             state at t = {t:?} and accepts only fmi2Reset, fmi2SetFMUstate, getters and \
+             fmi2FreeInstance"
+        ))
     }
 
     fn snapshot(&self) -> Snapshot<M> {
@@ -758,29 +831,8 @@ impl<M: Model> Slave for Instance<M> {
             return status;
         }
         let t = current_communication_point;
-        // each check compares exactly first, so that a regular step pays no tolerance
-        if !(step > 0.0 && step <= f64::MAX) {
-            return self.log.error(format_args!(
-                "{function}: communicationStepSize = {step:?} must be finite and > 0"
-            ));
-        }
-        if t != self.time
-            && !(t.is_finite() && (t - self.time).abs() <= same_instant_tolerance(self.time, step))
-        {
-            return self.log.error(format_args!(
-                "{function}: currentCommunicationPoint = {t:?} does not match the FMU's \
-                 time {:?}",
-                self.time
-            ));
-        }
-        if let Some(stop) = self.stop_time {
-            if t + step > stop && t + step > stop + same_instant_tolerance(stop, step) {
-                return self.log.error(format_args!(
-                    "{function}: a step to t = {:?} goes past the stop time {stop:?} set \
-                     in fmi2SetupExperiment",
-                    t + step
-                ));
-            }
+        if let Some(refusal) = self.step_refusal(t, step) {
+            return self.refuse_step(refusal, t, step);
         }
         // adopt the master's clock, so that floating-point noise cannot accumulate here; the
         // outputs stay as the master read them, so the step uses the very u it handed on
@@ -797,14 +849,7 @@ impl<M: Model> Slave for Instance<M> {
                 self.outputs_stale = true;
                 Status::Ok
             }
-            Err(why) => {
-                self.lifecycle = Lifecycle::Error;
-                self.log.error(format_args!(
-                    "{function}: the step from t = {t:?} by {step:?} failed: {why}; the FMU \
-                     keeps its state at t = {t:?} and accepts only fmi2Reset, \
-                     fmi2SetFMUstate, getters and fmi2FreeInstance"
-                ))
-            }
+            Err(why) => self.step_failed(t, step, &why),
         }
     }
 
