@@ -119,13 +119,20 @@ impl DerefMut for Handle {
     }
 }
 
-/// Traces a call under `logCalls`; the message is formatted only when that category is on.
+/// Traces a call under `logCalls`; the message is formatted only when that category is on,
+/// and out of line, so that a call with tracing off keeps nothing in memory for it.
 macro_rules! trace {
     ($handle:expr, $($message:tt)+) => {
         if $handle.traces_calls {
-            $handle.slave.trace(format_args!($($message)+));
+            trace_out_of_line(&$handle.slave, move |slave| slave.trace(format_args!($($message)+)));
         }
     };
+}
+
+#[cold]
+#[inline(never)]
+fn trace_out_of_line(slave: &AnyInstance, trace: impl FnOnce(&AnyInstance)) {
+    trace(slave);
 }
 
 /// SAFETY: `c` is NULL or a component from `fmi2Instantiate` not yet freed.
