@@ -339,8 +339,9 @@ impl<M: Model> Instance<M> {
     }
 
     /// Sets the values, all or none. The master's every-step case, inputs with admissible
-    /// values, costs one check per value here; everything else takes [`Self::set_checked`],
-    /// which applies the full rules and says what is wrong.
+    /// values, costs one check per value here (and a single value is written as soon as it is
+    /// checked); everything else takes [`Self::set_checked`], which applies the full rules and
+    /// says what is wrong.
     #[inline]
     fn set_values<V: Variable, I: Copy>(
         &mut self,
@@ -350,25 +351,36 @@ impl<M: Model> Instance<M> {
         convert: fn(I) -> V::Value,
         slot: fn(&mut M, V) -> &mut V::Value,
     ) -> Status {
-        let inputs_only = Call::SetValues.allowed_in(self.lifecycle)
-            && vrs.iter().zip(values).all(|(&vr, &value)| {
-                V::from_value_reference(vr).is_some_and(|variable| {
-                    let info = variable.info();
-                    info.causality == Causality::Input && convert(value).admissible(info)
-                })
-            });
-        if !inputs_only {
-            return self.set_checked(function, vrs, values, convert, slot);
-        }
-        let mut stales = false;
-        for (&vr, &value) in vrs.iter().zip(values) {
-            if let Some(variable) = V::from_value_reference(vr) {
-                stales |= variable.info().affects_outputs;
+        let input = |vr: u32, value: I| {
+            V::from_value_reference(vr).filter(|variable| {
+                let info = variable.info();
+                info.causality == Causality::Input && convert(value).admissible(info)
+            })
+        };
+        let settable = Call::SetValues.allowed_in(self.lifecycle);
+        if let (true, &[vr], &[value]) = (settable, vrs, values) {
+            if let Some(variable) = input(vr, value) {
                 *slot(&mut self.model, variable) = convert(value);
+                self.outputs_stale |= variable.info().affects_outputs;
+                return Status::Ok;
             }
+        } else if settable
+            && vrs
+                .iter()
+                .zip(values)
+                .all(|(&vr, &value)| input(vr, value).is_some())
+        {
+            let mut stales = false;
+            for (&vr, &value) in vrs.iter().zip(values) {
+                if let Some(variable) = V::from_value_reference(vr) {
+                    stales |= variable.info().affects_outputs;
+                    *slot(&mut self.model, variable) = convert(value);
+                }
+            }
+            self.outputs_stale |= stales;
+            return Status::Ok;
         }
-        self.outputs_stale |= stales;
-        Status::Ok
+        self.set_checked(function, vrs, values, convert, slot)
     }
 
     /// Checks every value first and changes nothing unless all are accepted; a tunable
