@@ -1,4 +1,7 @@
-"""A co-simulation master for the plant and controller archives, on fmpy's FMU2Slave API.
+"""A co-simulation master for the plant and controller archives, on fmpy: FMU2Slave loads,
+instantiates and initializes each archive, and the loop calls the loaded C functions directly
+with arguments converted once (see `_Exchange`), which cuts the master's own Python cost per
+step several-fold against FMU2Slave's per-call wrappers.
 
 Per communication point t_k = t0 + k h, with the default Gauss-Seidel coupling: read the
 plant's outputs, set the controller's inputs, read u (direct feedthrough), set the plant's
@@ -13,8 +16,8 @@ from __future__ import annotations
 
 import time as clock
 from ctypes import c_double, c_int, c_size_t, c_void_p
-from functools import partial
 from dataclasses import dataclass, field
+from functools import partial
 from pathlib import Path
 
 import numpy as np
@@ -181,11 +184,16 @@ class _Exchange:
         return _call(slave, name, ("sigma",), self.mode)
 
 
-def _call(slave: Slave, name: str, variables: tuple[str, ...], values):
+def _c_function(slave: Slave, name: str):
+    """`name` of the slave's library bound to its component, to be called with C values."""
     function = slave.fmu.dll[name]
     function.restype = c_int
+    return partial(function, c_void_p(slave.fmu.component))
+
+
+def _call(slave: Slave, name: str, variables: tuple[str, ...], values):
     references = (fmi2ValueReference * len(variables))(*(slave.vr(v) for v in variables))
-    return name, partial(function, c_void_p(slave.fmu.component), references, c_size_t(len(variables)), values)
+    return name, partial(_c_function(slave, name), references, c_size_t(len(variables)), values)
 
 
 def _loop(plant: Slave, controller: Slave, start: float, step: float, steps: int, jacobi: bool) -> np.ndarray:
@@ -201,11 +209,7 @@ def _loop(plant: Slave, controller: Slave, start: float, step: float, steps: int
         calls = (get_measured, get_mode, get_control, set_measured, set_mode, set_control)
     else:
         calls = (get_measured, get_mode, set_measured, set_mode, get_control, set_control)
-    do_steps = []
-    for slave in (plant, controller):
-        function = slave.fmu.dll["fmi2DoStep"]
-        function.restype = c_int
-        do_steps.append(partial(function, c_void_p(slave.fmu.component)))
+    do_steps = [_c_function(slave, "fmi2DoStep") for slave in (plant, controller)]
     h, no_prior_state = c_double(step), c_int(fmi2True)
 
     record = np.empty((steps + 1, len(EXCHANGED)))
