@@ -187,6 +187,57 @@ unsafe fn output_slice<'a, T>(ptr: *mut T, len: usize) -> Option<&'a mut [T]> {
     }
 }
 
+/// Whether a getter's or setter's two arrays can hold `nvr` elements of `T`: both pointers
+/// non-NULL and the length within what a slice may span. One test for both, since these
+/// calls are the inner loop of every master.
+fn arrays_usable<T>(vr: *const u32, value: *const T, nvr: usize) -> bool {
+    let widest = size_of::<T>().max(size_of::<u32>());
+    !vr.is_null() && !value.is_null() && nvr <= isize::MAX as usize / widest
+}
+
+/// SAFETY: when `nvr > 0` and both are not NULL, `vr` points to `nvr` readable and `value`
+/// to `nvr` writable values.
+unsafe fn getter_arrays<'a, T>(
+    vr: *const u32,
+    value: *mut T,
+    nvr: usize,
+) -> Option<(&'a [u32], &'a mut [T])> {
+    if nvr == 0 {
+        Some((&[], &mut []))
+    } else if arrays_usable(vr, value.cast_const(), nvr) {
+        // SAFETY: as the caller promises.
+        Some(unsafe {
+            (
+                std::slice::from_raw_parts(vr, nvr),
+                std::slice::from_raw_parts_mut(value, nvr),
+            )
+        })
+    } else {
+        None
+    }
+}
+
+/// SAFETY: when `nvr > 0` and both are not NULL, both point to `nvr` readable values.
+unsafe fn setter_arrays<'a, T>(
+    vr: *const u32,
+    value: *const T,
+    nvr: usize,
+) -> Option<(&'a [u32], &'a [T])> {
+    if nvr == 0 {
+        Some((&[], &[]))
+    } else if arrays_usable(vr, value, nvr) {
+        // SAFETY: as the caller promises.
+        Some(unsafe {
+            (
+                std::slice::from_raw_parts(vr, nvr),
+                std::slice::from_raw_parts(value, nvr),
+            )
+        })
+    } else {
+        None
+    }
+}
+
 /// SAFETY: `ptr` is NULL or a NUL-terminated string.
 unsafe fn text<'a>(ptr: *const c_char) -> Option<&'a str> {
     if ptr.is_null() {
@@ -418,10 +469,9 @@ unsafe fn get_values<T>(
     guarded(unsafe { handle_of(c) }, function, move |handle| {
         trace!(handle, "{function}(nvr = {nvr})");
         // SAFETY: as the host promises.
-        let (vrs, values) = unsafe { (input_slice(vr, nvr), output_slice(value, nvr)) };
-        match (vrs, values) {
-            (Some(vrs), Some(values)) => get(handle, vrs, values),
-            _ => refuse_null_arrays(handle, function, nvr),
+        match unsafe { getter_arrays(vr, value, nvr) } {
+            Some((vrs, values)) => get(handle, vrs, values),
+            None => refuse_null_arrays(handle, function, nvr),
         }
     })
 }
@@ -452,10 +502,9 @@ unsafe fn set_values<T>(
     guarded(unsafe { handle_of(c) }, function, move |handle| {
         trace!(handle, "{function}(nvr = {nvr})");
         // SAFETY: as the host promises.
-        let (vrs, values) = unsafe { (input_slice(vr, nvr), input_slice(value, nvr)) };
-        match (vrs, values) {
-            (Some(vrs), Some(values)) => set(handle, vrs, values),
-            _ => refuse_null_arrays(handle, function, nvr),
+        match unsafe { setter_arrays(vr, value, nvr) } {
+            Some((vrs, values)) => set(handle, vrs, values),
+            None => refuse_null_arrays(handle, function, nvr),
         }
     })
 }
