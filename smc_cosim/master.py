@@ -169,15 +169,15 @@ class _Exchange:
     one, so fmpy's keep their prototypes), with arguments that are already C values: a
     component pointer, value references, a size and a pointer into the exchange buffer."""
 
-    def __init__(self, buffer: np.ndarray):
-        self.buffer = buffer
+    def __init__(self):
+        self.reals = np.zeros(len(EXCHANGED))
         self.mode = (fmi2Integer * 1)()
 
     def real(self, slave: Slave, name: str, variables: tuple[str, ...]):
         """Gets or sets `variables`, which sit in this order in the buffer."""
         first = EXCHANGED.index(variables[0])
         assert EXCHANGED[first:first + len(variables)] == variables
-        pointer = c_void_p(self.buffer.ctypes.data + first * self.buffer.itemsize)
+        pointer = c_void_p(self.reals.ctypes.data + first * self.reals.itemsize)
         return _call(slave, name, variables, pointer)
 
     def sigma(self, slave: Slave, name: str):
@@ -197,8 +197,7 @@ def _call(slave: Slave, name: str, variables: tuple[str, ...], values):
 
 
 def _loop(plant: Slave, controller: Slave, start: float, step: float, steps: int, jacobi: bool) -> np.ndarray:
-    exchanged = np.zeros(len(EXCHANGED))
-    exchange = _Exchange(exchanged)
+    exchange = _Exchange()
     get_measured = exchange.real(plant, "fmi2GetReal", ("theta", "omega", "f"))
     get_mode = exchange.sigma(plant, "fmi2GetInteger")
     set_measured = exchange.real(controller, "fmi2SetReal", ("theta", "omega"))
@@ -214,7 +213,7 @@ def _loop(plant: Slave, controller: Slave, start: float, step: float, steps: int
 
     record = np.empty((steps + 1, len(EXCHANGED)))
     modes = np.empty(steps + 1, dtype=np.int32)
-    mode = exchange.mode
+    exchanged, mode = exchange.reals, exchange.mode
     for k in range(steps + 1):
         for name, call in calls:
             status = call()

@@ -357,28 +357,28 @@ impl<M: Model> Instance<M> {
                 info.causality == Causality::Input && convert(value).admissible(info)
             })
         };
-        let settable = Call::SetValues.allowed_in(self.lifecycle);
-        if let (true, &[vr], &[value]) = (settable, vrs, values) {
-            if let Some(variable) = input(vr, value) {
-                *slot(&mut self.model, variable) = convert(value);
-                self.outputs_stale |= variable.info().affects_outputs;
-                return Status::Ok;
-            }
-        } else if settable
-            && vrs
+        if Call::SetValues.allowed_in(self.lifecycle) {
+            if let (&[vr], &[value]) = (vrs, values) {
+                if let Some(variable) = input(vr, value) {
+                    *slot(&mut self.model, variable) = convert(value);
+                    self.outputs_stale |= variable.info().affects_outputs;
+                    return Status::Ok;
+                }
+            } else if vrs
                 .iter()
                 .zip(values)
-                .all(|(&vr, &value)| input(vr, value).is_some())
-        {
-            let mut stales = false;
-            for (&vr, &value) in vrs.iter().zip(values) {
-                if let Some(variable) = V::from_value_reference(vr) {
-                    stales |= variable.info().affects_outputs;
-                    *slot(&mut self.model, variable) = convert(value);
+                .all(|(&vr, &v)| input(vr, v).is_some())
+            {
+                let mut stales = false;
+                for (&vr, &value) in vrs.iter().zip(values) {
+                    if let Some(variable) = V::from_value_reference(vr) {
+                        stales |= variable.info().affects_outputs;
+                        *slot(&mut self.model, variable) = convert(value);
+                    }
                 }
+                self.outputs_stale |= stales;
+                return Status::Ok;
             }
-            self.outputs_stale |= stales;
-            return Status::Ok;
         }
         self.set_checked(function, vrs, values, convert, slot)
     }
