@@ -4,6 +4,12 @@
 //! The model glue matches exhaustively on these enums, so a variable added to the XML and
 //! forgotten in Rust does not compile. The build also refuses a description whose GUID is not
 //! the one derived from its content.
+//!
+//! A model with a `modelDescription/<model>.toml` is a composition of other models: for it the
+//! build also generates `Parts`, a struct holding its components and its own variables, with
+//! the accessors that route each composed variable to the component it belongs to and one
+//! `feed_from_<component>` function per component that copies its outputs along the
+//! connections.
 
 use std::collections::{BTreeMap, HashSet};
 use std::fmt::Write as _;
@@ -12,7 +18,19 @@ use std::path::Path;
 #[path = "src/interface_guid.rs"]
 mod interface_guid;
 
-const MODELS: &[&str] = &["SwitchedManipulator", "SmcDoController"];
+const MODELS: &[&str] = &["SwitchedManipulator", "SmcDoController", "ClosedLoop"];
+
+#[derive(serde::Deserialize)]
+struct Topology {
+    connections: Vec<[String; 2]>,
+    components: Vec<ComponentSpec>,
+}
+
+#[derive(serde::Deserialize)]
+struct ComponentSpec {
+    name: String,
+    model: String,
+}
 
 struct Variable {
     name: String,
@@ -41,14 +59,21 @@ fn main() {
         let path = format!("modelDescription/{model}.xml");
         println!("cargo:rerun-if-changed={path}");
         let xml = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
-        let code = generate(model, &path, &xml);
+        let (mut code, variables) = generate(model, &path, &xml);
+        let topology_path = format!("modelDescription/{model}.toml");
+        println!("cargo:rerun-if-changed={topology_path}");
+        if let Ok(text) = std::fs::read_to_string(&topology_path) {
+            let topology: Topology =
+                toml::from_str(&text).unwrap_or_else(|e| panic!("{topology_path}: {e}"));
+            generate_parts(&mut code, &topology, &variables);
+        }
         std::fs::write(Path::new(&out_dir).join(format!("{model}.rs")), code)
             .expect("write generated code");
     }
     println!("cargo:rerun-if-changed=src/interface_guid.rs");
 }
 
-fn generate(model: &str, path: &str, xml: &str) -> String {
+fn generate(model: &str, path: &str, xml: &str) -> (String, Variables) {
     let expected_guid =
         interface_guid::interface_guid(xml).unwrap_or_else(|| panic!("{path}: no guid attribute"));
     let stated_guid = interface_guid::stated_guid(xml).unwrap_or_default();
@@ -171,7 +196,119 @@ fn generate(model: &str, path: &str, xml: &str) -> String {
         }
         .to_owned()
     });
-    code
+    (code, variables)
+}
+
+/// `Parts` of a composition (see the crate comment), from its variables' names: a variable
+/// `<component>.<name>` lives in that component, any other in `Parts` itself.
+fn generate_parts(code: &mut String, topology: &Topology, variables: &Variables) {
+    let model_of = |component: &str| {
+        topology
+            .components
+            .iter()
+            .find(|c| c.name == component)
+            .map(|c| c.model.as_str())
+            .unwrap_or_else(|| panic!("no component {component}"))
+    };
+    let typed = [
+        ("Real", "f64", "real", &variables.real),
+        ("Integer", "i32", "integer", &variables.integer),
+        ("Boolean", "bool", "boolean", &variables.boolean),
+    ];
+    let _ = writeln!(
+        code,
+        "/// The components and the composition's own variables."
+    );
+    let _ = writeln!(
+        code,
+        "#[derive(Clone, Debug, Default, serde::Serialize, serde::Deserialize)]"
+    );
+    let _ = writeln!(code, "pub struct Parts {{");
+    for (_, value_type, _, list) in typed {
+        for v in list.iter().filter(|v| !v.name.contains('.')) {
+            let _ = writeln!(code, "    pub {}: {value_type},", v.name);
+        }
+    }
+    for component in &topology.components {
+        let _ = writeln!(
+            code,
+            "    pub {}: crate::models::{},",
+            component.name, component.model
+        );
+    }
+    let _ = writeln!(code, "}}");
+    let _ = writeln!(code, "impl Parts {{");
+    for (type_name, value_type, accessor, list) in typed {
+        let _ = writeln!(
+            code,
+            "    pub fn {accessor}(&mut self, variable: {type_name}) -> &mut {value_type} {{"
+        );
+        let _ = writeln!(code, "        match variable {{");
+        for v in list.iter() {
+            let target = match v.name.split_once('.') {
+                None => format!("&mut self.{}", v.name),
+                Some((component, name)) => format!(
+                    "crate::fmi::Model::{accessor}(&mut self.{component},                      crate::models::{}::{type_name}::{})",
+                    module_name(model_of(component)),
+                    variant_name(name)
+                ),
+            };
+            let _ = writeln!(code, "            {type_name}::{} => {target},", v.variant);
+        }
+        let _ = writeln!(code, "        }}");
+        let _ = writeln!(code, "    }}");
+    }
+    for component in &topology.components {
+        let _ = writeln!(
+            code,
+            "    /// Copies the outputs of `{0}` along the connections that start there.",
+            component.name
+        );
+        let _ = writeln!(
+            code,
+            "    pub fn feed_from_{}(&mut self) {{",
+            component.name
+        );
+        for [output, input] in &topology.connections {
+            let (source, output_name) = output.split_once('.').expect("<component>.<output>");
+            if source != component.name {
+                continue;
+            }
+            let (target, input_name) = input.split_once('.').expect("<component>.<input>");
+            let (type_name, accessor) = typed
+                .iter()
+                .find(|(_, _, _, list)| list.iter().any(|v| v.name == *output))
+                .map(|(type_name, _, accessor, _)| (*type_name, *accessor))
+                .unwrap_or_else(|| panic!("{output} is not a variable of the composition"));
+            let path = |component: &str, name: &str| {
+                format!(
+                    "crate::models::{}::{type_name}::{}",
+                    module_name(model_of(component)),
+                    variant_name(name)
+                )
+            };
+            let _ = writeln!(
+                code,
+                "        *crate::fmi::Model::{accessor}(&mut self.{target}, {}) =                  *crate::fmi::Model::{accessor}(&mut self.{source}, {});",
+                path(target, input_name),
+                path(source, output_name)
+            );
+        }
+        let _ = writeln!(code, "    }}");
+    }
+    let _ = writeln!(code, "}}");
+}
+
+/// `SwitchedManipulator` -> `switched_manipulator`, the glue module of a model.
+fn module_name(model: &str) -> String {
+    let mut name = String::new();
+    for (i, c) in model.chars().enumerate() {
+        if c.is_ascii_uppercase() && i > 0 {
+            name.push('_');
+        }
+        name.push(c.to_ascii_lowercase());
+    }
+    name
 }
 
 /// The (lowest, highest) item value of every enumeration type in TypeDefinitions.
@@ -301,13 +438,14 @@ fn capitalized(word: &str) -> String {
     }
 }
 
-/// `f_hat` -> `FHat`, `tau_D` -> `TauD`, `N0` -> `N0`.
+/// `f_hat` -> `FHat`, `tau_D` -> `TauD`, `N0` -> `N0`, `plant.theta` -> `PlantTheta`.
 fn variant_name(name: &str) -> String {
     assert!(
-        name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_'),
-        "variable name {name} must be a Rust identifier"
+        name.chars()
+            .all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '.'),
+        "variable name {name} must be a Rust identifier or <component>.<identifier>"
     );
-    name.split('_')
+    name.split(['_', '.'])
         .filter(|part| !part.is_empty())
         .map(capitalized)
         .collect()

@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="SmcDoController"
-  guid="{63195b5e-fc81-1a5e-338d-8a5a3eac3600}"
+  guid="{091fa106-7c11-b083-5bdd-85c6dcb55c8f}"
   description="Sliding-mode switching controller u = (c e' + r'' + b_i theta' + f_hat + k_f sgn(s)) / a_i, s = c e + e', with a disturbance observer that estimates the lumped disturbance f"
   author="smc-fmu contributors"
   version="0.1.0"
@@ -169,12 +169,12 @@
       <Unknown index="13" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="8"/>
-      <Unknown index="9"/>
-      <Unknown index="10"/>
-      <Unknown index="11"/>
-      <Unknown index="12"/>
-      <Unknown index="13"/>
+      <Unknown index="8" dependencies="2 3 4 5 6 7 14 15 18 19 20 21 22 23 25 26 27 28"/>
+      <Unknown index="9" dependencies="2 5 25 26 27 28"/>
+      <Unknown index="10" dependencies="3 6 25 26 27 28"/>
+      <Unknown index="11" dependencies="2 3 5 6 14 25 26 27 28"/>
+      <Unknown index="12" dependencies="23"/>
+      <Unknown index="13" dependencies="24"/>
     </InitialUnknowns>
   </ModelStructure>
 

@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="SwitchedManipulator"
-  guid="{53f184d8-1d31-cbb7-99dd-cbf7199e1521}"
+  guid="{5dc759cc-14c5-01d5-c79f-ae1a18e00cc7}"
   description="Single-link robot joint as a switched linear plant: theta'' = -b_i theta' + a_i u - f_i(t), mode i chosen by a switching signal sigma(t)"
   author="smc-fmu contributors"
   version="0.1.0"
@@ -150,6 +150,10 @@
     <ScalarVariable name="seed" valueReference="23" causality="parameter" variability="fixed" initial="exact" description="Seed of the random law; the same seed gives the same switching instants">
       <Integer start="1"/>
     </ScalarVariable>
+    <!-- index 25 -->
+    <ScalarVariable name="switching_law_code" valueReference="24" causality="parameter" variability="fixed" initial="exact" description="switching_law as a plain Integer, for tools that do not read Enumerations: 0 = as switching_law says (default), 1 = periodic, 2 = random, 3 = external; any other value overrides switching_law">
+      <Integer start="0" min="0" max="3"/>
+    </ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>
@@ -160,10 +164,10 @@
       <Unknown index="7" dependencies="3"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="4"/>
-      <Unknown index="5"/>
-      <Unknown index="6"/>
-      <Unknown index="7"/>
+      <Unknown index="4" dependencies="17"/>
+      <Unknown index="5" dependencies="18"/>
+      <Unknown index="6" dependencies="3 19 20 25"/>
+      <Unknown index="7" dependencies="3 12 13 14 15 16 19 20 25"/>
     </InitialUnknowns>
   </ModelStructure>
 

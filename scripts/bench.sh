@@ -8,7 +8,6 @@ source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 ensure_debian_packages valgrind
 package_fmus
 ensure_python
-python -m smc_cosim.container > /dev/null
 step "The PythonFMU peer (dist/peer/SmcDoControllerPeer.fmu)"
 mkdir -p dist/peer
 pythonfmu build -f benches/peer/SmcDoControllerPeer.py -d dist/peer

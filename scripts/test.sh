@@ -14,8 +14,7 @@ step "cargo clippy"
 cargo clippy --workspace --all-targets --quiet -- -D warnings
 
 package_fmus
-step "Closed-loop container FMU and SSP (dist/ClosedLoop.fmu, dist/ClosedLoop.ssp)"
-python -m smc_cosim.container
+step "Closed-loop SSP (dist/ClosedLoop.ssp)"
 python -m smc_cosim.ssp
 
 step "cargo test"

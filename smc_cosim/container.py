@@ -1,5 +1,7 @@
-"""dist/ClosedLoop.fmu: both FMUs and their connections in one co-simulation FMU, built with
-fmpy.container_fmu, so that `fmpy simulate dist/ClosedLoop.fmu` runs the paper's loop.
+"""fmpy's container FMU of the two archives (fmpy.container_fmu), one of the importers the
+tests run the loop in. The shipped dist/ClosedLoop.fmu is the project's own (the packager
+builds it from the same models); fmpy's container binary needs glibc 2.34 and exists for the
+platforms fmpy's wheel carries.
 
 The container exposes the loop's signals as outputs and the controller's gains and the
 plant's switching law as parameters; its defaults are the paper-with-observer scenario."""
@@ -25,9 +27,8 @@ from fmpy.model_description import (
     write_model_description,
 )
 
-from .master import CONTROLLER_FMU, PLANT_FMU, ROOT
+from .master import CONTROLLER_FMU, PLANT_FMU
 
-CONTAINER_FMU = ROOT / "dist" / "ClosedLoop.fmu"
 STEP = 1e-3
 
 # (plant output, controller input): the plant feeds the controller, u goes back
@@ -65,7 +66,7 @@ def _as_container_type(variable: ModelVariable) -> ModelVariable:
     return renamed
 
 
-def build(path: Path = CONTAINER_FMU) -> Path:
+def build(path: Path) -> Path:
     components = {}
     for name, fmu in (("plant", PLANT_FMU), ("controller", CONTROLLER_FMU)):
         components[name] = Component(name=name, filename=fmu, modelDescription=read_model_description(str(fmu)))
@@ -160,5 +161,3 @@ def _write_archive(configuration: Configuration, path: Path) -> None:
                         archive.writestr(folder + entry.filename, inner.read(entry))
 
 
-if __name__ == "__main__":
-    print(f"wrote {build()}")

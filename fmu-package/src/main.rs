@@ -10,7 +10,38 @@ use std::process::{Command, ExitCode};
 use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, DateTime, ZipWriter};
 
+mod composition;
 mod documentation;
+
+const USAGE: &str = "usage: fmu-package [--out DIR] | fmu-package compose";
+
+/// Every `modelDescription/<model>.toml` is a composition of other models; its description
+/// `<model>.xml` is written from it.
+fn write_compositions(root: &Path) -> Result<Vec<PathBuf>, String> {
+    let directory = root.join("modelDescription");
+    let mut written = Vec::new();
+    for path in files_with_extension(&directory, "toml")? {
+        let model = path
+            .file_stem()
+            .and_then(|s| s.to_str())
+            .ok_or_else(|| format!("{}: not a model name", path.display()))?;
+        let xml = composition::compose(&directory, model)?;
+        let target = directory.join(format!("{model}.xml"));
+        std::fs::write(&target, xml).map_err(|e| format!("{}: {e}", target.display()))?;
+        written.push(target);
+    }
+    Ok(written)
+}
+
+fn files_with_extension(directory: &Path, extension: &str) -> Result<Vec<PathBuf>, String> {
+    let mut files: Vec<PathBuf> = std::fs::read_dir(directory)
+        .map_err(|e| format!("{}: {e}", directory.display()))?
+        .filter_map(|entry| entry.ok().map(|e| e.path()))
+        .filter(|path| path.extension().is_some_and(|ext| ext == extension))
+        .collect();
+    files.sort();
+    Ok(files)
+}
 
 fn main() -> ExitCode {
     match run() {
@@ -37,22 +68,14 @@ fn run() -> Result<Vec<PathBuf>, String> {
     while let Some(arg) = args.next() {
         match arg.as_str() {
             "--out" => out = PathBuf::from(args.next().ok_or("--out needs a directory")?),
-            other => {
-                return Err(format!(
-                    "unknown argument {other}; usage: fmu-package [--out DIR]"
-                ))
-            }
+            "compose" => return write_compositions(&root),
+            other => return Err(format!("unknown argument {other}; {USAGE}")),
         }
     }
     let platform = platform_folder()?;
     let library = build_library(&root)?;
     std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
-    let mut descriptions: Vec<PathBuf> = std::fs::read_dir(root.join("modelDescription"))
-        .map_err(|e| format!("modelDescription/: {e}"))?
-        .filter_map(|entry| entry.ok().map(|e| e.path()))
-        .filter(|path| path.extension().is_some_and(|ext| ext == "xml"))
-        .collect();
-    descriptions.sort();
+    let descriptions = files_with_extension(&root.join("modelDescription"), "xml")?;
     let binary = std::fs::read(&library).map_err(|e| format!("{}: {e}", library.display()))?;
     let mut archives = Vec::new();
     for description in descriptions {

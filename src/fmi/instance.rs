@@ -90,6 +90,9 @@ pub trait Slave {
 macro_rules! slave_enum {
     ($(#[$meta:meta])* $vis:vis enum $name:ident { $($model:ident),+ $(,)? }) => {
         $(#[$meta])*
+        // fmi2Instantiate boxes each instance once, so the variants' sizes may differ: a
+        // composed model holds the others
+        #[allow(clippy::large_enum_variant)]
         $vis enum $name {
             $($model($crate::fmi::Instance<$model>)),+
         }

@@ -3,9 +3,11 @@
 //! Adding a model means a glue module, its name in [`AnyInstance`] and a line in [`MODELS`];
 //! the FMI layer is untouched.
 
+mod closed_loop;
 mod smc_do_controller;
 mod switched_manipulator;
 
+pub use closed_loop::ClosedLoop;
 pub use smc_do_controller::{
     Integer as ControllerInteger, Real as ControllerReal, SmcDoController,
 };
@@ -15,7 +17,7 @@ use crate::fmi::{Instance, Logger, Model};
 
 crate::slave_enum! {
     /// An instance of any model of this binary; what the FFI layer holds behind a component.
-    pub enum AnyInstance { SwitchedManipulator, SmcDoController }
+    pub enum AnyInstance { SwitchedManipulator, SmcDoController, ClosedLoop }
 }
 
 pub struct ModelEntry {
@@ -44,7 +46,11 @@ where
     Instance::<M>::new(logger, logging_on).into()
 }
 
-pub const MODELS: &[ModelEntry] = &[entry::<SwitchedManipulator>(), entry::<SmcDoController>()];
+pub const MODELS: &[ModelEntry] = &[
+    entry::<SwitchedManipulator>(),
+    entry::<SmcDoController>(),
+    entry::<ClosedLoop>(),
+];
 
 pub fn by_guid(guid: &str) -> Option<&'static ModelEntry> {
     MODELS.iter().find(|m| m.guid == guid)

@@ -37,6 +37,7 @@ pub struct SwitchedManipulator {
     omega_start: f64,
     mode_start: i32,
     switching_law: i32,
+    switching_law_code: i32,
     tau_d: f64,
     tau_a: f64,
     n0: i32,
@@ -67,9 +68,15 @@ impl SwitchedManipulator {
         }
     }
 
-    /// The enumeration is range-checked when set: 1 periodic, 2 random, 3 external.
+    /// Both are range-checked when set: 1 periodic, 2 random, 3 external; a nonzero
+    /// `switching_law_code` overrides the enumeration, for tools that cannot set one.
     fn law(&self) -> SwitchingLaw {
-        match self.switching_law {
+        let number = if self.switching_law_code != 0 {
+            self.switching_law_code
+        } else {
+            self.switching_law
+        };
+        match number {
             2 => SwitchingLaw::AverageDwell {
                 average_dwell: self.tau_a,
                 chatter_bound: self.n0.max(1) as u32,
@@ -118,6 +125,7 @@ impl Model for SwitchedManipulator {
             Integer::Sigma => &mut self.sigma,
             Integer::ModeStart => &mut self.mode_start,
             Integer::SwitchingLaw => &mut self.switching_law,
+            Integer::SwitchingLawCode => &mut self.switching_law_code,
             Integer::N0 => &mut self.n0,
             Integer::Seed => &mut self.seed,
         }

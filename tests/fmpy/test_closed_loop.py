@@ -102,7 +102,7 @@ def simulate_container_from_the_command_line(tmp_path, *start_values):
     return read_csv(str(output))
 
 
-def test_container_archive_validates():
+def test_closed_loop_archive_validates():
     from fmpy.validation import validate_fmu
 
     assert validate_fmu(str(CONTAINER)) == []
@@ -116,14 +116,59 @@ def test_container_archive_validates():
          ("controller.c", "2.85", "controller.k_f", "5", "controller.use_observer", "false")),
     ],
 )
-def test_fmpy_simulate_on_the_container_gives_the_python_masters_theta(tmp_path, name, start_values):
-    # fmpy's container applies its connections in order at the same communication point
-    # (plant outputs to the controller, then u to the plant) and steps both: the master's order
+def test_fmpy_simulate_on_the_closed_loop_gives_the_python_masters_theta(tmp_path, name, start_values):
+    # fmpy simulate sums its communication points (t += h) where the master multiplies
+    # (t_k = k h): the sampled references differ in the last bits, hence the tolerance
     container = simulate_container_from_the_command_line(tmp_path, *start_values)
     result = run(name)
     assert len(container) == len(result["time"])
     assert np.max(np.abs(container["plant.theta"] - result["theta"])) < 1e-9
     assert np.array_equal(container["plant.sigma"], result["sigma"])
+
+
+def closed_loop_theta(values: dict, step: float, stop: float = 20.0) -> np.ndarray:
+    """ClosedLoop.fmu stepped at t_k = k step, as the master steps the two archives."""
+    slave = master.Slave(CONTAINER, "closed_loop")
+    try:
+        slave.initialize(0.0, stop, values)
+        theta = [slave.fmu.getReal([slave.vr("plant.theta")])[0]]
+        for k in range(int(round(stop / step))):
+            slave.fmu.doStep(currentCommunicationPoint=k * step, communicationStepSize=step)
+            theta.append(slave.fmu.getReal([slave.vr("plant.theta")])[0])
+    finally:
+        slave.free()
+    return np.array(theta)
+
+
+@pytest.mark.parametrize(
+    "name, values",
+    [
+        ("paper-with-observer", {}),
+        ("paper-without-observer", {"controller.c": 2.85, "controller.k_f": 5.0, "controller.use_observer": False}),
+        ("random-dwell-with-observer", {"plant.switching_law": "random"}),
+    ],
+)
+def test_the_closed_loop_fmu_runs_the_masters_loop_bit_for_bit(name, values):
+    # one archive holding both models, coupled inside as the master couples the two
+    assert np.array_equal(closed_loop_theta(values, 1e-3), run(name)["theta"])
+
+
+def test_a_long_communication_step_is_cut_into_fixed_steps_inside_the_closed_loop():
+    # h = 10 ms is ten internal steps of 1 ms: the controller still samples every 1 ms
+    theta = closed_loop_theta({}, 1e-2)
+    assert np.max(np.abs(theta - run("paper-with-observer")["theta"][::10])) < 1e-9
+
+
+def test_fmpys_own_container_of_the_two_archives_runs_the_masters_loop(tmp_path):
+    # fmpy's container applies its connections in order at the same communication point
+    # (plant outputs to the controller, then u to the plant) and steps both: the master's order
+    from fmpy import simulate_fmu
+
+    from smc_cosim import container
+
+    archive = container.build(tmp_path / "FmpyContainer.fmu")
+    result = simulate_fmu(str(archive), stop_time=20.0, output_interval=1e-3)
+    assert np.max(np.abs(result["plant.theta"] - run("paper-with-observer")["theta"])) < 1e-9
 
 
 def test_the_runner_writes_metrics_figures_and_the_summary(tmp_path):

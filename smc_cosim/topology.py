@@ -1,0 +1,22 @@
+"""The closed loop's topology, read from modelDescription/ClosedLoop.toml: the one place that
+names the components and their connections, for the ClosedLoop FMU (which the packager
+composes from it), the fmpy master's checks and the SSP."""
+
+from __future__ import annotations
+
+import tomllib
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+TOPOLOGY = ROOT / "modelDescription" / "ClosedLoop.toml"
+
+with TOPOLOGY.open("rb") as _file:
+    _topology = tomllib.load(_file)
+
+# component name -> model identifier, in the order in which they compute their outputs
+COMPONENTS: dict[str, str] = {c["name"]: c["model"] for c in _topology["components"]}
+# (source component, output, target component, input)
+CONNECTIONS: tuple[tuple[str, str, str, str], ...] = tuple(
+    (*output.split(".", 1), *input_.split(".", 1)) for output, input_ in _topology["connections"]
+)
+FIXED_STEP: float = _topology["fixed_step"]

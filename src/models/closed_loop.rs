@@ -1,0 +1,146 @@
+//! Glue of the ClosedLoop FMU: the plant and the controller models in one instance, coupled
+//! as the Gauss-Seidel master couples the two archives, at `fixed_step` or finer.
+//!
+//! The composed variables route to the components through the generated `Parts`
+//! (`modelDescription/ClosedLoop.toml` names the components and the connections), so that the
+//! loop runs the very glue the two archives run.
+
+use crate::fmi::Model;
+use std::fmt;
+
+mod variables {
+    include!(concat!(env!("OUT_DIR"), "/ClosedLoop.rs"));
+}
+pub use variables::{Boolean, Integer, Parts, Real};
+
+/// A communication step is cut into at most this many internal steps.
+const MAX_INTERNAL_STEPS: f64 = 1e7;
+
+#[derive(Clone, Debug, Default, serde::Serialize, serde::Deserialize)]
+pub struct ClosedLoop {
+    parts: Parts,
+}
+
+impl ClosedLoop {
+    /// The Gauss-Seidel exchange at `time`: the plant's outputs, then the controller's
+    /// inputs and `u`, then the plant's input. The plant's outputs do not depend on `u`.
+    fn exchange(&mut self, time: f64) {
+        let parts = &mut self.parts;
+        parts.plant.update_outputs(time);
+        parts.feed_from_plant();
+        parts.controller.update_outputs(time);
+        parts.feed_from_controller();
+    }
+
+    fn internal_steps(&self, step: f64) -> Result<u32, String> {
+        let count = (step / self.parts.fixed_step).ceil();
+        // a step within rounding of a whole number of fixed steps is that number of them
+        let count = if count > 1.0 && (step / self.parts.fixed_step - (count - 1.0)) < 1e-9 {
+            count - 1.0
+        } else {
+            count
+        };
+        if count > MAX_INTERNAL_STEPS {
+            return Err(format!(
+                "a communication step of {step} would take {count} internal steps of \
+                 fixed_step = {}; the limit is {MAX_INTERNAL_STEPS}",
+                self.parts.fixed_step
+            ));
+        }
+        Ok(count.max(1.0) as u32)
+    }
+}
+
+/// A component's parameter message starts with the parameter's name, which the loop knows as
+/// `<component>.<name>`.
+fn qualified(component: &str, result: Result<(), String>) -> Result<(), String> {
+    result.map_err(|message| format!("{component}.{message}"))
+}
+
+fn in_component(component: &str, result: Result<(), String>) -> Result<(), String> {
+    result.map_err(|message| format!("{component}: {message}"))
+}
+
+impl Model for ClosedLoop {
+    const MODEL_IDENTIFIER: &'static str = variables::MODEL_IDENTIFIER;
+    const GUID: &'static str = variables::GUID;
+    const TIME_VALUE_REFERENCE: u32 = variables::TIME_VR;
+    const LOG_CATEGORIES: &'static [&'static str] = variables::LOG_CATEGORIES;
+    type Real = Real;
+    type Integer = Integer;
+    type Boolean = Boolean;
+
+    fn real(&mut self, variable: Real) -> &mut f64 {
+        self.parts.real(variable)
+    }
+
+    fn integer(&mut self, variable: Integer) -> &mut i32 {
+        self.parts.integer(variable)
+    }
+
+    fn boolean(&mut self, variable: Boolean) -> &mut bool {
+        self.parts.boolean(variable)
+    }
+
+    fn check_parameters(&self) -> Result<(), String> {
+        super::require(
+            "fixed_step",
+            self.parts.fixed_step,
+            self.parts.fixed_step > 0.0,
+            "the internal step must be > 0",
+        )?;
+        qualified("plant", self.parts.plant.check_parameters())?;
+        qualified("controller", self.parts.controller.check_parameters())
+    }
+
+    fn check_states(&self) -> Result<(), String> {
+        in_component("plant", self.parts.plant.check_states())?;
+        in_component("controller", self.parts.controller.check_states())
+    }
+
+    fn initialize(&mut self, start_time: f64) {
+        self.parts.plant.initialize(start_time);
+        self.parts.controller.initialize(start_time);
+    }
+
+    fn update_outputs(&mut self, time: f64) {
+        self.exchange(time);
+    }
+
+    /// `n = ceil(step / fixed_step)` equal internal steps. The first uses the outputs as the
+    /// master read them; each later one exchanges at its own start. With `step = fixed_step`
+    /// this is exactly what the Gauss-Seidel master does with the two archives.
+    fn do_step(
+        &mut self,
+        time: f64,
+        step: f64,
+        events: &mut dyn FnMut(fmt::Arguments),
+    ) -> Result<(), String> {
+        let count = self.internal_steps(step)?;
+        let internal = step / f64::from(count);
+        let before = self.parts.clone();
+        for k in 0..count {
+            let now = if k == 0 {
+                time
+            } else {
+                time + f64::from(k) * internal
+            };
+            if k > 0 {
+                self.exchange(now);
+            }
+            let parts = &mut self.parts;
+            let result = in_component("plant", parts.plant.do_step(now, internal, events))
+                .and_then(|()| {
+                    in_component(
+                        "controller",
+                        parts.controller.do_step(now, internal, events),
+                    )
+                });
+            if let Err(message) = result {
+                self.parts = before;
+                return Err(message);
+            }
+        }
+        Ok(())
+    }
+}
