@@ -97,3 +97,35 @@ fn the_closed_loop_allocates_nothing_per_step_across_switches() {
     assert_eq!(allocations() - before, 0, "allocations in 19,900 steps");
     assert_eq!(switches, 9, "the mode changes at t = 2, 4, ..., 18 s");
 }
+
+#[test]
+fn the_closed_loop_fmu_allocates_nothing_per_step_at_five_internal_steps() {
+    let host = Host::new();
+    let closed_loop = host.instantiate(&Model::closed_loop(), "loop");
+    closed_loop.initialize(0.0, Some(20.0));
+    let outputs = [
+        closed_loop.vr("plant.theta"),
+        closed_loop.vr("controller.u"),
+    ];
+    let sigma = closed_loop.vr("plant.sigma");
+    let c = closed_loop.component;
+    let h = 5e-3;
+    let steps = |range: std::ops::Range<usize>| {
+        let (mut values, mut mode) = ([0.0; 2], 0);
+        for k in range {
+            // SAFETY: a live component and arrays of the lengths given.
+            let statuses = unsafe {
+                [
+                    fmi2GetReal(c, outputs.as_ptr(), 2, values.as_mut_ptr()),
+                    fmi2GetInteger(c, &sigma, 1, &mut mode),
+                    fmi2DoStep(c, k as f64 * h, h, 1),
+                ]
+            };
+            assert!(statuses.iter().all(|&s| s == OK), "step {k}: {statuses:?}");
+        }
+    };
+    steps(0..20);
+    let before = allocations();
+    steps(20..4_000);
+    assert_eq!(allocations() - before, 0, "allocations in 3,980 steps");
+}

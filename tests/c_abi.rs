@@ -237,6 +237,39 @@ fn controller_state_round_trip_continues_bit_identically() {
     assert_eq!(as_bits(&elsewhere), as_bits(&reference));
 }
 
+/// The closed loop's `plant.theta`, `controller.u` and `controller.f_hat` after each of
+/// `steps` steps of `h` from `t0`, at 5 ms: five internal steps each.
+fn drive_closed_loop(closed_loop: &Instance, t0: f64, steps: usize, h: f64) -> Vec<[u64; 3]> {
+    (0..steps)
+        .map(|k| {
+            assert_eq!(closed_loop.step(t0 + k as f64 * h, h), OK);
+            ["plant.theta", "controller.u", "controller.f_hat"]
+                .map(|name| closed_loop.real(name).to_bits())
+        })
+        .collect()
+}
+
+#[test]
+fn closed_loop_state_round_trip_continues_bit_identically_across_switches() {
+    let host = Host::new();
+    let closed_loop = host.instantiate(&Model::closed_loop(), "loop");
+    assert_eq!(closed_loop.set_integer("plant.switching_law", 2), OK);
+    closed_loop.initialize(0.0, None);
+    let h = 5e-3;
+    drive_closed_loop(&closed_loop, 0.0, 300, h);
+    let saved = closed_loop.get_state();
+    let bytes = closed_loop.serialize(saved);
+    // 4 s at the random law's average dwell of 0.5 s: several switches ahead
+    let reference = drive_closed_loop(&closed_loop, 1.5, 800, h);
+    assert_eq!(closed_loop.set_state(saved), OK);
+    assert_eq!(drive_closed_loop(&closed_loop, 1.5, 800, h), reference);
+    let other = host.instantiate(&Model::closed_loop(), "other");
+    let (status, restored) = other.deserialize(&bytes);
+    assert_eq!(status, OK);
+    assert_eq!(other.set_state(restored), OK);
+    assert_eq!(drive_closed_loop(&other, 1.5, 800, h), reference);
+}
+
 #[test]
 fn damaged_foreign_and_empty_serialized_states_are_refused() {
     let host = Host::new();
@@ -457,7 +490,7 @@ fn variable_step_sizes_land_on_the_switching_instants() {
 
 #[test]
 fn model_structure_dependencies_are_exactly_what_the_outputs_compute_from() {
-    for model in [Model::controller(), Model::plant()] {
+    for model in Model::all() {
         let xml = std::fs::read_to_string(format!(
             "{}/modelDescription/{}.xml",
             env!("CARGO_MANIFEST_DIR"),
@@ -522,6 +555,16 @@ fn output_moves(model: &Model, output: &str, input: &str, input_type: &str) -> b
         if model.identifier == "SmcDoController" {
             assert_eq!(instance.set_boolean("internal_reference", false), OK);
             for (name, start) in [("theta", 0.3), ("omega", -0.2), ("r", 0.5), ("r_dot", 0.1)] {
+                assert_eq!(instance.set_real(name, start), OK);
+            }
+        } else if model.identifier == "ClosedLoop" {
+            assert_eq!(
+                instance.set_boolean("controller.internal_reference", false),
+                OK
+            );
+            assert_eq!(instance.set_integer("plant.switching_law", 3), OK);
+            assert_eq!(instance.set_real("plant.theta_start", 0.3), OK);
+            for (name, start) in [("controller.r", 0.5), ("controller.r_dot", 0.1)] {
                 assert_eq!(instance.set_real(name, start), OK);
             }
         } else {

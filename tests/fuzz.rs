@@ -18,8 +18,8 @@ use std::ptr::null_mut;
 
 const FATAL: c_int = 4;
 
-fn models() -> [Model; 2] {
-    [Model::plant(), Model::controller()]
+fn models() -> [Model; 3] {
+    Model::all()
 }
 
 /// A state with a valid frame (magic, version, GUID, length, checksum) around `payload`, so
@@ -49,6 +49,7 @@ fn real_payload(instance: &Instance, guid: &str) -> Vec<u8> {
 /// may be refused, but never with a panic and never silently.
 fn deserialize_and_use(
     host: &Host,
+    model: &Model,
     instance: &Instance,
     bytes: &[u8],
 ) -> Result<(), TestCaseError> {
@@ -65,7 +66,10 @@ fn deserialize_and_use(
     let mut time = 0.0;
     let status = unsafe { fmi2GetRealStatus(instance.component, 2, &mut time) };
     let t = if status == OK { time } else { 0.0 };
-    for status in [instance.step(t, 1e-3), instance.try_real("theta").0] {
+    for status in [
+        instance.step(t, 1e-3),
+        instance.try_real(model.facts().output).0,
+    ] {
         prop_assert_ne!(status, FATAL);
     }
     Ok(())
@@ -73,12 +77,12 @@ fn deserialize_and_use(
 
 proptest! {
     #[test]
-    fn random_bytes_are_refused_without_harm(bytes in vec(any::<u8>(), 0..600), which in 0..2usize) {
+    fn random_bytes_are_refused_without_harm(bytes in vec(any::<u8>(), 0..600), which in 0..3usize) {
         let host = Host::new();
         let model = &models()[which];
         let instance = host.instantiate(model, "fuzz");
         instance.initialize(0.0, None);
-        deserialize_and_use(&host, &instance, &bytes)?;
+        deserialize_and_use(&host, model, &instance, &bytes)?;
         prop_assert_eq!(instance.step(0.0, 1e-3), OK);
     }
 
@@ -87,7 +91,7 @@ proptest! {
         flips in vec((any::<usize>(), any::<u8>()), 0..8),
         cut in any::<usize>(),
         extra in vec(any::<u8>(), 0..16),
-        which in 0..2usize,
+        which in 0..3usize,
     ) {
         let host = Host::new();
         let model = &models()[which];
@@ -103,13 +107,13 @@ proptest! {
         }
         payload.truncate(payload.len() - cut % 4.min(payload.len()));
         payload.extend_from_slice(&extra);
-        deserialize_and_use(&host, &instance, &framed(&model.guid, &payload))?;
+        deserialize_and_use(&host, model, &instance, &framed(&model.guid, &payload))?;
     }
 
     #[test]
     fn random_call_sequences_never_panic_and_never_fail_silently(
         calls in vec(call(), 1..60),
-        which in 0..2usize,
+        which in 0..3usize,
     ) {
         let host = Host::new();
         let model = &models()[which];
@@ -156,7 +160,7 @@ fn number() -> impl Strategy<Value = f64> {
 }
 
 fn call() -> impl Strategy<Value = Call> {
-    let reference = 0u32..32;
+    let reference = 0u32..64;
     prop_oneof![
         (number(), proptest::option::of(number())).prop_map(|(a, b)| Call::Setup(a, b)),
         Just(Call::Enter),

@@ -88,12 +88,93 @@ impl Model {
         Model::load("SmcDoController")
     }
 
+    pub fn closed_loop() -> Model {
+        Model::load("ClosedLoop")
+    }
+
+    /// Every model of the binary.
+    pub fn all() -> [Model; 3] {
+        [Model::plant(), Model::controller(), Model::closed_loop()]
+    }
+
+    /// What the suites need to know of the model beyond its description.
+    pub fn facts(&self) -> &'static Facts {
+        match self.identifier {
+            "SwitchedManipulator" => &Facts {
+                real_input: "u",
+                integer_input: "mode_in",
+                output: "theta",
+                fixed_parameter: "a1",
+                overflow: ("u", 1e308),
+                invalid_parameters: &[
+                    ("tau_D", 0.0),
+                    ("tau_D", f64::NAN),
+                    ("tau_a", -1.0),
+                    ("b1", -0.5),
+                    ("a2", f64::INFINITY),
+                    ("theta_start", f64::NAN),
+                ],
+            },
+            "SmcDoController" => &Facts {
+                real_input: "theta",
+                integer_input: "sigma",
+                output: "u",
+                fixed_parameter: "k1",
+                overflow: ("omega", 1e308),
+                invalid_parameters: &[
+                    ("c", 0.0),
+                    ("c", f64::NAN),
+                    ("k_f", -1.0),
+                    ("k1", 0.0),
+                    ("k2", -250.0),
+                    ("a1", 0.0),
+                    ("a2", f64::NEG_INFINITY),
+                    ("r_frequency", f64::NAN),
+                ],
+            },
+            "ClosedLoop" => &Facts {
+                real_input: "controller.r",
+                integer_input: "plant.mode_in",
+                output: "plant.theta",
+                fixed_parameter: "plant.a1",
+                // a tunable gain so large that the second internal step computes an infinite torque
+                overflow: ("controller.c", 1e308),
+                invalid_parameters: &[
+                    ("fixed_step", 0.0),
+                    ("fixed_step", f64::NAN),
+                    ("plant.tau_D", 0.0),
+                    ("plant.b1", -0.5),
+                    ("controller.c", 0.0),
+                    ("controller.k2", -250.0),
+                ],
+            },
+            other => panic!("no facts for {other}"),
+        }
+    }
+
     pub fn vr(&self, name: &str) -> u32 {
         *self
             .references
             .get(name)
             .unwrap_or_else(|| panic!("no variable {name}"))
     }
+}
+
+/// The per-model facts of [`Model::facts`].
+pub struct Facts {
+    /// A Real input that may take any finite value in any state.
+    pub real_input: &'static str,
+    /// An Integer input declared with the range [1, 2].
+    pub integer_input: &'static str,
+    /// A Real output.
+    pub output: &'static str,
+    /// A fixed Real parameter.
+    pub fixed_parameter: &'static str,
+    /// A Real input or tunable parameter and a value of it that makes the next step of 1 s
+    /// fail numerically.
+    pub overflow: (&'static str, f64),
+    /// Parameter values that initialization refuses, with a message naming them.
+    pub invalid_parameters: &'static [(&'static str, f64)],
 }
 
 /// Owns the logger's storage and the callback struct; both outlive every instance.
