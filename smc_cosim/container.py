@@ -28,16 +28,10 @@ from fmpy.model_description import (
 )
 
 from .master import CONTROLLER_FMU, PLANT_FMU
+from .topology import CONNECTIONS
+from .topology import FIXED_STEP as STEP
 
-STEP = 1e-3
 
-# (plant output, controller input): the plant feeds the controller, u goes back
-CONNECTIONS = (
-    ("plant", "theta", "controller", "theta"),
-    ("plant", "omega", "controller", "omega"),
-    ("plant", "sigma", "controller", "sigma"),
-    ("controller", "u", "plant", "u"),
-)
 OUTPUTS = (
     ("plant", "theta"),
     ("plant", "omega"),
