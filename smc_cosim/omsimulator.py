@@ -68,9 +68,17 @@ def _lua_value(value) -> str:
     return repr(value)
 
 
-def lua_script(work: Path, result_file: str = "theta.csv", step: float = STEP, stop: float = 20.0) -> str:
+def lua_script(
+    work: Path,
+    result_file: str = "theta.csv",
+    step: float = STEP,
+    stop: float = 20.0,
+    components: dict[str, Path] = COMPONENTS,
+    connections=CONNECTIONS,
+) -> str:
     """The loop as OMSimulator API calls; each call's status is checked, so that a refused
-    call ends the script with an error (and OMSimulator with exit code 1)."""
+    call ends the script with an error (and OMSimulator with exit code 1). With
+    `components={"loop": ClosedLoop.fmu}` and no connections it runs the one-archive loop."""
 
     def call(function: str, *arguments) -> str:
         return f"call({_lua_value(function)}, {', '.join(_lua_value(a) for a in arguments)})"
@@ -80,10 +88,10 @@ def lua_script(work: Path, result_file: str = "theta.csv", step: float = STEP, s
         call("oms_setWorkingDirectory", work),
         call("oms_newModel", MODEL),
         call("oms_addSystem", SYSTEM, _Name("oms_system_wc")),
-        *(call("oms_addSubModel", f"{SYSTEM}.{name}", fmu) for name, fmu in COMPONENTS.items()),
+        *(call("oms_addSubModel", f"{SYSTEM}.{name}", fmu) for name, fmu in components.items()),
         *(
             call("oms_addConnection", f"{SYSTEM}.{source}.{output}", f"{SYSTEM}.{target}.{input_}")
-            for source, output, target, input_ in CONNECTIONS
+            for source, output, target, input_ in connections
         ),
         call("oms_setFixedStepSize", SYSTEM, step),
         call("oms_setStartTime", MODEL, 0.0),
@@ -158,10 +166,24 @@ def run_ssp(path: Path = SSP, stop: float = 20.0, folder: Path = OMSIMULATOR) ->
 
 def run_lua(step: float = STEP, stop: float = 20.0, folder: Path = OMSIMULATOR) -> Run:
     """lua_script, run by `OMSimulator script.lua` in a directory of its own."""
+    return _run_script(lua_script, step, stop, folder, THETA)
+
+
+def run_closed_loop_fmu(step: float = STEP, stop: float = 20.0, folder: Path = OMSIMULATOR) -> Run:
+    """dist/ClosedLoop.fmu alone, as the one submodel `loop`, through the same API calls."""
+    fmu = ROOT / "dist" / "ClosedLoop.fmu"
+
+    def script(work, result_file, step, stop):
+        return lua_script(work, result_file, step, stop, components={"loop": fmu}, connections=())
+
+    return _run_script(script, step, stop, folder, f"{SYSTEM}.loop.plant.theta")
+
+
+def _run_script(script, step: float, stop: float, folder: Path, column: str) -> Run:
     with tempfile.TemporaryDirectory(prefix="omsimulator-") as work:
         work = Path(work)
-        script = work / "closed_loop.lua"
-        script.write_text(lua_script(work, "theta.csv", step, stop))
-        lines, seconds = _omsimulator([str(script)], work, folder)
-        theta = read_theta(work / "theta.csv", step, stop)
+        path = work / "closed_loop.lua"
+        path.write_text(script(work, "theta.csv", step, stop))
+        lines, seconds = _omsimulator([str(path)], work, folder)
+        theta = read_theta(work / "theta.csv", step, stop, column)
     return Run(theta, lines, seconds)

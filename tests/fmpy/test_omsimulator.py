@@ -1,5 +1,6 @@
-"""The closed loop in OMSimulator, from dist/ClosedLoop.ssp on its command line and from a
-Lua script against its API, against the Gauss-Seidel fmpy master.
+"""The closed loop in OMSimulator, from dist/ClosedLoop.ssp on its command line, from a Lua
+script against its API that connects the two archives, and as dist/ClosedLoop.fmu alone,
+against the Gauss-Seidel fmpy master.
 
 OMSimulator's fixed-step master exchanges the values in dependency order after each step
 (plant outputs, then the controller's u), which is the master's Gauss-Seidel coupling. Its
@@ -29,7 +30,7 @@ def master_theta(coupling):
 
 @functools.cache
 def run(way):
-    runner = {"ssp": omsimulator.run_ssp, "lua": omsimulator.run_lua}[way]
+    runner = {"ssp": omsimulator.run_ssp, "lua": omsimulator.run_lua, "closed-loop-fmu": omsimulator.run_closed_loop_fmu}[way]
     return runner(folder=TOOL)
 
 
@@ -53,7 +54,7 @@ def test_the_lua_script_has_one_connection_per_connection_of_the_loop():
 
 
 @needs_tool
-@pytest.mark.parametrize("way", ["ssp", "lua"])
+@pytest.mark.parametrize("way", ["ssp", "lua", "closed-loop-fmu"])
 def test_omsimulator_agrees_with_the_gauss_seidel_master_at_every_point(way):
     theta = run(way).theta
     assert len(theta) == 20_001
@@ -63,7 +64,7 @@ def test_omsimulator_agrees_with_the_gauss_seidel_master_at_every_point(way):
 
 
 @needs_tool
-@pytest.mark.parametrize("way", ["ssp", "lua"])
+@pytest.mark.parametrize("way", ["ssp", "lua", "closed-loop-fmu"])
 def test_omsimulator_prints_only_information(way):
     # our FMUs' log messages would come as "warning:"/"error:" lines ("[fmi2logger] ..."),
     # and any warning or error is followed by its count in an "info:" line
