@@ -61,8 +61,10 @@ fn main() {
         let xml = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
         let (mut code, variables) = generate(model, &path, &xml);
         let topology_path = format!("modelDescription/{model}.toml");
-        println!("cargo:rerun-if-changed={topology_path}");
         if let Ok(text) = std::fs::read_to_string(&topology_path) {
+            // only for a file that exists: cargo reruns the script whenever a listed path is
+            // missing
+            println!("cargo:rerun-if-changed={topology_path}");
             let topology: Topology =
                 toml::from_str(&text).unwrap_or_else(|e| panic!("{topology_path}: {e}"));
             generate_parts(&mut code, &topology, &variables);

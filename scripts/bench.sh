@@ -6,8 +6,8 @@ source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 
 # valgrind: the instruction counts of the native loops
 ensure_debian_packages valgrind
-package_fmus
 ensure_python
+package_fmus
 step "The PythonFMU peer (dist/peer/SmcDoControllerPeer.fmu)"
 mkdir -p dist/peer
 pythonfmu build -f benches/peer/SmcDoControllerPeer.py -d dist/peer

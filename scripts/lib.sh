@@ -35,7 +35,24 @@ ensure_python() {
   export PATH="$ROOT/.venv/bin:$PATH"
 }
 
+# The cross-building toolchains of fmu-package/src/platforms.rs: MinGW-w64 (the Windows
+# linker), Debian's rustc-web with its standard library's sources (std for Windows and
+# macOS; rust-web-llvm brings the rust-objcopy it strips Apple binaries with) and LLVM 22
+# (llvm-lipo for the universal macOS binary). cargo-zigbuild and zig come with the venv.
+ensure_cross_toolchains() {
+  ensure_debian_packages gcc-mingw-w64-x86-64-win32 rustc-web rust-web-src rust-web-llvm llvm-22
+  local compiler sources
+  compiler="$(dpkg-query -W -f='${Version}' rustc-web)"
+  sources="$(dpkg-query -W -f='${Version}' rust-web-src)"
+  if [ "$compiler" != "$sources" ]; then
+    echo "rustc-web $compiler and rust-web-src $sources differ: -Zbuild-std needs one version" >&2
+    exit 1
+  fi
+}
+
+# Every platform's binary into every archive; needs ensure_python first (zig, cargo-zigbuild).
 package_fmus() {
-  step "Build and package the FMUs (dist/)"
+  ensure_cross_toolchains
+  step "Build and package the FMUs for linux64, win64 and darwin64 (dist/)"
   cargo run --quiet --release -p fmu-package
 }

@@ -4,8 +4,8 @@
 # dist/ClosedLoop.ssp.
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 
-package_fmus
 ensure_python
+package_fmus
 for fmu in dist/SwitchedManipulator.fmu dist/SmcDoController.fmu dist/ClosedLoop.fmu; do
   step "fmpy validate $fmu"
   fmpy validate "$fmu"

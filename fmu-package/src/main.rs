@@ -1,19 +1,27 @@
-//! `fmu-package [--out DIR]`: builds the FMU library in release mode and writes
+//! `fmu-package [--out DIR] [--platform NAME ...]`: builds the FMU library in release mode for
+//! each platform (default all: `linux64`, `win64`, `darwin64`; see `platforms.rs`) and writes
 //! `DIR/<modelIdentifier>.fmu` (default `dist/`) for every `modelDescription/*.xml`, each with
 //! `modelDescription.xml` (the committed file, byte for byte), the library as
-//! `binaries/linux64/<modelIdentifier>.so`, and `documentation/index.html` generated from
-//! the model description.
+//! `binaries/<platform>/<modelIdentifier>.<so|dll|dylib>`, and `documentation/index.html`
+//! generated from the model description.
+//!
+//! `fmu-package compose` writes the description of each composition
+//! (`modelDescription/<model>.toml`) from those of its components.
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
-use std::process::{Command, ExitCode};
+use std::process::ExitCode;
 use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, DateTime, ZipWriter};
 
 mod composition;
 mod documentation;
+mod platforms;
 
-const USAGE: &str = "usage: fmu-package [--out DIR] | fmu-package compose";
+use platforms::Platform;
+
+const USAGE: &str =
+    "usage: fmu-package [--out DIR] [--platform linux64|win64|darwin64 ...] | fmu-package compose";
 
 /// Every `modelDescription/<model>.toml` is a composition of other models; its description
 /// `<model>.xml` is written from it.
@@ -65,65 +73,47 @@ fn run() -> Result<Vec<PathBuf>, String> {
         .to_path_buf();
     let mut args = std::env::args().skip(1);
     let mut out = root.join("dist");
+    let mut platforms = Vec::new();
     while let Some(arg) = args.next() {
         match arg.as_str() {
             "--out" => out = PathBuf::from(args.next().ok_or("--out needs a directory")?),
+            "--platform" => platforms.push(Platform::from_name(
+                &args.next().ok_or("--platform needs a name")?,
+            )?),
             "compose" => return write_compositions(&root),
             other => return Err(format!("unknown argument {other}; {USAGE}")),
         }
     }
-    let platform = platform_folder()?;
-    let library = build_library(&root)?;
+    if platforms.is_empty() {
+        platforms = platforms::ALL.to_vec();
+    }
+    let target = std::env::var_os("CARGO_TARGET_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| root.join("target"));
+    let mut binaries = Vec::new();
+    for platform in platforms {
+        let library = platform.build(&root, &target)?;
+        let bytes = std::fs::read(&library).map_err(|e| format!("{}: {e}", library.display()))?;
+        binaries.push((platform, bytes));
+    }
     std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
-    let descriptions = files_with_extension(&root.join("modelDescription"), "xml")?;
-    let binary = std::fs::read(&library).map_err(|e| format!("{}: {e}", library.display()))?;
     let mut archives = Vec::new();
-    for description in descriptions {
+    for description in files_with_extension(&root.join("modelDescription"), "xml")? {
         let xml = std::fs::read_to_string(&description)
             .map_err(|e| format!("{}: {e}", description.display()))?;
         let model = documentation::ModelPage::from_xml(&xml)
             .map_err(|e| format!("{}: {e}", description.display()))?;
         let archive = out.join(format!("{}.fmu", model.identifier));
-        write_archive(&archive, &xml, &binary, platform, &model)?;
+        write_archive(&archive, &xml, &binaries, &model)?;
         archives.push(archive);
     }
     Ok(archives)
 }
 
-fn platform_folder() -> Result<&'static str, String> {
-    match (std::env::consts::OS, std::env::consts::ARCH) {
-        ("linux", "x86_64") => Ok("linux64"),
-        (os, arch) => Err(format!("packaging for {os}/{arch} is not supported")),
-    }
-}
-
-/// Runs `cargo build --release` for the library and returns the path of the `.so`.
-fn build_library(root: &Path) -> Result<PathBuf, String> {
-    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-    let status = Command::new(cargo)
-        .current_dir(root)
-        .args(["build", "--release", "--package", "smc-fmu", "--lib"])
-        .status()
-        .map_err(|e| format!("cannot run cargo: {e}"))?;
-    if !status.success() {
-        return Err(format!("cargo build of the FMU library failed ({status})"));
-    }
-    let target = std::env::var_os("CARGO_TARGET_DIR")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| root.join("target"));
-    let library = target.join("release").join("libsmc_fmu.so");
-    if library.is_file() {
-        Ok(library)
-    } else {
-        Err(format!("{} was not built", library.display()))
-    }
-}
-
 fn write_archive(
     archive: &Path,
     xml: &str,
-    binary: &[u8],
-    platform: &str,
+    binaries: &[(Platform, Vec<u8>)],
     model: &documentation::ModelPage,
 ) -> Result<(), String> {
     let fail = |e: &dyn std::fmt::Display| format!("{}: {e}", archive.display());
@@ -135,16 +125,25 @@ fn write_archive(
         .last_modified_time(DateTime::default())
         .unix_permissions(0o644);
     let html = model.html();
-    let entries: [(String, &[u8]); 3] = [
-        ("modelDescription.xml".into(), xml.as_bytes()),
-        (
-            format!("binaries/{platform}/{}.so", model.identifier),
-            binary,
-        ),
-        ("documentation/index.html".into(), html.as_bytes()),
-    ];
+    let mut entries: Vec<(String, &[u8])> = vec![("modelDescription.xml".into(), xml.as_bytes())];
+    for (platform, bytes) in binaries {
+        entries.push((
+            format!(
+                "binaries/{}/{}.{}",
+                platform.folder(),
+                model.identifier,
+                platform.extension()
+            ),
+            bytes,
+        ));
+    }
+    entries.push(("documentation/index.html".into(), html.as_bytes()));
     for (name, bytes) in entries.iter() {
-        let permissions = if name.ends_with(".so") { 0o755 } else { 0o644 };
+        let permissions = if name.starts_with("binaries/") {
+            0o755
+        } else {
+            0o644
+        };
         zip.start_file(name.as_str(), options.unix_permissions(permissions))
             .map_err(|e| fail(&e))?;
         zip.write_all(bytes).map_err(|e| fail(&e))?;

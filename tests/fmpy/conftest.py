@@ -9,7 +9,11 @@ ROOT = Path(__file__).resolve().parents[2]
 # the co-simulation package lives at the repository root
 sys.path.insert(0, str(ROOT))
 DIST = ROOT / "dist"
+# the two components of the loop, and every archive the packager writes
 MODELS = ("SwitchedManipulator", "SmcDoController")
+ARCHIVES = (*MODELS, "ClosedLoop")
+# binaries/<folder>/<model>.<extension> of every archive
+PLATFORMS = {"linux64": "so", "win64": "dll", "darwin64": "dylib"}
 
 
 def archive(model: str) -> Path:
@@ -21,4 +25,9 @@ def archive(model: str) -> Path:
 
 @pytest.fixture(params=MODELS)
 def model(request) -> str:
+    return request.param
+
+
+@pytest.fixture(params=ARCHIVES)
+def any_archive(request) -> str:
     return request.param

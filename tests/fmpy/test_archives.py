@@ -8,7 +8,7 @@ import zipfile
 from fmpy import read_model_description
 from fmpy.validation import validate_fmu
 
-from conftest import ROOT, archive
+from conftest import PLATFORMS, ROOT, archive
 
 FMI2_CO_SIMULATION_FUNCTIONS = sorted(
     """fmi2GetTypesPlatform fmi2GetVersion fmi2SetDebugLogging fmi2Instantiate fmi2FreeInstance
@@ -27,16 +27,17 @@ def extracted_binary(model, tmp_path):
         return zf.extract(f"binaries/linux64/{model}.so", tmp_path)
 
 
-def test_fmpy_validation_finds_no_problem(model):
-    assert validate_fmu(str(archive(model))) == []
+def test_fmpy_validation_finds_no_problem(any_archive):
+    assert validate_fmu(str(archive(any_archive))) == []
 
 
-def test_archive_holds_the_committed_description_the_binary_and_documentation(model):
+def test_archive_holds_the_committed_description_every_platforms_binary_and_documentation(any_archive):
+    model = any_archive
     with zipfile.ZipFile(archive(model)) as zf:
         names = set(zf.namelist())
         assert names == {
             "modelDescription.xml",
-            f"binaries/linux64/{model}.so",
+            *(f"binaries/{folder}/{model}.{extension}" for folder, extension in PLATFORMS.items()),
             "documentation/index.html",
         }
         committed = (ROOT / "modelDescription" / f"{model}.xml").read_bytes()
@@ -46,10 +47,10 @@ def test_archive_holds_the_committed_description_the_binary_and_documentation(mo
         assert f"<td>{variable.name}</td>" in page
 
 
-def test_description_declares_the_paper_scenario_and_what_the_binary_can_do(model):
-    md = read_model_description(str(archive(model)))
+def test_description_declares_the_paper_scenario_and_what_the_binary_can_do(any_archive):
+    md = read_model_description(str(archive(any_archive)))
     cs = md.coSimulation
-    assert cs.modelIdentifier == model
+    assert cs.modelIdentifier == any_archive
     assert cs.canHandleVariableCommunicationStepSize
     assert cs.canGetAndSetFMUstate and cs.canSerializeFMUstate
     assert cs.canNotUseMemoryManagementFunctions
@@ -68,8 +69,8 @@ def test_controller_output_u_depends_exactly_on_the_measurements_and_reference_i
     assert outputs["f_hat"] == set() and outputs["x_hat"] == set()
 
 
-def test_binary_exports_the_34_functions_and_nothing_else(model, tmp_path):
-    binary = extracted_binary(model, tmp_path)
+def test_binary_exports_the_34_functions_and_nothing_else(any_archive, tmp_path):
+    binary = extracted_binary(any_archive, tmp_path)
     listing = subprocess.run(
         ["nm", "-D", "--defined-only", binary], capture_output=True, text=True, check=True
     ).stdout
@@ -77,19 +78,20 @@ def test_binary_exports_the_34_functions_and_nothing_else(model, tmp_path):
     assert exported == FMI2_CO_SIMULATION_FUNCTIONS
 
 
-def test_binary_needs_only_libc_libm_libgcc_and_the_glibc_the_readme_states(model, tmp_path):
-    binary = extracted_binary(model, tmp_path)
+def test_binary_needs_only_glibc_and_at_most_the_glibc_the_readme_states(any_archive, tmp_path):
+    binary = extracted_binary(any_archive, tmp_path)
     dynamic = subprocess.run(
         ["objdump", "-p", binary], capture_output=True, text=True, check=True
     ).stdout
     needed = set(re.findall(r"NEEDED\s+(\S+)", dynamic))
-    assert needed <= {"libc.so.6", "libm.so.6", "libgcc_s.so.1", "ld-linux-x86-64.so.2"}
+    # glibc before 2.34 keeps threads and dlopen in libraries of their own
+    glibc = {"libc.so.6", "libm.so.6", "libpthread.so.0", "libdl.so.2", "ld-linux-x86-64.so.2"}
+    assert needed <= glibc | {"libgcc_s.so.1"}
     symbols = subprocess.run(
         ["objdump", "-T", binary], capture_output=True, text=True, check=True
     ).stdout
     versions = {tuple(map(int, v.split("."))) for v in re.findall(r"GLIBC_([0-9.]+)", symbols)}
-    newest = ".".join(map(str, max(versions)))
     readme = (ROOT / "README.md").read_text()
-    stated = re.search(r"glibc (\d+\.\d+) or newer", readme)
+    stated = re.search(r"glibc (\d+)\.(\d+) or newer", readme)
     assert stated, "the README must state the oldest glibc the binary needs"
-    assert newest == stated.group(1)
+    assert max(versions) <= tuple(map(int, stated.groups()))

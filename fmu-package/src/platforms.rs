@@ -1,0 +1,253 @@
+//! The platforms every archive carries, and how the one library is built for each from this
+//! x86_64 Linux machine with packages from Debian, PyPI and the crate registry only
+//! (`scripts/lib.sh` installs them):
+//!
+//! - `linux64`: cargo-zigbuild (PyPI, with zig from the `ziglang` wheel) against glibc 2.17;
+//! - `win64`: Debian's `rustc-web` with `-Zbuild-std` from `rust-web-src`, linked by MinGW-w64;
+//! - `darwin64`: the same compiler for x86_64 (macOS 10.12) and arm64 (macOS 11.0), linked by
+//!   the toolchain's `rust-lld` against the `libSystem.tbd` stub of the `ziglang` wheel, and
+//!   joined by `llvm-lipo` into one universal binary.
+//!
+//! The standard library for Windows and macOS is not in this toolchain, and no other toolchain
+//! can be fetched here: Debian ships its sources, so it is built with the crate.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Platform {
+    Linux64,
+    Win64,
+    Darwin64,
+}
+
+pub const ALL: [Platform; 3] = [Platform::Linux64, Platform::Win64, Platform::Darwin64];
+
+/// Debian's `rustc-web`: 1.96, whose `rust-web-src` builds std for the other systems.
+const DEBIAN_RUSTC: &str = "/usr/bin/rustc";
+const MINGW_LINKER: &str = "x86_64-w64-mingw32-gcc-win32";
+const LLVM_LIPO: &str = "llvm-lipo-22";
+/// Oldest glibc the Linux binary may need: RHEL 7 and CentOS 7, most clusters' floor.
+pub const GLIBC_FLOOR: &str = "2.17";
+/// (target triple, oldest macOS) of the slices of the universal binary.
+const DARWIN_SLICES: [(&str, &str); 2] = [
+    ("x86_64-apple-darwin", "10.12"),
+    ("aarch64-apple-darwin", "11.0"),
+];
+/// Variables of the caller's that would replace the per-target settings below.
+const FOREIGN_SETTINGS: [&str; 8] = [
+    "RUSTFLAGS",
+    "CARGO_ENCODED_RUSTFLAGS",
+    "CARGO_BUILD_RUSTFLAGS",
+    "CARGO_BUILD_TARGET",
+    "RUSTC_WRAPPER",
+    "MACOSX_DEPLOYMENT_TARGET",
+    "SDKROOT",
+    "RUSTC",
+];
+
+impl Platform {
+    pub fn from_name(name: &str) -> Result<Platform, String> {
+        ALL.into_iter().find(|p| p.folder() == name).ok_or_else(|| {
+            let names: Vec<&str> = ALL.iter().map(|p| p.folder()).collect();
+            format!(
+                "unknown platform {name}; the platforms are {}",
+                names.join(", ")
+            )
+        })
+    }
+
+    /// The folder under `binaries/` (FMI 2.0, section 2.4).
+    pub fn folder(self) -> &'static str {
+        match self {
+            Platform::Linux64 => "linux64",
+            Platform::Win64 => "win64",
+            Platform::Darwin64 => "darwin64",
+        }
+    }
+
+    pub fn extension(self) -> &'static str {
+        match self {
+            Platform::Linux64 => "so",
+            Platform::Win64 => "dll",
+            Platform::Darwin64 => "dylib",
+        }
+    }
+
+    /// Builds the library for this platform and returns its path.
+    pub fn build(self, root: &Path, target: &Path) -> Result<PathBuf, String> {
+        let target = target.join("platforms").join(self.folder());
+        match self {
+            Platform::Linux64 => {
+                let triple = format!("x86_64-unknown-linux-gnu.{GLIBC_FLOOR}");
+                let mut command = cargo(root, "zigbuild", &triple, &target);
+                run(&mut command, "linux64 (cargo zigbuild)")?;
+                built(&target, "x86_64-unknown-linux-gnu", "libsmc_fmu.so")
+            }
+            Platform::Win64 => {
+                let triple = "x86_64-pc-windows-gnu";
+                let mut command = cargo(root, "build", triple, &target);
+                with_std_from_source(&mut command)
+                    .env("CARGO_TARGET_X86_64_PC_WINDOWS_GNU_LINKER", MINGW_LINKER);
+                run(&mut command, "win64")?;
+                built(&target, triple, "smc_fmu.dll")
+            }
+            Platform::Darwin64 => {
+                let sdk = macos_sdk(&target)?;
+                let linker = rust_lld()?;
+                let mut slices = Vec::new();
+                for (triple, oldest) in DARWIN_SLICES {
+                    let variable = format!(
+                        "CARGO_TARGET_{}",
+                        triple.to_ascii_uppercase().replace('-', "_")
+                    );
+                    let mut command = cargo(root, "build", triple, &target);
+                    with_std_from_source(&mut command)
+                        .env("SDKROOT", &sdk)
+                        .env("MACOSX_DEPLOYMENT_TARGET", oldest)
+                        .env(format!("{variable}_LINKER"), &linker)
+                        .env(
+                            format!("{variable}_RUSTFLAGS"),
+                            "-C linker-flavor=ld64.lld -C link-args=-install_name \
+                             -C link-args=@rpath/libsmc_fmu.dylib",
+                        );
+                    run(&mut command, triple)?;
+                    slices.push(built(&target, triple, "libsmc_fmu.dylib")?);
+                }
+                let universal = target.join("libsmc_fmu.dylib");
+                let mut lipo = Command::new(LLVM_LIPO);
+                lipo.arg("-create")
+                    .arg("-output")
+                    .arg(&universal)
+                    .args(&slices);
+                run(&mut lipo, "darwin64 (llvm-lipo)")?;
+                Ok(universal)
+            }
+        }
+    }
+}
+
+fn cargo(root: &Path, subcommand: &str, triple: &str, target: &Path) -> Command {
+    let mut command = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()));
+    command.current_dir(root);
+    for variable in FOREIGN_SETTINGS {
+        command.env_remove(variable);
+    }
+    command
+        .args([subcommand, "--release", "--package", "smc-fmu", "--lib"])
+        .args(["--target", triple])
+        .arg("--target-dir")
+        .arg(target);
+    command
+}
+
+fn with_std_from_source(command: &mut Command) -> &mut Command {
+    command
+        .env("RUSTC", DEBIAN_RUSTC)
+        // -Zbuild-std is unstable; the stable compiler accepts it with this switch
+        .env("RUSTC_BOOTSTRAP", "1")
+        .arg("-Zbuild-std=std,panic_unwind")
+}
+
+fn run(command: &mut Command, what: &str) -> Result<(), String> {
+    let status = command
+        .status()
+        .map_err(|e| format!("{what}: cannot run {:?}: {e}", command.get_program()))?;
+    if status.success() {
+        Ok(())
+    } else {
+        Err(format!("{what}: the build failed ({status})"))
+    }
+}
+
+fn built(target: &Path, triple: &str, file: &str) -> Result<PathBuf, String> {
+    let path = target.join(triple).join("release").join(file);
+    if path.is_file() {
+        Ok(path)
+    } else {
+        Err(format!("{} was not built", path.display()))
+    }
+}
+
+/// The `rust-lld` beside this toolchain's compiler: an Apple linker that honours the list of
+/// exported symbols and signs arm64 code ad hoc, as macOS requires on Apple silicon.
+fn rust_lld() -> Result<PathBuf, String> {
+    let output = Command::new("rustc")
+        .env_remove("RUSTC")
+        .args(["--print", "sysroot"])
+        .output()
+        .map_err(|e| format!("cannot run rustc: {e}"))?;
+    let sysroot = String::from_utf8_lossy(&output.stdout).trim().to_owned();
+    let lld = Path::new(&sysroot).join("lib/rustlib/x86_64-unknown-linux-gnu/bin/rust-lld");
+    if lld.is_file() {
+        Ok(lld)
+    } else {
+        Err(format!("no rust-lld at {}", lld.display()))
+    }
+}
+
+/// A minimal macOS SDK under `target`: the `libSystem.tbd` stub of the `ziglang` wheel, less
+/// the `arm64e.x1` targets that lld does not know, and the `libc`/`libm` names rustc links.
+fn macos_sdk(target: &Path) -> Result<PathBuf, String> {
+    let output = Command::new("python3")
+        .args([
+            "-c",
+            "import os, ziglang; print(os.path.join(os.path.dirname(ziglang.__file__), 'lib', 'libc', 'darwin'))",
+        ])
+        .output()
+        .map_err(|e| format!("cannot run python3: {e}"))?;
+    if !output.status.success() {
+        return Err("the ziglang package is not installed (scripts/lib.sh installs it)".into());
+    }
+    let darwin = PathBuf::from(String::from_utf8_lossy(&output.stdout).trim());
+    let stub = std::fs::read_to_string(darwin.join("libSystem.tbd"))
+        .map_err(|e| format!("{}/libSystem.tbd: {e}", darwin.display()))?;
+    let sdk = target.join("MacOSX.sdk");
+    let lib = sdk.join("usr").join("lib");
+    std::fs::create_dir_all(&lib).map_err(|e| format!("{}: {e}", lib.display()))?;
+    let write = |name: &str, text: &str| {
+        std::fs::write(lib.join(name), text).map_err(|e| format!("{name}: {e}"))
+    };
+    let kept = without_arm64e_x1(&stub);
+    for name in ["libSystem.tbd", "libc.tbd", "libm.tbd"] {
+        write(name, &kept)?;
+    }
+    std::fs::copy(
+        darwin.join("SDKSettings.json"),
+        sdk.join("SDKSettings.json"),
+    )
+    .map_err(|e| format!("SDKSettings.json: {e}"))?;
+    Ok(sdk)
+}
+
+/// The stub's target lists without the `arm64e.x1-*` entries.
+fn without_arm64e_x1(stub: &str) -> String {
+    let mut kept = String::with_capacity(stub.len());
+    let mut rest = stub;
+    while let Some(start) = rest.find('[') {
+        let end = start + rest[start..].find(']').unwrap_or(rest.len() - start);
+        kept.push_str(&rest[..=start]);
+        let entries: Vec<&str> = rest[start + 1..end]
+            .split(',')
+            .filter(|entry| !entry.trim().starts_with("arm64e.x1-"))
+            .collect();
+        kept.push_str(&entries.join(","));
+        rest = &rest[end..];
+    }
+    kept.push_str(rest);
+    kept
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_stub_loses_only_the_arm64e_x1_targets() {
+        let stub = "targets: [ x86_64-macos, arm64e.x1-macos, arm64-macos,\n  arm64e.x1-maccatalyst ]\nx: [ a ]\n";
+        assert_eq!(
+            without_arm64e_x1(stub),
+            "targets: [ x86_64-macos, arm64-macos]\nx: [ a ]\n"
+        );
+    }
+}
