@@ -1,6 +1,7 @@
 """The importer matrix, each FMU alone: fmu-manipulation-toolbox's checker, libcosim and
-ecos. (fmpy and the fmi crate run them in test_simulate_alone.py and tests/fmi-importer;
-the closed loop in each engine is in test_ssp.py.)"""
+ecos, and ClosedLoop.fmu alone in both engines. (fmpy and the fmi crate run them in
+test_simulate_alone.py and tests/fmi-importer; the SSP's loop of the two archives in each
+engine is in test_ssp.py.)"""
 
 import subprocess
 import sys
@@ -9,11 +10,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from conftest import MODELS, archive
-from smc_cosim import ssp
+from conftest import ARCHIVES, archive
+from smc_cosim import master, ssp
 
 
-@pytest.mark.parametrize("model", MODELS)
+@pytest.mark.parametrize("model", ARCHIVES)
 def test_fmu_manipulation_toolbox_check_is_clean(model):
     fmutool = Path(sys.executable).parent / "fmutool"
     run = subprocess.run([str(fmutool), "-input", str(archive(model)), "-check"], capture_output=True, text=True)
@@ -88,3 +89,47 @@ def test_ecos_runs_each_fmu_alone():
     assert sigma == 1
     assert omega == pytest.approx((6 * 2 - 3) / 12, abs=1e-9)
     assert e == pytest.approx(np.sin(t) - 0.25, abs=1e-12)
+
+
+def gauss_seidel_theta():
+    return master.run({"switching_law": "periodic"}, {})["theta"]
+
+
+def test_libcosim_runs_the_closed_loop_fmu_as_the_master_runs_the_two_archives():
+    # the loop is inside the one FMU, so libcosim's Jacobi ordering does not enter
+    from libcosimpy.CosimEnums import CosimVariableType
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+    from libcosimpy.CosimObserver import CosimObserver
+    from libcosimpy.CosimSlave import CosimLocalSlave
+
+    log_output_level(CosimLogLevel.WARNING)
+    steps = 20_000
+    with ssp.one_cpu():
+        execution = CosimExecution.from_step_size(step_size=int(1e6))
+        slave = execution.add_local_slave(CosimLocalSlave(fmu_path=str(archive("ClosedLoop")), instance_name="loop"))
+        theta = next(v.reference for v in execution.slave_variables(slave) if v.name.decode() == "plant.theta")
+        observer = CosimObserver.create_time_series(buffer_size=steps + 1)
+        execution.add_observer(observer)
+        observer.start_time_series(slave, theta, CosimVariableType.REAL)
+        execution.step(steps)
+        _, numbers, values = observer.time_series_real_samples(slave, theta, from_step=1, sample_count=steps)
+    assert list(numbers) == list(range(1, steps + 1))
+    assert np.max(np.abs(np.asarray(values) - gauss_seidel_theta()[1:])) < 1e-9
+
+
+def test_ecos_runs_the_closed_loop_fmu_as_the_master_runs_the_two_archives():
+    from ecospy.EcosSimulation import EcosSimulation
+    from ecospy.EcosSimulationStructure import EcosSimulationStructure
+
+    structure = EcosSimulationStructure()
+    structure.add_model("loop", str(archive("ClosedLoop")))
+    theta = []
+    with EcosSimulation(structure=structure, step_size=1e-3) as simulation:
+        simulation.init()
+        theta.append(simulation.get_real("loop::plant.theta"))
+        for _ in range(20_000):
+            simulation.step(1)
+            theta.append(simulation.get_real("loop::plant.theta"))
+        simulation.terminate()
+    assert np.max(np.abs(np.array(theta) - gauss_seidel_theta())) < 1e-9

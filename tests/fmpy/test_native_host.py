@@ -18,7 +18,10 @@ def host(tmp_path_factory):
     return binary
 
 
-@pytest.mark.parametrize("model, input_name", [("SwitchedManipulator", "u"), ("SmcDoController", "theta")])
+@pytest.mark.parametrize(
+    "model, input_name",
+    [("SwitchedManipulator", "u"), ("SmcDoController", "theta"), ("ClosedLoop", "controller.r")],
+)
 def test_ten_thousand_lifecycles_under_valgrind_lose_no_byte(host, model, input_name, tmp_path):
     from fmpy import read_model_description
 
