@@ -4,8 +4,9 @@
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 
 # libclang-dev: bindgen in the fmi crate; binutils: nm/objdump for the binary checks;
-# libtbb12: the ecos engine; gcc and valgrind: the C host and the leak check.
-ensure_debian_packages libclang-dev binutils libtbb12 gcc valgrind
+# libtbb12: the ecos engine; gcc and valgrind: the C host and the leak check; wine64: the
+# Windows binaries under a C host built with MinGW-w64 (which the packager installs).
+ensure_debian_packages libclang-dev binutils libtbb12 gcc valgrind wine64
 ensure_python
 
 step "cargo fmt --check"

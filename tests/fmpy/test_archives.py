@@ -1,7 +1,6 @@
 """What an importer sees before it runs anything: the archive layout, the model description,
-the binary's exported symbols and library dependencies."""
+the Linux binary's exported symbols (test_platforms.py checks every platform's binary)."""
 
-import re
 import subprocess
 import zipfile
 
@@ -76,22 +75,3 @@ def test_binary_exports_the_34_functions_and_nothing_else(any_archive, tmp_path)
     ).stdout
     exported = sorted(line.split()[-1] for line in listing.splitlines() if line.strip())
     assert exported == FMI2_CO_SIMULATION_FUNCTIONS
-
-
-def test_binary_needs_only_glibc_and_at_most_the_glibc_the_readme_states(any_archive, tmp_path):
-    binary = extracted_binary(any_archive, tmp_path)
-    dynamic = subprocess.run(
-        ["objdump", "-p", binary], capture_output=True, text=True, check=True
-    ).stdout
-    needed = set(re.findall(r"NEEDED\s+(\S+)", dynamic))
-    # glibc before 2.34 keeps threads and dlopen in libraries of their own
-    glibc = {"libc.so.6", "libm.so.6", "libpthread.so.0", "libdl.so.2", "ld-linux-x86-64.so.2"}
-    assert needed <= glibc | {"libgcc_s.so.1"}
-    symbols = subprocess.run(
-        ["objdump", "-T", binary], capture_output=True, text=True, check=True
-    ).stdout
-    versions = {tuple(map(int, v.split("."))) for v in re.findall(r"GLIBC_([0-9.]+)", symbols)}
-    readme = (ROOT / "README.md").read_text()
-    stated = re.search(r"glibc (\d+)\.(\d+) or newer", readme)
-    assert stated, "the README must state the oldest glibc the binary needs"
-    assert max(versions) <= tuple(map(int, stated.groups()))
