@@ -56,3 +56,15 @@ package_fmus() {
   step "Build and package the FMUs for linux64, win64 and darwin64 (dist/)"
   cargo run --quiet --release -p fmu-package
 }
+
+# fmi-sim, the fmi crate's command-line simulator (tests/fmpy/test_fmi_sim.py), built from
+# source into target/tools once; later runs find it there at once. A debug build without
+# debug info: about 70 s here, where the release build takes 3.5 min more (mostly arrow) for
+# a tool that runs the 20,000 steps in 0.25 s either way. Needs libclang-dev and gcc.
+FMI_SIM_VERSION=0.7.0
+ensure_fmi_sim() {
+  step "fmi-sim $FMI_SIM_VERSION (target/tools)"
+  cargo install --quiet --locked --debug --config profile.dev.debug=false \
+    --version "$FMI_SIM_VERSION" --root "$ROOT/target/tools" fmi-sim
+  export SMC_FMI_SIM="$ROOT/target/tools/bin/fmi-sim"
+}

@@ -1,13 +1,16 @@
 #!/usr/bin/env bash
 # The whole test suite: Rust unit and integration tests (including the fmi crate importer on
-# the packaged archives) and the fmpy tests on the archives.
+# the packaged archives) and the Python tests of the archives in every importer and on every
+# platform.
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 
-# libclang-dev: bindgen in the fmi crate; binutils: nm/objdump for the binary checks;
-# libtbb12: the ecos engine; gcc and valgrind: the C host and the leak check; wine64: the
-# Windows binaries under a C host built with MinGW-w64 (which the packager installs).
+# libclang-dev: bindgen in the fmi crate and in fmi-sim; binutils: nm/objdump for the
+# binary checks; libtbb12: the ecos engine; gcc and valgrind: the C host and the leak check;
+# wine64: the Windows binaries under a C host built with MinGW-w64 (which the packager
+# installs).
 ensure_debian_packages libclang-dev binutils libtbb12 gcc valgrind wine64
 ensure_python
+ensure_fmi_sim
 
 step "cargo fmt --check"
 cargo fmt --all -- --check
