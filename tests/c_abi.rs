@@ -713,3 +713,196 @@ fn a_state_taken_before_initialization_restores_and_the_run_goes_on() {
         instance.free_state(state);
     }
 }
+
+/// One ScalarVariable of a committed description, as the dependency checks need it.
+struct Declared {
+    name: String,
+    causality: String,
+    kind: String,
+    start: f64,
+    max: Option<f64>,
+}
+
+fn declared_variables(model: &Model) -> (Vec<Declared>, Vec<(usize, Vec<usize>)>) {
+    let xml = std::fs::read_to_string(format!(
+        "{}/modelDescription/{}.xml",
+        env!("CARGO_MANIFEST_DIR"),
+        model.identifier
+    ))
+    .unwrap();
+    let doc = roxmltree::Document::parse(&xml).unwrap();
+    let number = |text: Option<&str>| match text {
+        Some("true") => Some(1.0),
+        Some("false") => Some(0.0),
+        Some(text) => text.parse().ok(),
+        None => None,
+    };
+    let variables = doc
+        .descendants()
+        .filter(|n| n.has_tag_name("ScalarVariable"))
+        .map(|n| {
+            let typed = n.children().find(|c| c.is_element()).unwrap();
+            Declared {
+                name: n.attribute("name").unwrap().to_owned(),
+                causality: n.attribute("causality").unwrap_or("local").to_owned(),
+                kind: typed.tag_name().name().to_owned(),
+                start: number(typed.attribute("start")).unwrap_or(0.0),
+                max: number(typed.attribute("max")),
+            }
+        })
+        .collect();
+    let initial_unknowns = doc
+        .descendants()
+        .find(|n| n.has_tag_name("InitialUnknowns"))
+        .unwrap()
+        .children()
+        .filter(|n| n.has_tag_name("Unknown"))
+        .map(|u| {
+            let index = u.attribute("index").unwrap().parse().unwrap();
+            let dependencies = u
+                .attribute("dependencies")
+                .expect("every initial unknown declares its dependencies")
+                .split_whitespace()
+                .map(|d| d.parse().unwrap())
+                .collect();
+            (index, dependencies)
+        })
+        .collect();
+    (variables, initial_unknowns)
+}
+
+fn set_as(instance: &Instance, variable: &Declared, value: f64) {
+    let status = match variable.kind.as_str() {
+        "Real" => instance.set_real(&variable.name, value),
+        "Boolean" => instance.set_boolean(&variable.name, value != 0.0),
+        _ => instance.set_integer(&variable.name, value as i32),
+    };
+    assert_eq!(status, OK, "set {} = {value}", variable.name);
+}
+
+/// Other admissible values: a flipped Boolean or mode, the external switching law or away
+/// from it, moved numbers (far enough, too, to flip the sign of `s` in `k_f sgn(s)`).
+fn perturbed(variable: &Declared, value: f64) -> Vec<f64> {
+    match (variable.kind.as_str(), variable.max) {
+        ("Boolean", _) => vec![1.0 - value],
+        ("Integer", Some(2.0)) => vec![3.0 - value],
+        ("Enumeration", _) | ("Integer", Some(3.0)) => vec![if value == 3.0 { 1.0 } else { 3.0 }],
+        ("Integer", _) => vec![value + 1.0],
+        _ => vec![value * 1.5 + 0.25, value - 5.0, value + 50.0],
+    }
+}
+
+/// Settings under which each declared dependency can show: a second mode, the external
+/// reference, the external switching law, nonzero states and estimates.
+fn dependency_bases(model: &Model) -> Vec<Vec<(&'static str, f64)>> {
+    let controller = [
+        ("f_hat_start", 0.7),
+        ("x_hat_start", 0.3),
+        ("theta", 0.2),
+        ("omega", -0.1),
+        ("r", 0.4),
+        ("r_dot", 0.3),
+        ("r_ddot", -0.2),
+    ];
+    match model.identifier {
+        "SwitchedManipulator" => vec![
+            vec![("mode_in", 2.0)],
+            vec![("mode_in", 1.0), ("mode_start", 2.0)],
+            vec![("mode_in", 2.0), ("switching_law", 3.0)],
+        ],
+        "SmcDoController" => {
+            let with = |extra: &[(&'static str, f64)]| [&controller[..], extra].concat();
+            vec![
+                with(&[]),
+                with(&[("internal_reference", 0.0)]),
+                with(&[("sigma", 2.0)]),
+            ]
+        }
+        _ => {
+            let base = [
+                ("plant.mode_in", 2.0),
+                ("plant.theta_start", 0.2),
+                ("plant.omega_start", -0.1),
+                ("controller.f_hat_start", 0.7),
+                ("controller.x_hat_start", 0.3),
+                ("controller.r", 0.4),
+                ("controller.r_dot", 0.3),
+                ("controller.r_ddot", -0.2),
+            ];
+            let with = |extra: &[(&'static str, f64)]| [&base[..], extra].concat();
+            vec![
+                with(&[]),
+                with(&[
+                    ("controller.internal_reference", 0.0),
+                    ("plant.mode_start", 2.0),
+                ]),
+                with(&[("plant.switching_law", 3.0)]),
+            ]
+        }
+    }
+}
+
+#[test]
+fn initial_unknowns_depend_on_exactly_the_knowns_their_description_declares() {
+    // at t0 = 0.5 rather than 0, so that the frequencies of sin(w t) matter too
+    let start = 0.5;
+    for model in Model::all() {
+        let (variables, initial_unknowns) = declared_variables(&model);
+        let knowns: Vec<usize> = (1..=variables.len())
+            .filter(|&i| matches!(variables[i - 1].causality.as_str(), "input" | "parameter"))
+            .collect();
+        let host = Host::new();
+        // the initial unknowns in initialization mode after `settings`
+        let initial_values = |settings: &[(usize, f64)]| -> Vec<u64> {
+            let instance = host.instantiate(&model, "probe");
+            assert_eq!(instance.setup(start, None), OK);
+            for &(index, value) in settings {
+                set_as(&instance, &variables[index - 1], value);
+            }
+            assert_eq!(instance.enter_initialization(), OK);
+            initial_unknowns
+                .iter()
+                .map(|(index, _)| read_as_real(&instance, &variables[index - 1].name).to_bits())
+                .collect()
+        };
+        let mut moved = vec![std::collections::BTreeSet::new(); initial_unknowns.len()];
+        for base in dependency_bases(&model) {
+            let base: Vec<(usize, f64)> = base
+                .iter()
+                .map(|&(name, value)| {
+                    let index = variables.iter().position(|v| v.name == name).unwrap() + 1;
+                    (index, value)
+                })
+                .collect();
+            let baseline = initial_values(&base);
+            for &known in &knowns {
+                let current = base
+                    .iter()
+                    .rev()
+                    .find(|(index, _)| *index == known)
+                    .map_or(variables[known - 1].start, |&(_, value)| value);
+                for value in perturbed(&variables[known - 1], current) {
+                    let mut settings = base.clone();
+                    settings.push((known, value));
+                    for (k, value) in initial_values(&settings).into_iter().enumerate() {
+                        if value != baseline[k] {
+                            moved[k].insert(known);
+                        }
+                    }
+                }
+            }
+        }
+        for (k, (index, declared)) in initial_unknowns.iter().enumerate() {
+            let name = |i: &usize| variables[i - 1].name.clone();
+            let found: Vec<String> = moved[k].iter().map(name).collect();
+            let stated: Vec<String> = declared.iter().map(name).collect();
+            assert_eq!(
+                found,
+                stated,
+                "{}: what {} depends on at initialization",
+                model.identifier,
+                variables[index - 1].name
+            );
+        }
+    }
+}
