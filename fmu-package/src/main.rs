@@ -91,8 +91,7 @@ fn run() -> Result<Vec<PathBuf>, String> {
         .map(PathBuf::from)
         .unwrap_or_else(|| root.join("target"));
     let mut binaries = Vec::new();
-    for platform in platforms {
-        let library = platform.build(&root, &target)?;
+    for (platform, library) in platforms::build(&platforms, &root, &target)? {
         let bytes = std::fs::read(&library).map_err(|e| format!("{}: {e}", library.display()))?;
         binaries.push((platform, bytes));
     }

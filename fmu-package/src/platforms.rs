@@ -29,11 +29,8 @@ const MINGW_LINKER: &str = "x86_64-w64-mingw32-gcc-win32";
 const LLVM_LIPO: &str = "llvm-lipo-22";
 /// Oldest glibc the Linux binary may need: RHEL 7 and CentOS 7, most clusters' floor.
 pub const GLIBC_FLOOR: &str = "2.17";
-/// (target triple, oldest macOS) of the slices of the universal binary.
-const DARWIN_SLICES: [(&str, &str); 2] = [
-    ("x86_64-apple-darwin", "10.12"),
-    ("aarch64-apple-darwin", "11.0"),
-];
+/// Oldest macOS of the x86_64 slice: rustc's own default for it, the floor of Rust's std.
+const MACOS_FLOOR: &str = "10.12";
 /// Variables of the caller's that would replace the per-target settings below.
 const FOREIGN_SETTINGS: [&str; 8] = [
     "RUSTFLAGS",
@@ -74,46 +71,76 @@ impl Platform {
         }
     }
 
-    /// Builds the library for this platform and returns its path.
-    pub fn build(self, root: &Path, target: &Path) -> Result<PathBuf, String> {
-        let target = target.join("platforms").join(self.folder());
+    /// The targets of this platform whose standard library is built from source.
+    fn std_from_source_targets(self) -> &'static [&'static str] {
         match self {
+            Platform::Linux64 => &[],
+            Platform::Win64 => &["x86_64-pc-windows-gnu"],
+            Platform::Darwin64 => &["x86_64-apple-darwin", "aarch64-apple-darwin"],
+        }
+    }
+}
+
+/// Builds the library for each of `platforms` and returns (platform, path) in their order.
+/// The targets that build std from source share one cargo run, so that its host-side work
+/// is done once and the targets' builds fill both cores between them.
+pub fn build(
+    platforms: &[Platform],
+    root: &Path,
+    target: &Path,
+) -> Result<Vec<(Platform, PathBuf)>, String> {
+    let target = target.join("platforms");
+    let triples: Vec<&str> = platforms
+        .iter()
+        .flat_map(|p| p.std_from_source_targets().iter().copied())
+        .collect();
+    let from_source = target.join("std-from-source");
+    if !triples.is_empty() {
+        let mut command = cargo(root, "build", &triples, &from_source);
+        command
+            .env("RUSTC", DEBIAN_RUSTC)
+            // -Zbuild-std is unstable; the stable compiler accepts it with this switch
+            .env("RUSTC_BOOTSTRAP", "1")
+            .arg("-Zbuild-std=std,panic_unwind")
+            .env("CARGO_TARGET_X86_64_PC_WINDOWS_GNU_LINKER", MINGW_LINKER);
+        if platforms.contains(&Platform::Darwin64) {
+            let linker = rust_lld()?;
+            command
+                .env("SDKROOT", macos_sdk(&target)?)
+                // the oldest x86_64 macOS; rustc raises it to 11.0, the first macOS on
+                // Apple silicon, for arm64
+                .env("MACOSX_DEPLOYMENT_TARGET", MACOS_FLOOR);
+            for triple in Platform::Darwin64.std_from_source_targets() {
+                let variable = format!(
+                    "CARGO_TARGET_{}",
+                    triple.to_ascii_uppercase().replace('-', "_")
+                );
+                command.env(format!("{variable}_LINKER"), &linker).env(
+                    format!("{variable}_RUSTFLAGS"),
+                    "-C linker-flavor=ld64.lld -C link-args=-install_name \
+                     -C link-args=@rpath/libsmc_fmu.dylib",
+                );
+            }
+        }
+        run(&mut command, &triples.join(", "))?;
+    }
+    let mut built_libraries = Vec::new();
+    for &platform in platforms {
+        let library = match platform {
             Platform::Linux64 => {
+                let linux = target.join("linux64");
                 let triple = format!("x86_64-unknown-linux-gnu.{GLIBC_FLOOR}");
-                let mut command = cargo(root, "zigbuild", &triple, &target);
+                let mut command = cargo(root, "zigbuild", &[&triple], &linux);
                 run(&mut command, "linux64 (cargo zigbuild)")?;
-                built(&target, "x86_64-unknown-linux-gnu", "libsmc_fmu.so")
+                built(&linux, "x86_64-unknown-linux-gnu", "libsmc_fmu.so")?
             }
-            Platform::Win64 => {
-                let triple = "x86_64-pc-windows-gnu";
-                let mut command = cargo(root, "build", triple, &target);
-                with_std_from_source(&mut command)
-                    .env("CARGO_TARGET_X86_64_PC_WINDOWS_GNU_LINKER", MINGW_LINKER);
-                run(&mut command, "win64")?;
-                built(&target, triple, "smc_fmu.dll")
-            }
+            Platform::Win64 => built(&from_source, "x86_64-pc-windows-gnu", "smc_fmu.dll")?,
             Platform::Darwin64 => {
-                let sdk = macos_sdk(&target)?;
-                let linker = rust_lld()?;
-                let mut slices = Vec::new();
-                for (triple, oldest) in DARWIN_SLICES {
-                    let variable = format!(
-                        "CARGO_TARGET_{}",
-                        triple.to_ascii_uppercase().replace('-', "_")
-                    );
-                    let mut command = cargo(root, "build", triple, &target);
-                    with_std_from_source(&mut command)
-                        .env("SDKROOT", &sdk)
-                        .env("MACOSX_DEPLOYMENT_TARGET", oldest)
-                        .env(format!("{variable}_LINKER"), &linker)
-                        .env(
-                            format!("{variable}_RUSTFLAGS"),
-                            "-C linker-flavor=ld64.lld -C link-args=-install_name \
-                             -C link-args=@rpath/libsmc_fmu.dylib",
-                        );
-                    run(&mut command, triple)?;
-                    slices.push(built(&target, triple, "libsmc_fmu.dylib")?);
-                }
+                let slices = platform
+                    .std_from_source_targets()
+                    .iter()
+                    .map(|triple| built(&from_source, triple, "libsmc_fmu.dylib"))
+                    .collect::<Result<Vec<_>, _>>()?;
                 let universal = target.join("libsmc_fmu.dylib");
                 let mut lipo = Command::new(LLVM_LIPO);
                 lipo.arg("-create")
@@ -121,32 +148,26 @@ impl Platform {
                     .arg(&universal)
                     .args(&slices);
                 run(&mut lipo, "darwin64 (llvm-lipo)")?;
-                Ok(universal)
+                universal
             }
-        }
+        };
+        built_libraries.push((platform, library));
     }
+    Ok(built_libraries)
 }
 
-fn cargo(root: &Path, subcommand: &str, triple: &str, target: &Path) -> Command {
+fn cargo(root: &Path, subcommand: &str, triples: &[&str], target: &Path) -> Command {
     let mut command = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()));
     command.current_dir(root);
     for variable in FOREIGN_SETTINGS {
         command.env_remove(variable);
     }
+    command.args([subcommand, "--release", "--package", "smc-fmu", "--lib"]);
+    for triple in triples {
+        command.args(["--target", triple]);
+    }
+    command.arg("--target-dir").arg(target);
     command
-        .args([subcommand, "--release", "--package", "smc-fmu", "--lib"])
-        .args(["--target", triple])
-        .arg("--target-dir")
-        .arg(target);
-    command
-}
-
-fn with_std_from_source(command: &mut Command) -> &mut Command {
-    command
-        .env("RUSTC", DEBIAN_RUSTC)
-        // -Zbuild-std is unstable; the stable compiler accepts it with this switch
-        .env("RUSTC_BOOTSTRAP", "1")
-        .arg("-Zbuild-std=std,panic_unwind")
 }
 
 fn run(command: &mut Command, what: &str) -> Result<(), String> {

@@ -17,10 +17,9 @@ import pytest
 from conftest import ROOT
 from smc_cosim import master, omsimulator, ssp
 
+# prebuilt beside the checkout (it installs from no registry); like every other importer
+# here, a missing one fails the tests rather than skipping them
 TOOL = ROOT.parent / "shared" / "tools" / "omsimulator"
-needs_tool = pytest.mark.skipif(
-    not TOOL.is_dir(), reason=f"OMSimulator is not installed at {TOOL} (CI has it in ../shared/tools/omsimulator)"
-)
 
 
 @functools.cache
@@ -30,6 +29,8 @@ def master_theta(coupling):
 
 @functools.cache
 def run(way):
+    if not (TOOL / "bin" / "OMSimulator").is_file():
+        pytest.fail(f"OMSimulator is not at {TOOL}: it is expected prebuilt in ../shared/tools/omsimulator")
     runner = {"ssp": omsimulator.run_ssp, "lua": omsimulator.run_lua, "closed-loop-fmu": omsimulator.run_closed_loop_fmu}[way]
     return runner(folder=TOOL)
 
@@ -53,7 +54,6 @@ def test_the_lua_script_has_one_connection_per_connection_of_the_loop():
     assert [tuple(a) for a in added] == list(ssp.CONNECTIONS)
 
 
-@needs_tool
 @pytest.mark.parametrize("way", ["ssp", "lua", "closed-loop-fmu"])
 def test_omsimulator_agrees_with_the_gauss_seidel_master_at_every_point(way):
     theta = run(way).theta
@@ -63,7 +63,6 @@ def test_omsimulator_agrees_with_the_gauss_seidel_master_at_every_point(way):
     assert np.max(np.abs(theta - master_theta("jacobi"))) > 1e-3
 
 
-@needs_tool
 @pytest.mark.parametrize("way", ["ssp", "lua", "closed-loop-fmu"])
 def test_omsimulator_prints_only_information(way):
     # our FMUs' log messages would come as "warning:"/"error:" lines ("[fmi2logger] ..."),
