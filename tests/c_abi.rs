@@ -215,26 +215,39 @@ fn bits(trace: &[(f64, f64, f64, i32)]) -> Vec<(u64, u64, u64, i32)> {
         .collect()
 }
 
-#[test]
-fn controller_state_round_trip_continues_bit_identically() {
+/// A state saved after `warm_up` steps, restored into the same instance and deserialized
+/// into another, continues from `resume` for `ahead` steps bit for bit as the run that went on.
+fn assert_state_continues_bit_for_bit(
+    model: &Model,
+    prepare: impl Fn(&Instance),
+    drive: impl Fn(&Instance, f64, usize) -> Vec<[u64; 3]>,
+    (warm_up, resume, ahead): (usize, f64, usize),
+) {
     let host = Host::new();
-    let controller = host.instantiate(&Model::controller(), "ctrl");
-    controller.initialize(0.0, None);
-    let h = 2e-3;
-    drive_controller(&controller, 0.0, 700, h);
-    let saved = controller.get_state();
-    let bytes = controller.serialize(saved);
-    let reference = drive_controller(&controller, 1.4, 900, h);
-    assert_eq!(controller.set_state(saved), OK);
-    assert_eq!(drive_controller(&controller, 1.4, 900, h), reference);
-    let other = host.instantiate(&Model::controller(), "other");
+    let instance = host.instantiate(model, "saved");
+    prepare(&instance);
+    instance.initialize(0.0, None);
+    drive(&instance, 0.0, warm_up);
+    let saved = instance.get_state();
+    let bytes = instance.serialize(saved);
+    let reference = drive(&instance, resume, ahead);
+    assert_eq!(instance.set_state(saved), OK);
+    assert_eq!(drive(&instance, resume, ahead), reference);
+    let other = host.instantiate(model, "other");
     let (status, restored) = other.deserialize(&bytes);
     assert_eq!(status, OK);
     assert_eq!(other.set_state(restored), OK);
-    let elsewhere = drive_controller(&other, 1.4, 900, h);
-    let as_bits =
-        |v: &[[f64; 3]]| -> Vec<[u64; 3]> { v.iter().map(|s| s.map(f64::to_bits)).collect() };
-    assert_eq!(as_bits(&elsewhere), as_bits(&reference));
+    assert_eq!(drive(&other, resume, ahead), reference);
+}
+
+#[test]
+fn controller_state_round_trip_continues_bit_identically() {
+    let h = 2e-3;
+    let drive = |controller: &Instance, t0, steps| {
+        let trace = drive_controller(controller, t0, steps, h);
+        trace.iter().map(|s| s.map(f64::to_bits)).collect()
+    };
+    assert_state_continues_bit_for_bit(&Model::controller(), |_| {}, drive, (700, 1.4, 900));
 }
 
 /// The closed loop's `plant.theta`, `controller.u` and `controller.f_hat` after each of
@@ -251,23 +264,12 @@ fn drive_closed_loop(closed_loop: &Instance, t0: f64, steps: usize, h: f64) -> V
 
 #[test]
 fn closed_loop_state_round_trip_continues_bit_identically_across_switches() {
-    let host = Host::new();
-    let closed_loop = host.instantiate(&Model::closed_loop(), "loop");
-    assert_eq!(closed_loop.set_integer("plant.switching_law", 2), OK);
-    closed_loop.initialize(0.0, None);
-    let h = 5e-3;
-    drive_closed_loop(&closed_loop, 0.0, 300, h);
-    let saved = closed_loop.get_state();
-    let bytes = closed_loop.serialize(saved);
-    // 4 s at the random law's average dwell of 0.5 s: several switches ahead
-    let reference = drive_closed_loop(&closed_loop, 1.5, 800, h);
-    assert_eq!(closed_loop.set_state(saved), OK);
-    assert_eq!(drive_closed_loop(&closed_loop, 1.5, 800, h), reference);
-    let other = host.instantiate(&Model::closed_loop(), "other");
-    let (status, restored) = other.deserialize(&bytes);
-    assert_eq!(status, OK);
-    assert_eq!(other.set_state(restored), OK);
-    assert_eq!(drive_closed_loop(&other, 1.5, 800, h), reference);
+    let random_law = |closed_loop: &Instance| {
+        assert_eq!(closed_loop.set_integer("plant.switching_law", 2), OK);
+    };
+    let drive = |closed_loop: &Instance, t0, steps| drive_closed_loop(closed_loop, t0, steps, 5e-3);
+    // 4 s ahead at the random law's average dwell of 0.5 s: several switches
+    assert_state_continues_bit_for_bit(&Model::closed_loop(), random_law, drive, (300, 1.5, 800));
 }
 
 #[test]
