@@ -7,9 +7,10 @@
 //! several runs, side by side in one run. With `SMC_BENCH_KEEP=1` the binaries extracted
 //! from the archives stay in the temporary folder, for profilers.
 
-#![allow(unsafe_code)]
+// This benchmark plays the host: its unsafe blocks call the C ABI with arguments it owns.
+#![allow(unsafe_code, clippy::undocumented_unsafe_blocks)]
 
-use smc_fmu::fmi::{model_with_start_values, Model};
+use fmi_cosim::{model_with_start_values, Model};
 use smc_fmu::models::{SmcDoController, SwitchedManipulator};
 use std::ffi::{c_char, c_int, c_void, CString};
 use std::io::Read;
@@ -181,7 +182,8 @@ fn fmi_loop(plant: &Binary, controller: &Binary, steps: usize) -> f64 {
 /// The same loop on the model glue directly: the arithmetic the FMUs must do, no FMI.
 #[inline(never)]
 fn direct_loop(steps: usize) -> f64 {
-    use smc_fmu::models::{ControllerInteger, ControllerReal as C, PlantInteger, PlantReal as P};
+    use smc_fmu::models::smc_do_controller::{Integer as ControllerInteger, Real as C};
+    use smc_fmu::models::switched_manipulator::{Integer as PlantInteger, Real as P};
     let mut plant = model_with_start_values::<SwitchedManipulator>();
     let mut controller = model_with_start_values::<SmcDoController>();
     let h = 1e-3;

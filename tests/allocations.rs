@@ -2,12 +2,13 @@
 //! functions, under a global allocator that counts every allocation made on this thread,
 //! the FMU code's included (it is linked in).
 
-#![allow(unsafe_code)]
+// This file plays the host: its unsafe blocks call the C ABI with arguments it owns.
+#![allow(unsafe_code, clippy::undocumented_unsafe_blocks)]
 
 mod common;
 
 use common::{Host, Model, OK};
-use smc_fmu::fmi::ffi::*;
+use smc_fmu::exports::*;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 

@@ -1,12 +1,13 @@
 //! The FMI semantics of both FMUs, exercised through the exported C functions as a host
 //! would call them.
 
-#![allow(unsafe_code)]
+// This file plays the host: its unsafe blocks call the C ABI with arguments it owns.
+#![allow(unsafe_code, clippy::undocumented_unsafe_blocks)]
 
 mod common;
 
 use common::{Host, Instance, Model, DISCARD, ERROR, OK};
-use smc_fmu::fmi::ffi::*;
+use smc_fmu::exports::*;
 use std::ffi::c_int;
 
 /// Runs the plant with a constant torque and returns (t, theta, omega, sigma) per step.
@@ -309,7 +310,7 @@ fn damaged_foreign_and_empty_serialized_states_are_refused() {
     let controller = host.instantiate(&Model::controller(), "ctrl");
     host.clear();
     assert_eq!(controller.deserialize(&bytes).0, ERROR);
-    assert!(host.logged_error("ctrl", &["saved by the model with GUID"]));
+    assert!(host.logged_error("ctrl", &["saved by another model"]));
     assert_eq!(controller.set_state(state), ERROR);
     assert!(host.logged_error("ctrl", &["belongs to SwitchedManipulator"]));
     // the refusals cost nothing: both instances go on
@@ -602,11 +603,13 @@ fn read_as_real(instance: &Instance, name: &str) -> f64 {
 #[test]
 fn wrong_guid_missing_name_and_model_exchange_get_null_and_a_log_line() {
     let host = Host::new();
-    assert!(host.instantiate_raw(Some("x"), "{wrong}", false).is_null());
+    assert!(host
+        .instantiate_raw(common::Standard::Fmi2, Some("x"), "{wrong}", false)
+        .is_null());
     assert!(host.logged_error("x", &["fmuGUID {wrong} matches none", "SmcDoController"]));
     host.clear();
     assert!(host
-        .instantiate_raw(None, &Model::plant().guid, false)
+        .instantiate_raw(common::Standard::Fmi2, None, &Model::plant().guid, false)
         .is_null());
     assert!(host
         .lines()

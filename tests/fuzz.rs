@@ -1,18 +1,24 @@
-//! Property-based fuzzing through the C ABI: FMU-state deserialization and random sequences
-//! of FMI calls with random arguments, on both FMUs. A panic caught at the boundary would
-//! show as `fmi2Fatal`; every refusal must come with a log line.
+//! Property-based fuzzing through the C ABI of both standards: FMU-state deserialization and
+//! random sequences of calls with random arguments, on every model. A panic caught at the
+//! boundary would show as a Fatal status; every refusal must come with a log line.
+//!
+//! Forged states are framed by the layer's own encoder (`fmi_cosim::fmu_state::frame`), so
+//! that they reach the decoder and the checks behind the checksum whatever the frame format;
+//! a test checks that an unaltered frame of a real state is accepted.
 //!
 //! CI runs the default number of cases; run longer with, for instance,
 //! `PROPTEST_CASES=100000 cargo test --release --test fuzz`.
 
-#![allow(unsafe_code)]
+// This file plays the host: its unsafe blocks call the C ABI with arguments it owns.
+#![allow(unsafe_code, clippy::undocumented_unsafe_blocks)]
 
 mod common;
 
-use common::{Host, Instance, Model, ERROR, OK};
+use common::{Host, Instance, Model, Standard, ERROR, OK};
+use fmi_cosim::fmu_state;
 use proptest::collection::vec;
 use proptest::prelude::*;
-use smc_fmu::fmi::ffi::*;
+use smc_fmu::exports::*;
 use std::ffi::c_int;
 use std::ptr::null_mut;
 
@@ -22,27 +28,16 @@ fn models() -> [Model; 3] {
     Model::all()
 }
 
-/// A state with a valid frame (magic, version, GUID, length, checksum) around `payload`, so
-/// that the decoder and the checks behind the checksum see the bytes.
-fn framed(guid: &str, payload: &[u8]) -> Vec<u8> {
-    let mut bytes = b"SMCFMUST".to_vec();
-    bytes.extend_from_slice(&1u32.to_le_bytes());
-    bytes.extend_from_slice(&(guid.len() as u32).to_le_bytes());
-    bytes.extend_from_slice(guid.as_bytes());
-    bytes.extend_from_slice(&(payload.len() as u64).to_le_bytes());
-    bytes.extend_from_slice(payload);
-    let crc = crc32fast::hash(&bytes);
-    bytes.extend_from_slice(&crc.to_le_bytes());
-    bytes
+fn standard(which: usize) -> Standard {
+    Standard::BOTH[which % 2]
 }
 
-/// The payload of a real state of `instance`, after a few steps.
-fn real_payload(instance: &Instance, guid: &str) -> Vec<u8> {
+/// The payload of a real state of `instance`, after the steps it has taken.
+fn real_payload(instance: &Instance) -> Vec<u8> {
     let state = instance.get_state();
     let bytes = instance.serialize(state);
     instance.free_state(state);
-    let start = 8 + 4 + 4 + guid.len() + 8;
-    bytes[start..bytes.len() - 4].to_vec()
+    fmu_state::payload(&bytes).expect("a framed state").to_vec()
 }
 
 /// Deserializes `bytes`; an accepted state must restore and then behave: steps and reads
@@ -52,35 +47,61 @@ fn deserialize_and_use(
     model: &Model,
     instance: &Instance,
     bytes: &[u8],
-) -> Result<(), TestCaseError> {
+) -> Result<c_int, TestCaseError> {
     host.clear();
     let (status, state) = instance.deserialize(bytes);
     prop_assert!(status == OK || status == ERROR, "status {status}");
     if status == ERROR {
         prop_assert!(state.is_null());
-        prop_assert!(host.logged_error(&instance.name, &["fmi2DeSerializeFMUstate"]));
-        return Ok(());
+        let function = instance.function("fmi2DeSerializeFMUstate");
+        prop_assert!(instance.logged_error(&[&function]));
+        return Ok(status);
     }
     prop_assert_eq!(instance.set_state(state), OK);
     instance.free_state(state);
-    let mut time = 0.0;
-    let status = unsafe { fmi2GetRealStatus(instance.component, 2, &mut time) };
-    let t = if status == OK { time } else { 0.0 };
+    let (read, time) = instance.try_real("time");
+    let t = if read == OK { time } else { 0.0 };
     for status in [
         instance.step(t, 1e-3),
         instance.try_real(model.facts().output).0,
     ] {
         prop_assert_ne!(status, FATAL);
     }
-    Ok(())
+    Ok(OK)
+}
+
+#[test]
+fn an_unaltered_frame_of_a_real_state_is_accepted() {
+    let host = Host::new();
+    for model in models() {
+        for standard in Standard::BOTH {
+            let instance = host.instantiate_in(standard, &model, "frame");
+            instance.initialize(0.0, None);
+            assert_eq!(instance.step(0.0, 1e-3), OK);
+            let framed = fmu_state::frame(model.token(standard), &real_payload(&instance));
+            let (status, state) = instance.deserialize(&framed);
+            assert_eq!(
+                status,
+                OK,
+                "{} {standard:?}: {:?}",
+                model.identifier,
+                host.lines()
+            );
+            instance.free_state(state);
+        }
+    }
 }
 
 proptest! {
     #[test]
-    fn random_bytes_are_refused_without_harm(bytes in vec(any::<u8>(), 0..600), which in 0..3usize) {
+    fn random_bytes_are_refused_without_harm(
+        bytes in vec(any::<u8>(), 0..600),
+        which in 0..3usize,
+        through in 0..2usize,
+    ) {
         let host = Host::new();
         let model = &models()[which];
-        let instance = host.instantiate(model, "fuzz");
+        let instance = host.instantiate_in(standard(through), model, "fuzz");
         instance.initialize(0.0, None);
         deserialize_and_use(&host, model, &instance, &bytes)?;
         prop_assert_eq!(instance.step(0.0, 1e-3), OK);
@@ -92,39 +113,43 @@ proptest! {
         cut in any::<usize>(),
         extra in vec(any::<u8>(), 0..16),
         which in 0..3usize,
+        through in 0..2usize,
     ) {
         let host = Host::new();
         let model = &models()[which];
-        let instance = host.instantiate(model, "fuzz");
+        let standard = standard(through);
+        let instance = host.instantiate_in(standard, model, "fuzz");
         instance.initialize(0.0, None);
         for k in 0..7 {
             prop_assert_eq!(instance.step(k as f64 * 1e-3, 1e-3), OK);
         }
-        let mut payload = real_payload(&instance, &model.guid);
+        let mut payload = real_payload(&instance);
         for (position, value) in flips {
             let position = position % payload.len();
             payload[position] ^= value;
         }
         payload.truncate(payload.len() - cut % 4.min(payload.len()));
         payload.extend_from_slice(&extra);
-        deserialize_and_use(&host, model, &instance, &framed(&model.guid, &payload))?;
+        let framed = fmu_state::frame(model.token(standard), &payload);
+        deserialize_and_use(&host, model, &instance, &framed)?;
     }
 
     #[test]
     fn random_call_sequences_never_panic_and_never_fail_silently(
         calls in vec(call(), 1..60),
         which in 0..3usize,
+        through in 0..2usize,
     ) {
         let host = Host::new();
         let model = &models()[which];
-        let instance = host.instantiate(model, "fuzz");
+        let instance = host.instantiate_in(standard(through), model, "fuzz");
         let mut time = 0.0;
         for call in calls {
             host.clear();
             let status = apply(&instance, &call, &mut time);
             prop_assert_ne!(status, FATAL, "{:?}", call);
             if status == ERROR {
-                prop_assert!(host.logged_error("fuzz", &[]), "{:?} failed silently", call);
+                prop_assert!(instance.logged_error(&[]), "{:?} failed silently", call);
             }
         }
     }
@@ -138,9 +163,11 @@ enum Call {
     Step(f64, f64),
     SetReal(u32, f64),
     SetInteger(u32, i32),
+    SetInt64(u32, i64),
     SetBoolean(u32, c_int),
     GetReal(u32),
     GetInteger(u32),
+    GetInt64(u32),
     GetBoolean(u32),
     Terminate,
     Reset,
@@ -173,9 +200,12 @@ fn call() -> impl Strategy<Value = Call> {
         (reference.clone(), number()).prop_map(|(vr, v)| Call::SetReal(vr, v)),
         (reference.clone(), prop_oneof![0..4, any::<i32>()])
             .prop_map(|(vr, v)| Call::SetInteger(vr, v)),
+        (reference.clone(), prop_oneof![0..4i64, any::<i64>()])
+            .prop_map(|(vr, v)| Call::SetInt64(vr, v)),
         (reference.clone(), any::<c_int>()).prop_map(|(vr, v)| Call::SetBoolean(vr, v)),
         reference.clone().prop_map(Call::GetReal),
         reference.clone().prop_map(Call::GetInteger),
+        reference.clone().prop_map(Call::GetInt64),
         reference.prop_map(Call::GetBoolean),
         Just(Call::Terminate),
         Just(Call::Reset),
@@ -185,64 +215,71 @@ fn call() -> impl Strategy<Value = Call> {
 }
 
 /// Makes the call; `time` follows the FMU's clock so that steps are mostly well placed.
+/// `Int64` is FMI 3.0's; through FMI 2.0 it is an Integer call with the value cut to 32 bits.
 fn apply(instance: &Instance, call: &Call, time: &mut f64) -> c_int {
     let c = instance.component;
-    unsafe {
-        match *call {
-            Call::Setup(start, stop) => {
-                let status = instance.setup(start, stop);
-                if status == OK {
-                    *time = start;
-                }
-                status
+    match *call {
+        Call::Setup(start, stop) => {
+            let status = instance.setup(start, stop);
+            if status == OK {
+                *time = start;
             }
-            Call::Enter => instance.enter_initialization(),
-            Call::Exit => instance.exit_initialization(),
-            Call::Step(offset, h) => {
-                let status = instance.step(*time + offset, h);
-                if status == OK {
-                    *time += offset + h;
-                }
-                status
-            }
-            Call::SetReal(vr, value) => fmi2SetReal(c, &vr, 1, &value),
-            Call::SetInteger(vr, value) => fmi2SetInteger(c, &vr, 1, &value),
-            Call::SetBoolean(vr, value) => fmi2SetBoolean(c, &vr, 1, &value),
-            Call::GetReal(vr) => fmi2GetReal(c, &vr, 1, &mut 0.0),
-            Call::GetInteger(vr) => fmi2GetInteger(c, &vr, 1, &mut 0),
-            Call::GetBoolean(vr) => fmi2GetBoolean(c, &vr, 1, &mut 0),
-            Call::Terminate => fmi2Terminate(c),
-            Call::Reset => {
-                let status = fmi2Reset(c);
-                if status == OK {
-                    *time = 0.0;
-                }
-                status
-            }
-            Call::StateRoundTrip => {
-                let mut state = null_mut();
-                let status = fmi2GetFMUstate(c, &mut state);
-                if status != OK {
-                    return status;
-                }
-                let mut size = 0;
-                let mut result = fmi2SerializedFMUstateSize(c, state, &mut size);
-                if result == OK {
-                    let mut bytes = vec![0u8; size];
-                    result = fmi2SerializeFMUstate(c, state, bytes.as_mut_ptr(), size);
-                    let mut restored = null_mut();
-                    if result == OK {
-                        result = fmi2DeSerializeFMUstate(c, bytes.as_ptr(), size, &mut restored);
-                    }
-                    if result == OK {
-                        result = fmi2SetFMUstate(c, restored);
-                        fmi2FreeFMUstate(c, &mut restored);
-                    }
-                }
-                fmi2FreeFMUstate(c, &mut state);
-                result
-            }
-            Call::Logging(on) => fmi2SetDebugLogging(c, c_int::from(on), 0, std::ptr::null()),
+            status
         }
+        Call::Enter => instance.enter_initialization(),
+        Call::Exit => instance.exit_initialization(),
+        Call::Step(offset, h) => {
+            let status = instance.step(*time + offset, h);
+            if status == OK {
+                *time += offset + h;
+            }
+            status
+        }
+        Call::SetReal(vr, value) => instance.set_real_vr(vr, value),
+        Call::SetInteger(vr, value) => instance.set_integer_vr(vr, value),
+        Call::SetInt64(vr, value) => match instance.standard {
+            Standard::Fmi2 => instance.set_integer_vr(vr, value as i32),
+            Standard::Fmi3 => unsafe { fmi3SetInt64(c, &vr, 1, &value, 1) },
+        },
+        Call::SetBoolean(vr, value) => instance.set_boolean_vr(vr, value),
+        Call::GetReal(vr) => instance.get_real_vr(vr),
+        Call::GetInteger(vr) => instance.get_integer_vr(vr),
+        Call::GetInt64(vr) => match instance.standard {
+            Standard::Fmi2 => instance.get_integer_vr(vr),
+            Standard::Fmi3 => unsafe { fmi3GetInt64(c, &vr, 1, &mut 0, 1) },
+        },
+        Call::GetBoolean(vr) => instance.get_boolean_vr(vr),
+        Call::Terminate => instance.terminate(),
+        Call::Reset => {
+            let status = instance.reset();
+            if status == OK {
+                *time = 0.0;
+            }
+            status
+        }
+        Call::StateRoundTrip => {
+            let mut state = null_mut();
+            let status = instance.get_state_into(&mut state);
+            if status != OK {
+                return status;
+            }
+            let mut size = 0;
+            let mut result = instance.serialized_size(state, &mut size);
+            if result == OK {
+                let mut bytes = vec![0u8; size];
+                result = instance.serialize_into(state, bytes.as_mut_ptr(), size);
+                let mut restored = null_mut();
+                if result == OK {
+                    result = instance.deserialize_raw(bytes.as_ptr(), size, &mut restored);
+                }
+                if result == OK {
+                    result = instance.set_state(restored);
+                    instance.free_state_at(&mut restored);
+                }
+            }
+            instance.free_state_at(&mut state);
+            result
+        }
+        Call::Logging(on) => instance.set_debug_logging(on),
     }
 }

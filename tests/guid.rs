@@ -1,10 +1,10 @@
 //! The GUID is a function of the interface: the committed descriptions carry the right one,
-//! the binary answers to it, and any change of the description changes it.
+//! the binary answers to it and to the FMI 3.0 token derived beside it, and any change of the
+//! description changes it.
 
-#[path = "../src/interface_guid.rs"]
-mod interface_guid;
+mod common;
 
-use interface_guid::{interface_guid, stated_guid};
+use fmi_description::{fmi3_description, interface_guid, stated_guid, stated_token};
 
 fn description(model: &str) -> String {
     let path = format!(
@@ -16,11 +16,40 @@ fn description(model: &str) -> String {
 
 #[test]
 fn committed_descriptions_carry_their_derived_guid_and_the_binary_answers_to_it() {
-    for model in smc_fmu::models::MODELS {
+    let host = common::Host::new();
+    for model in common::Model::all() {
         let xml = description(model.identifier);
         let derived = interface_guid(&xml).unwrap();
         assert_eq!(stated_guid(&xml), Some(derived.as_str()));
-        assert_eq!(model.guid, derived);
+        let token = fmi3_description(&xml).unwrap();
+        let token = stated_token(&token).unwrap();
+        for (standard, token) in [
+            (common::Standard::Fmi2, derived.as_str()),
+            (common::Standard::Fmi3, token),
+        ] {
+            let instance = host.instantiate_raw(standard, Some("guid"), token, false);
+            assert!(
+                !instance.is_null(),
+                "{} through {standard:?}",
+                model.identifier
+            );
+            host.free_raw(standard, instance);
+        }
+    }
+}
+
+#[test]
+fn every_description_declares_the_categories_the_fmi_layer_logs_under() {
+    let logged: Vec<&str> = fmi_cosim::Category::ALL.iter().map(|c| c.name()).collect();
+    for model in common::Model::all() {
+        let xml = description(model.identifier);
+        let doc = roxmltree::Document::parse(&xml).unwrap();
+        let declared: Vec<&str> = doc
+            .descendants()
+            .filter(|n| n.has_tag_name("Category"))
+            .filter_map(|n| n.attribute("name"))
+            .collect();
+        assert_eq!(declared, logged, "{}", model.identifier);
     }
 }
 

@@ -2,12 +2,13 @@
 //! case asserts the exact status and, where the FMU has a logger to speak through, an error
 //! line with the instance name and the host's environment pointer. Nothing may crash.
 
-#![allow(unsafe_code)]
+// This file plays the host: its unsafe blocks call the C ABI with arguments it owns.
+#![allow(unsafe_code, clippy::undocumented_unsafe_blocks)]
 
 mod common;
 
-use common::{Host, Instance, Model, ERROR, OK};
-use smc_fmu::fmi::ffi::*;
+use common::{Host, Instance, Model, Standard, ERROR, OK};
+use smc_fmu::exports::*;
 use std::ffi::{c_char, c_int, c_void, CString};
 use std::ptr::{null, null_mut};
 
@@ -281,7 +282,7 @@ fn instantiation(cases: &mut Cases, host: &Host, model: &Model) {
     check_null(
         cases,
         "wrong GUID",
-        host.instantiate_raw(Some("bad"), "{wrong}", false),
+        host.instantiate_raw(Standard::Fmi2, Some("bad"), "{wrong}", false),
         "bad",
         "fmuGUID",
     );
@@ -289,21 +290,21 @@ fn instantiation(cases: &mut Cases, host: &Host, model: &Model) {
     check_null(
         cases,
         "near GUID",
-        host.instantiate_raw(Some("bad"), &foreign, false),
+        host.instantiate_raw(Standard::Fmi2, Some("bad"), &foreign, false),
         "bad",
         "matches none",
     );
     check_null(
         cases,
         "NULL name",
-        host.instantiate_raw(None, &model.guid, false),
+        host.instantiate_raw(Standard::Fmi2, None, &model.guid, false),
         "",
         "instanceName",
     );
     check_null(
         cases,
         "empty name",
-        host.instantiate_raw(Some(""), &model.guid, false),
+        host.instantiate_raw(Standard::Fmi2, Some(""), &model.guid, false),
         "",
         "instanceName",
     );

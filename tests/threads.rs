@@ -1,7 +1,8 @@
 //! Instances share nothing: 16 instances on 16 threads, each running a different scenario,
 //! produce exactly what the same scenarios produce one after the other.
 
-#![allow(unsafe_code)]
+// This file plays the host: its unsafe blocks call the C ABI with arguments it owns.
+#![allow(unsafe_code, clippy::undocumented_unsafe_blocks)]
 
 mod common;
 

@@ -11,10 +11,6 @@ use std::collections::{BTreeMap, HashMap};
 use std::fmt::Write as _;
 use std::path::Path;
 
-#[path = "../../src/interface_guid.rs"]
-#[allow(dead_code)] // shared with build.rs and the tests; this crate only derives GUIDs
-mod interface_guid;
-
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct Topology {
@@ -328,7 +324,7 @@ impl<'a> Composer<'a> {
         self.write_variables(&mut xml);
         self.write_structure(&mut xml)?;
         xml.push_str("</fmiModelDescription>\n");
-        let guid = interface_guid::interface_guid(&xml).ok_or("no guid attribute")?;
+        let guid = fmi_description::interface_guid(&xml).ok_or("no guid attribute")?;
         Ok(xml.replacen("guid=\"\"", &format!("guid=\"{guid}\""), 1))
     }
 

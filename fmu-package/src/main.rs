@@ -1,9 +1,17 @@
 //! `fmu-package [--out DIR] [--platform NAME ...]`: builds the FMU library in release mode for
 //! each platform (default all: `linux64`, `win64`, `darwin64`; see `platforms.rs`) and writes
-//! `DIR/<modelIdentifier>.fmu` (default `dist/`) for every `modelDescription/*.xml`, each with
-//! `modelDescription.xml` (the committed file, byte for byte), the library as
-//! `binaries/<platform>/<modelIdentifier>.<so|dll|dylib>`, and `documentation/index.html`
-//! generated from the model description.
+//! two archives for every `modelDescription/*.xml` (default `DIR` is `dist/`):
+//!
+//! - `DIR/<modelIdentifier>.fmu`, FMI 2.0: `modelDescription.xml` (the committed file, byte for
+//!   byte) and the library as `binaries/<linux64|win64|darwin64>/<modelIdentifier>.<so|dll|dylib>`
+//!   (universal on macOS);
+//! - `DIR/fmi3/<modelIdentifier>.fmu`, FMI 3.0: `modelDescription.xml` derived from the committed
+//!   one (`fmi_description::fmi3_description`) and the same library as
+//!   `binaries/<x86_64-linux|x86_64-windows>/<modelIdentifier>.<so|dll>` and
+//!   `binaries/<x86_64-darwin|aarch64-darwin>/<modelIdentifier>.dylib` (one architecture each);
+//!
+//! each with `documentation/index.html` generated from its own model description. The library
+//! exports the functions of both FMI versions, so that the two archives share one binary.
 //!
 //! `fmu-package compose` writes the description of each composition
 //! (`modelDescription/<model>.toml`) from those of its components.
@@ -20,8 +28,8 @@ mod platforms;
 
 use platforms::Platform;
 
-const USAGE: &str =
-    "usage: fmu-package [--out DIR] [--platform linux64|win64|darwin64 ...] | fmu-package compose";
+const USAGE: &str = "usage: fmu-package [--out DIR] [--platform linux64|win64|darwin64 ...] \
+                     (writes DIR/<model>.fmu and DIR/fmi3/<model>.fmu) | fmu-package compose";
 
 /// Every `modelDescription/<model>.toml` is a composition of other models; its description
 /// `<model>.xml` is written from it.
@@ -90,29 +98,55 @@ fn run() -> Result<Vec<PathBuf>, String> {
     let target = std::env::var_os("CARGO_TARGET_DIR")
         .map(PathBuf::from)
         .unwrap_or_else(|| root.join("target"));
-    let mut binaries = Vec::new();
-    for (platform, library) in platforms::build(&platforms, &root, &target)? {
-        let bytes = std::fs::read(&library).map_err(|e| format!("{}: {e}", library.display()))?;
-        binaries.push((platform, bytes));
+    let read = |path: &Path| std::fs::read(path).map_err(|e| format!("{}: {e}", path.display()));
+    let mut fmi2_binaries = Vec::new();
+    let mut fmi3_binaries = Vec::new();
+    for library in platforms::build(&platforms, &root, &target)? {
+        let extension = library.platform.extension();
+        fmi2_binaries.push(Binary {
+            folder: library.platform.folder(),
+            extension,
+            bytes: read(&library.fmi2)?,
+        });
+        for (folder, path) in &library.fmi3 {
+            fmi3_binaries.push(Binary {
+                folder,
+                extension,
+                bytes: read(path)?,
+            });
+        }
     }
-    std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
+    let fmi3_out = out.join("fmi3");
+    std::fs::create_dir_all(&fmi3_out).map_err(|e| format!("{}: {e}", fmi3_out.display()))?;
     let mut archives = Vec::new();
     for description in files_with_extension(&root.join("modelDescription"), "xml")? {
-        let xml = std::fs::read_to_string(&description)
-            .map_err(|e| format!("{}: {e}", description.display()))?;
-        let model = documentation::ModelPage::from_xml(&xml)
-            .map_err(|e| format!("{}: {e}", description.display()))?;
-        let archive = out.join(format!("{}.fmu", model.identifier));
-        write_archive(&archive, &xml, &binaries, &model)?;
-        archives.push(archive);
+        let in_file = |e: String| format!("{}: {e}", description.display());
+        let fmi2_xml = std::fs::read_to_string(&description).map_err(|e| in_file(e.to_string()))?;
+        let fmi3_xml = fmi_description::fmi3_description(&fmi2_xml).map_err(in_file)?;
+        for (directory, xml, binaries) in [
+            (&out, &fmi2_xml, &fmi2_binaries),
+            (&fmi3_out, &fmi3_xml, &fmi3_binaries),
+        ] {
+            let model = documentation::ModelPage::from_xml(xml).map_err(in_file)?;
+            let archive = directory.join(format!("{}.fmu", model.identifier));
+            write_archive(&archive, xml, binaries, &model)?;
+            archives.push(archive);
+        }
     }
     Ok(archives)
+}
+
+/// A library binary and where it goes in an archive: `binaries/<folder>/<id>.<extension>`.
+struct Binary {
+    folder: &'static str,
+    extension: &'static str,
+    bytes: Vec<u8>,
 }
 
 fn write_archive(
     archive: &Path,
     xml: &str,
-    binaries: &[(Platform, Vec<u8>)],
+    binaries: &[Binary],
     model: &documentation::ModelPage,
 ) -> Result<(), String> {
     let fail = |e: &dyn std::fmt::Display| format!("{}: {e}", archive.display());
@@ -125,15 +159,13 @@ fn write_archive(
         .unix_permissions(0o644);
     let html = model.html();
     let mut entries: Vec<(String, &[u8])> = vec![("modelDescription.xml".into(), xml.as_bytes())];
-    for (platform, bytes) in binaries {
+    for binary in binaries {
         entries.push((
             format!(
                 "binaries/{}/{}.{}",
-                platform.folder(),
-                model.identifier,
-                platform.extension()
+                binary.folder, model.identifier, binary.extension
             ),
-            bytes,
+            &binary.bytes,
         ));
     }
     entries.push(("documentation/index.html".into(), html.as_bytes()));

@@ -6,7 +6,10 @@
 //! - `win64`: Debian's `rustc-web` with `-Zbuild-std` from `rust-web-src`, linked by MinGW-w64;
 //! - `darwin64`: the same compiler for x86_64 (macOS 10.12) and arm64 (macOS 11.0), linked by
 //!   the toolchain's `rust-lld` against the `libSystem.tbd` stub of the `ziglang` wheel, and
-//!   joined by `llvm-lipo` into one universal binary.
+//!   joined by `llvm-lipo` into one universal binary for FMI 2.0, whose one `darwin64` folder
+//!   must serve both architectures. FMI 3.0 has a folder per architecture
+//!   (`x86_64-darwin`, `aarch64-darwin`), and gets the thin slices as they come out of the
+//!   linker, each with nothing of the other architecture.
 //!
 //! The standard library for Windows and macOS is not in this toolchain, and no other toolchain
 //! can be fetched here: Debian ships its sources, so it is built with the crate.
@@ -71,6 +74,18 @@ impl Platform {
         }
     }
 
+    /// The FMI 3.0 folder under `binaries/`, the platform tuple `<architecture>-<system>`, of
+    /// a target triple the platforms are built for.
+    fn fmi3_folder(triple: &str) -> &'static str {
+        match triple {
+            "x86_64-unknown-linux-gnu" => "x86_64-linux",
+            "x86_64-pc-windows-gnu" => "x86_64-windows",
+            "x86_64-apple-darwin" => "x86_64-darwin",
+            "aarch64-apple-darwin" => "aarch64-darwin",
+            other => unreachable!("no FMI 3.0 folder for {other}"),
+        }
+    }
+
     /// The targets of this platform whose standard library is built from source.
     fn std_from_source_targets(self) -> &'static [&'static str] {
         match self {
@@ -81,14 +96,19 @@ impl Platform {
     }
 }
 
-/// Builds the library for each of `platforms` and returns (platform, path) in their order.
+/// The library built for one platform.
+pub struct Built {
+    pub platform: Platform,
+    /// The binary of `binaries/<platform folder>` (FMI 2.0).
+    pub fmi2: PathBuf,
+    /// The FMI 3.0 folder under `binaries/` and its binary, for each architecture.
+    pub fmi3: Vec<(&'static str, PathBuf)>,
+}
+
+/// Builds the library for each of `platforms`, in their order.
 /// The targets that build std from source share one cargo run, so that its host-side work
 /// is done once and the targets' builds fill both cores between them.
-pub fn build(
-    platforms: &[Platform],
-    root: &Path,
-    target: &Path,
-) -> Result<Vec<(Platform, PathBuf)>, String> {
+pub fn build(platforms: &[Platform], root: &Path, target: &Path) -> Result<Vec<Built>, String> {
     let target = target.join("platforms");
     let triples: Vec<&str> = platforms
         .iter()
@@ -126,32 +146,52 @@ pub fn build(
     }
     let mut built_libraries = Vec::new();
     for &platform in platforms {
-        let library = match platform {
+        let one = |triple: &str, library: PathBuf| Built {
+            platform,
+            fmi2: library.clone(),
+            fmi3: vec![(Platform::fmi3_folder(triple), library)],
+        };
+        let library_of_platform = match platform {
             Platform::Linux64 => {
                 let linux = target.join("linux64");
-                let triple = format!("x86_64-unknown-linux-gnu.{GLIBC_FLOOR}");
-                let mut command = cargo(root, "zigbuild", &[&triple], &linux);
+                let triple = "x86_64-unknown-linux-gnu";
+                let mut command = cargo(
+                    root,
+                    "zigbuild",
+                    &[&format!("{triple}.{GLIBC_FLOOR}")],
+                    &linux,
+                );
                 run(&mut command, "linux64 (cargo zigbuild)")?;
-                built(&linux, "x86_64-unknown-linux-gnu", "libsmc_fmu.so")?
+                one(triple, built(&linux, triple, "libsmc_fmu.so")?)
             }
-            Platform::Win64 => built(&from_source, "x86_64-pc-windows-gnu", "smc_fmu.dll")?,
+            Platform::Win64 => {
+                let triple = "x86_64-pc-windows-gnu";
+                one(triple, built(&from_source, triple, "smc_fmu.dll")?)
+            }
             Platform::Darwin64 => {
                 let slices = platform
                     .std_from_source_targets()
                     .iter()
-                    .map(|triple| built(&from_source, triple, "libsmc_fmu.dylib"))
+                    .map(|&triple| {
+                        built(&from_source, triple, "libsmc_fmu.dylib")
+                            .map(|slice| (Platform::fmi3_folder(triple), slice))
+                    })
                     .collect::<Result<Vec<_>, _>>()?;
                 let universal = target.join("libsmc_fmu.dylib");
                 let mut lipo = Command::new(LLVM_LIPO);
                 lipo.arg("-create")
                     .arg("-output")
                     .arg(&universal)
-                    .args(&slices);
+                    .args(slices.iter().map(|(_, slice)| slice));
                 run(&mut lipo, "darwin64 (llvm-lipo)")?;
-                universal
+                Built {
+                    platform,
+                    fmi2: universal,
+                    fmi3: slices,
+                }
             }
         };
-        built_libraries.push((platform, library));
+        built_libraries.push(library_of_platform);
     }
     Ok(built_libraries)
 }

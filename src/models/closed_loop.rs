@@ -5,7 +5,7 @@
 //! (`modelDescription/ClosedLoop.toml` names the components and the connections), so that the
 //! loop runs the very glue the two archives run.
 
-use crate::fmi::Model;
+use fmi_cosim::Model;
 use std::fmt;
 
 mod variables {
@@ -64,6 +64,7 @@ fn in_component(component: &str, result: Result<(), String>) -> Result<(), Strin
 impl Model for ClosedLoop {
     const MODEL_IDENTIFIER: &'static str = variables::MODEL_IDENTIFIER;
     const GUID: &'static str = variables::GUID;
+    const INSTANTIATION_TOKEN: &'static str = variables::INSTANTIATION_TOKEN;
     const TIME_VALUE_REFERENCE: u32 = variables::TIME_VR;
     const LOG_CATEGORIES: &'static [&'static str] = variables::LOG_CATEGORIES;
     type Real = Real;

@@ -10,7 +10,7 @@ use crate::core::observer::{DisturbanceObserver, ObserverGains, ObserverInputs, 
 use crate::core::reference::{ReferenceSample, SineReference};
 use crate::core::sliding_mode::{NominalMode, SlidingModeLaw};
 use crate::core::switching::Mode;
-use crate::fmi::Model;
+use fmi_cosim::Model;
 use serde::{Deserialize, Serialize};
 use std::fmt;
 
@@ -91,6 +91,7 @@ impl SmcDoController {
 impl Model for SmcDoController {
     const MODEL_IDENTIFIER: &'static str = variables::MODEL_IDENTIFIER;
     const GUID: &'static str = variables::GUID;
+    const INSTANTIATION_TOKEN: &'static str = variables::INSTANTIATION_TOKEN;
     const TIME_VALUE_REFERENCE: u32 = variables::TIME_VR;
     const LOG_CATEGORIES: &'static [&'static str] = variables::LOG_CATEGORIES;
     type Real = Real;

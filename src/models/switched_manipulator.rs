@@ -4,7 +4,7 @@ use super::require;
 use crate::core::plant::{Disturbance, JointState, ModeDynamics};
 use crate::core::switching::{Mode, SwitchingLaw, SwitchingSignal};
 use crate::core::time::same_instant_tolerance;
-use crate::fmi::Model;
+use fmi_cosim::Model;
 use serde::{Deserialize, Serialize};
 use std::fmt;
 
@@ -68,7 +68,7 @@ impl SwitchedManipulator {
         }
     }
 
-    /// Both are range-checked when set: 1 periodic, 2 random, 3 external; a nonzero
+    /// Both are range-checked when set, so every value names an item; a nonzero
     /// `switching_law_code` overrides the enumeration, for tools that cannot set one.
     fn law(&self) -> SwitchingLaw {
         let number = if self.switching_law_code != 0 {
@@ -76,14 +76,16 @@ impl SwitchedManipulator {
         } else {
             self.switching_law
         };
-        match number {
-            2 => SwitchingLaw::AverageDwell {
+        match variables::SwitchingLaw::from_value(number) {
+            Some(variables::SwitchingLaw::Random) => SwitchingLaw::AverageDwell {
                 average_dwell: self.tau_a,
                 chatter_bound: self.n0.max(1) as u32,
                 seed: u64::from(self.seed as u32),
             },
-            3 => SwitchingLaw::External,
-            _ => SwitchingLaw::Periodic { dwell: self.tau_d },
+            Some(variables::SwitchingLaw::External) => SwitchingLaw::External,
+            Some(variables::SwitchingLaw::Periodic) | None => {
+                SwitchingLaw::Periodic { dwell: self.tau_d }
+            }
         }
     }
 }
@@ -91,6 +93,7 @@ impl SwitchedManipulator {
 impl Model for SwitchedManipulator {
     const MODEL_IDENTIFIER: &'static str = variables::MODEL_IDENTIFIER;
     const GUID: &'static str = variables::GUID;
+    const INSTANTIATION_TOKEN: &'static str = variables::INSTANTIATION_TOKEN;
     const TIME_VALUE_REFERENCE: u32 = variables::TIME_VR;
     const LOG_CATEGORIES: &'static [&'static str] = variables::LOG_CATEGORIES;
     type Real = Real;

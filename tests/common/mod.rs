@@ -1,10 +1,12 @@
-//! A minimal FMI 2.0 host for the integration tests: it calls the exported C functions as a
-//! C importer would, with a logger that records every line, and looks variables up by name
-//! in the committed model descriptions (not in the generated Rust code).
+//! A minimal FMI 2.0 and FMI 3.0 host for the integration tests: it calls the exported C
+//! functions as a C importer would, with a logger that records every line, and looks
+//! variables up by name in the committed model descriptions (not in the generated Rust
+//! code). The FMI 3.0 token is derived from the committed description as the packager does.
 
-#![allow(dead_code, unsafe_code)]
+// The host side: its unsafe blocks call the C ABI with arguments it owns.
+#![allow(dead_code, unsafe_code, clippy::undocumented_unsafe_blocks)]
 
-use smc_fmu::fmi::ffi::*;
+use smc_fmu::exports::*;
 use std::collections::HashMap;
 use std::ffi::{c_char, c_int, c_void, CStr, CString};
 use std::ptr::null_mut;
@@ -13,6 +15,17 @@ use std::sync::Mutex;
 pub const OK: c_int = 0;
 pub const DISCARD: c_int = 2;
 pub const ERROR: c_int = 3;
+
+/// The standard an instance is driven through.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Standard {
+    Fmi2,
+    Fmi3,
+}
+
+impl Standard {
+    pub const BOTH: [Standard; 2] = [Standard::Fmi2, Standard::Fmi3];
+}
 
 #[derive(Clone, Debug)]
 pub struct LogLine {
@@ -50,10 +63,32 @@ unsafe extern "C" fn record(
     });
 }
 
+/// `fmi3LogMessageCallback`: no instance name, which the environment pointer stands for.
+unsafe extern "C" fn record3(
+    environment: *mut c_void,
+    status: c_int,
+    category: *const c_char,
+    message: *const c_char,
+) {
+    let text = |p: *const c_char| unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned();
+    let log = unsafe { &*(environment as *const Mutex<Vec<LogLine>>) };
+    log.lock().unwrap().push(LogLine {
+        instance: String::new(),
+        status,
+        category: text(category),
+        message: text(message),
+        environment: environment as usize,
+    });
+}
+
 pub struct Model {
     pub identifier: &'static str,
     pub guid: String,
+    /// The FMI 3.0 instantiationToken.
+    pub token: String,
     references: HashMap<String, u32>,
+    /// The variables declared as Enumerations, which FMI 3.0 reaches as Int64.
+    enumerations: Vec<String>,
 }
 
 impl Model {
@@ -73,10 +108,27 @@ impl Model {
                 (n.attribute("name").unwrap().to_owned(), vr)
             })
             .collect();
+        let enumerations = doc
+            .descendants()
+            .filter(|n| n.has_tag_name("Enumeration") && n.attribute("declaredType").is_some())
+            .filter_map(|n| n.parent()?.attribute("name").map(str::to_owned))
+            .collect();
+        let fmi3 = fmi_description::fmi3_description(&xml).unwrap();
+        let token = fmi_description::stated_token(&fmi3).unwrap().to_owned();
         Model {
             identifier,
             guid,
+            token,
             references,
+            enumerations,
+        }
+    }
+
+    /// The string instantiation takes in `standard`.
+    pub fn token(&self, standard: Standard) -> &str {
+        match standard {
+            Standard::Fmi2 => &self.guid,
+            Standard::Fmi3 => &self.token,
         }
     }
 
@@ -239,34 +291,80 @@ impl Host {
         })
     }
 
-    pub fn instantiate_raw(&self, name: Option<&str>, guid: &str, logging_on: bool) -> *mut c_void {
+    pub fn instantiate_raw(
+        &self,
+        standard: Standard,
+        name: Option<&str>,
+        token: &str,
+        logging_on: bool,
+    ) -> *mut c_void {
         let name = name.map(|n| CString::new(n).unwrap());
-        let guid = CString::new(guid).unwrap();
+        let name = name.as_ref().map_or(std::ptr::null(), |n| n.as_ptr());
+        let token = CString::new(token).unwrap();
         unsafe {
-            fmi2Instantiate(
-                name.as_ref().map_or(std::ptr::null(), |n| n.as_ptr()),
-                1,
-                guid.as_ptr(),
-                c"file:///tmp/resources".as_ptr(),
-                self.callbacks(),
-                0,
-                c_int::from(logging_on),
-            )
+            match standard {
+                Standard::Fmi2 => fmi2Instantiate(
+                    name,
+                    1,
+                    token.as_ptr(),
+                    c"file:///tmp/resources".as_ptr(),
+                    self.callbacks(),
+                    0,
+                    c_int::from(logging_on),
+                ),
+                Standard::Fmi3 => fmi3InstantiateCoSimulation(
+                    name,
+                    token.as_ptr(),
+                    c"/tmp/resources/".as_ptr(),
+                    false,
+                    logging_on,
+                    false,
+                    false,
+                    std::ptr::null(),
+                    0,
+                    self.callbacks.environment,
+                    Some(record3),
+                    null_mut(),
+                ),
+            }
         }
     }
 
+    pub fn free_raw(&self, standard: Standard, instance: *mut c_void) {
+        unsafe {
+            match standard {
+                Standard::Fmi2 => fmi2FreeInstance(instance),
+                Standard::Fmi3 => fmi3FreeInstance(instance),
+            }
+        }
+    }
+
+    /// An FMI 2.0 instance.
     pub fn instantiate<'h>(&'h self, model: &Model, name: &str) -> Instance<'h> {
-        let component = self.instantiate_raw(Some(name), &model.guid, false);
+        self.instantiate_in(Standard::Fmi2, model, name)
+    }
+
+    pub fn instantiate_in<'h>(
+        &'h self,
+        standard: Standard,
+        model: &Model,
+        name: &str,
+    ) -> Instance<'h> {
+        let component = self.instantiate_raw(standard, Some(name), model.token(standard), false);
         assert!(
             !component.is_null(),
-            "instantiation of {} failed",
-            model.identifier
+            "instantiation of {} through {standard:?} failed: {:?}",
+            model.identifier,
+            self.lines()
         );
         Instance {
             component,
             host: self,
+            standard,
             references: model.references.clone(),
+            enumerations: model.enumerations.clone(),
             name: name.to_owned(),
+            experiment: std::cell::Cell::new((0.0, None)),
         }
     }
 }
@@ -274,8 +372,12 @@ impl Host {
 pub struct Instance<'h> {
     pub component: *mut c_void,
     pub host: &'h Host,
+    pub standard: Standard,
     references: HashMap<String, u32>,
+    enumerations: Vec<String>,
     pub name: String,
+    /// FMI 3.0 passes the experiment to fmi3EnterInitializationMode; `setup` keeps it here.
+    experiment: std::cell::Cell<(f64, Option<f64>)>,
 }
 
 impl Instance<'_> {
@@ -286,48 +388,92 @@ impl Instance<'_> {
             .unwrap_or_else(|| panic!("no variable {name}"))
     }
 
+    /// `fmi2SetupExperiment`; in FMI 3.0 the experiment is kept for
+    /// `fmi3EnterInitializationMode`, which checks it.
     pub fn setup(&self, start: f64, stop: Option<f64>) -> c_int {
-        unsafe {
-            fmi2SetupExperiment(
-                self.component,
-                0,
-                0.0,
-                start,
-                c_int::from(stop.is_some()),
-                stop.unwrap_or(0.0),
-            )
+        match self.standard {
+            Standard::Fmi2 => unsafe {
+                fmi2SetupExperiment(
+                    self.component,
+                    0,
+                    0.0,
+                    start,
+                    c_int::from(stop.is_some()),
+                    stop.unwrap_or(0.0),
+                )
+            },
+            Standard::Fmi3 => {
+                self.experiment.set((start, stop));
+                OK
+            }
         }
     }
 
     pub fn enter_initialization(&self) -> c_int {
-        unsafe { fmi2EnterInitializationMode(self.component) }
+        match self.standard {
+            Standard::Fmi2 => unsafe { fmi2EnterInitializationMode(self.component) },
+            Standard::Fmi3 => {
+                let (start, stop) = self.experiment.get();
+                unsafe {
+                    fmi3EnterInitializationMode(
+                        self.component,
+                        false,
+                        0.0,
+                        start,
+                        stop.is_some(),
+                        stop.unwrap_or(0.0),
+                    )
+                }
+            }
+        }
     }
 
     pub fn exit_initialization(&self) -> c_int {
-        unsafe { fmi2ExitInitializationMode(self.component) }
+        match self.standard {
+            Standard::Fmi2 => unsafe { fmi2ExitInitializationMode(self.component) },
+            Standard::Fmi3 => unsafe { fmi3ExitInitializationMode(self.component) },
+        }
     }
 
     /// setup, enter and exit initialization, all expected to succeed.
     pub fn initialize(&self, start: f64, stop: Option<f64>) {
         assert_eq!(self.setup(start, stop), OK);
-        assert_eq!(self.enter_initialization(), OK);
+        assert_eq!(self.enter_initialization(), OK, "{:?}", self.host.lines());
         assert_eq!(self.exit_initialization(), OK, "{:?}", self.host.lines());
     }
 
     pub fn set_real(&self, name: &str, value: f64) -> c_int {
         let vr = self.vr(name);
-        unsafe { fmi2SetReal(self.component, &vr, 1, &value) }
+        match self.standard {
+            Standard::Fmi2 => unsafe { fmi2SetReal(self.component, &vr, 1, &value) },
+            Standard::Fmi3 => unsafe { fmi3SetFloat64(self.component, &vr, 1, &value, 1) },
+        }
     }
 
     pub fn set_integer(&self, name: &str, value: i32) -> c_int {
         let vr = self.vr(name);
-        unsafe { fmi2SetInteger(self.component, &vr, 1, &value) }
+        match self.standard {
+            Standard::Fmi2 => unsafe { fmi2SetInteger(self.component, &vr, 1, &value) },
+            Standard::Fmi3 if self.enumerations.iter().any(|e| e == name) => {
+                let value = i64::from(value);
+                unsafe { fmi3SetInt64(self.component, &vr, 1, &value, 1) }
+            }
+            Standard::Fmi3 => unsafe { fmi3SetInt32(self.component, &vr, 1, &value, 1) },
+        }
     }
 
     pub fn set_boolean(&self, name: &str, value: bool) -> c_int {
         let vr = self.vr(name);
-        let value = c_int::from(value);
-        unsafe { fmi2SetBoolean(self.component, &vr, 1, &value) }
+        match self.standard {
+            Standard::Fmi2 => {
+                let value = c_int::from(value);
+                unsafe { fmi2SetBoolean(self.component, &vr, 1, &value) }
+            }
+            Standard::Fmi3 => {
+                let value = u8::from(value);
+                unsafe { fmi3SetBoolean(self.component, &vr, 1, &value, 1) }
+            }
+        }
     }
 
     pub fn real(&self, name: &str) -> f64 {
@@ -339,68 +485,227 @@ impl Instance<'_> {
     pub fn try_real(&self, name: &str) -> (c_int, f64) {
         let vr = self.vr(name);
         let mut value = f64::NAN;
-        let status = unsafe { fmi2GetReal(self.component, &vr, 1, &mut value) };
+        let status = match self.standard {
+            Standard::Fmi2 => unsafe { fmi2GetReal(self.component, &vr, 1, &mut value) },
+            Standard::Fmi3 => unsafe { fmi3GetFloat64(self.component, &vr, 1, &mut value, 1) },
+        };
         (status, value)
     }
 
     pub fn integer(&self, name: &str) -> i32 {
         let vr = self.vr(name);
         let mut value = 0;
-        assert_eq!(
-            unsafe { fmi2GetInteger(self.component, &vr, 1, &mut value) },
-            OK
-        );
+        let status = match self.standard {
+            Standard::Fmi2 => unsafe { fmi2GetInteger(self.component, &vr, 1, &mut value) },
+            Standard::Fmi3 if self.enumerations.iter().any(|e| e == name) => {
+                let mut wide = 0i64;
+                let status = unsafe { fmi3GetInt64(self.component, &vr, 1, &mut wide, 1) };
+                value = i32::try_from(wide).unwrap();
+                status
+            }
+            Standard::Fmi3 => unsafe { fmi3GetInt32(self.component, &vr, 1, &mut value, 1) },
+        };
+        assert_eq!(status, OK, "get {name}: {:?}", self.host.lines());
         value
     }
 
     pub fn step(&self, t: f64, h: f64) -> c_int {
-        unsafe { fmi2DoStep(self.component, t, h, 1) }
+        match self.standard {
+            Standard::Fmi2 => unsafe { fmi2DoStep(self.component, t, h, 1) },
+            Standard::Fmi3 => {
+                let (mut event, mut terminate, mut early, mut last) = (true, true, true, f64::NAN);
+                let status = unsafe {
+                    fmi3DoStep(
+                        self.component,
+                        t,
+                        h,
+                        true,
+                        &mut event,
+                        &mut terminate,
+                        &mut early,
+                        &mut last,
+                    )
+                };
+                assert!(
+                    !event && !terminate && !early,
+                    "a synchronous step to the end"
+                );
+                if status == OK {
+                    assert_eq!(last, t + h, "lastSuccessfulTime");
+                }
+                status
+            }
+        }
     }
 
     pub fn terminate(&self) -> c_int {
-        unsafe { fmi2Terminate(self.component) }
+        match self.standard {
+            Standard::Fmi2 => unsafe { fmi2Terminate(self.component) },
+            Standard::Fmi3 => unsafe { fmi3Terminate(self.component) },
+        }
+    }
+
+    pub fn reset(&self) -> c_int {
+        match self.standard {
+            Standard::Fmi2 => unsafe { fmi2Reset(self.component) },
+            Standard::Fmi3 => unsafe { fmi3Reset(self.component) },
+        }
     }
 
     pub fn get_state(&self) -> *mut c_void {
         let mut state = null_mut();
-        assert_eq!(unsafe { fmi2GetFMUstate(self.component, &mut state) }, OK);
+        assert_eq!(self.get_state_into(&mut state), OK);
         state
     }
 
+    /// Get*FMUstate into `state`, which may hold a state to update in place.
+    pub fn get_state_into(&self, state: *mut *mut c_void) -> c_int {
+        match self.standard {
+            Standard::Fmi2 => unsafe { fmi2GetFMUstate(self.component, state) },
+            Standard::Fmi3 => unsafe { fmi3GetFMUState(self.component, state) },
+        }
+    }
+
     pub fn set_state(&self, state: *mut c_void) -> c_int {
-        unsafe { fmi2SetFMUstate(self.component, state) }
+        match self.standard {
+            Standard::Fmi2 => unsafe { fmi2SetFMUstate(self.component, state) },
+            Standard::Fmi3 => unsafe { fmi3SetFMUState(self.component, state) },
+        }
     }
 
     pub fn free_state(&self, mut state: *mut c_void) {
-        assert_eq!(unsafe { fmi2FreeFMUstate(self.component, &mut state) }, OK);
+        assert_eq!(self.free_state_at(&mut state), OK);
         assert!(state.is_null());
+    }
+
+    pub fn free_state_at(&self, state: *mut *mut c_void) -> c_int {
+        match self.standard {
+            Standard::Fmi2 => unsafe { fmi2FreeFMUstate(self.component, state) },
+            Standard::Fmi3 => unsafe { fmi3FreeFMUState(self.component, state) },
+        }
+    }
+
+    pub fn serialized_size(&self, state: *mut c_void, size: *mut usize) -> c_int {
+        match self.standard {
+            Standard::Fmi2 => unsafe { fmi2SerializedFMUstateSize(self.component, state, size) },
+            Standard::Fmi3 => unsafe { fmi3SerializedFMUStateSize(self.component, state, size) },
+        }
+    }
+
+    pub fn serialize_into(&self, state: *mut c_void, buffer: *mut u8, size: usize) -> c_int {
+        match self.standard {
+            Standard::Fmi2 => unsafe { fmi2SerializeFMUstate(self.component, state, buffer, size) },
+            Standard::Fmi3 => unsafe { fmi3SerializeFMUState(self.component, state, buffer, size) },
+        }
     }
 
     pub fn serialize(&self, state: *mut c_void) -> Vec<u8> {
         let mut size = 0;
-        assert_eq!(
-            unsafe { fmi2SerializedFMUstateSize(self.component, state, &mut size) },
-            OK
-        );
+        assert_eq!(self.serialized_size(state, &mut size), OK);
         let mut bytes = vec![0u8; size];
-        assert_eq!(
-            unsafe { fmi2SerializeFMUstate(self.component, state, bytes.as_mut_ptr(), size) },
-            OK
-        );
+        assert_eq!(self.serialize_into(state, bytes.as_mut_ptr(), size), OK);
         bytes
     }
 
     pub fn deserialize(&self, bytes: &[u8]) -> (c_int, *mut c_void) {
         let mut state = null_mut();
-        let status = unsafe {
-            fmi2DeSerializeFMUstate(self.component, bytes.as_ptr(), bytes.len(), &mut state)
-        };
+        let status = self.deserialize_raw(bytes.as_ptr(), bytes.len(), &mut state);
         (status, state)
+    }
+
+    pub fn deserialize_raw(&self, bytes: *const u8, size: usize, state: *mut *mut c_void) -> c_int {
+        match self.standard {
+            Standard::Fmi2 => unsafe {
+                fmi2DeSerializeFMUstate(self.component, bytes, size, state)
+            },
+            Standard::Fmi3 => unsafe {
+                fmi3DeserializeFMUState(self.component, bytes, size, state)
+            },
+        }
+    }
+
+    /// `Set*` by value reference: Real, Integer (FMI 3.0: Int32), Boolean.
+    pub fn set_real_vr(&self, vr: u32, value: f64) -> c_int {
+        match self.standard {
+            Standard::Fmi2 => unsafe { fmi2SetReal(self.component, &vr, 1, &value) },
+            Standard::Fmi3 => unsafe { fmi3SetFloat64(self.component, &vr, 1, &value, 1) },
+        }
+    }
+
+    pub fn set_integer_vr(&self, vr: u32, value: i32) -> c_int {
+        match self.standard {
+            Standard::Fmi2 => unsafe { fmi2SetInteger(self.component, &vr, 1, &value) },
+            Standard::Fmi3 => unsafe { fmi3SetInt32(self.component, &vr, 1, &value, 1) },
+        }
+    }
+
+    pub fn set_boolean_vr(&self, vr: u32, value: c_int) -> c_int {
+        match self.standard {
+            Standard::Fmi2 => unsafe { fmi2SetBoolean(self.component, &vr, 1, &value) },
+            Standard::Fmi3 => {
+                let byte = value as u8;
+                unsafe { fmi3SetBoolean(self.component, &vr, 1, &byte, 1) }
+            }
+        }
+    }
+
+    pub fn get_real_vr(&self, vr: u32) -> c_int {
+        match self.standard {
+            Standard::Fmi2 => unsafe { fmi2GetReal(self.component, &vr, 1, &mut 0.0) },
+            Standard::Fmi3 => unsafe { fmi3GetFloat64(self.component, &vr, 1, &mut 0.0, 1) },
+        }
+    }
+
+    pub fn get_integer_vr(&self, vr: u32) -> c_int {
+        match self.standard {
+            Standard::Fmi2 => unsafe { fmi2GetInteger(self.component, &vr, 1, &mut 0) },
+            Standard::Fmi3 => unsafe { fmi3GetInt32(self.component, &vr, 1, &mut 0, 1) },
+        }
+    }
+
+    pub fn get_boolean_vr(&self, vr: u32) -> c_int {
+        match self.standard {
+            Standard::Fmi2 => unsafe { fmi2GetBoolean(self.component, &vr, 1, &mut 0) },
+            Standard::Fmi3 => unsafe { fmi3GetBoolean(self.component, &vr, 1, &mut 0, 1) },
+        }
+    }
+
+    pub fn set_debug_logging(&self, on: bool) -> c_int {
+        match self.standard {
+            Standard::Fmi2 => unsafe {
+                fmi2SetDebugLogging(self.component, c_int::from(on), 0, std::ptr::null())
+            },
+            Standard::Fmi3 => unsafe {
+                fmi3SetDebugLogging(self.component, on, 0, std::ptr::null())
+            },
+        }
+    }
+
+    /// The FMI 3.0 name of an FMI 2.0 function, for messages: `fmi2DoStep` -> `fmi3DoStep`.
+    pub fn function(&self, fmi2_name: &str) -> String {
+        match self.standard {
+            Standard::Fmi2 => fmi2_name.to_owned(),
+            Standard::Fmi3 => fmi2_name
+                .replace("fmi2", "fmi3")
+                .replace("FMUstate", "FMUState")
+                .replace("DeSerialize", "Deserialize")
+                .replace("GetReal", "GetFloat64")
+                .replace("SetReal", "SetFloat64"),
+        }
+    }
+
+    /// Whether an error line from this instance contains every piece.
+    pub fn logged_error(&self, pieces: &[&str]) -> bool {
+        let name = match self.standard {
+            Standard::Fmi2 => self.name.as_str(),
+            Standard::Fmi3 => "",
+        };
+        self.host.logged_error(name, pieces)
     }
 }
 
 impl Drop for Instance<'_> {
     fn drop(&mut self) {
-        unsafe { fmi2FreeInstance(self.component) }
+        self.host.free_raw(self.standard, self.component)
     }
 }

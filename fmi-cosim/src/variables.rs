@@ -1,8 +1,6 @@
-//! What a model supplies to the FMI layer. `build.rs` generates the variable enums from the
-//! model description; the model glue implements [`Model`] by matching on them.
+//! The variables of a model as the description declares them. A model's build script
+//! generates one enum per value type from its description (see `fmi-description`).
 
-use serde::de::DeserializeOwned;
-use serde::Serialize;
 use std::fmt;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -33,6 +31,8 @@ pub struct VariableInfo<T: 'static> {
     /// Whether some output depends on it (ModelStructure); an input that none depends on
     /// can change without the outputs being recomputed.
     pub affects_outputs: bool,
+    /// An Enumeration rather than an Integer: FMI 3.0 reaches it through `fmi3GetInt64`.
+    pub enumeration: bool,
 }
 
 /// A generated enum of the variables of one FMI type (Real, Integer or Boolean).
@@ -122,42 +122,4 @@ impl VariableValue for bool {
     fn refusal(self, _: &VariableInfo<bool>) -> Option<String> {
         None
     }
-}
-
-/// One FMU's model: its variables as fields, its physics in the cores it wraps.
-pub trait Model: Default + Clone + Serialize + DeserializeOwned + 'static {
-    const MODEL_IDENTIFIER: &'static str;
-    const GUID: &'static str;
-    const TIME_VALUE_REFERENCE: u32;
-    const LOG_CATEGORIES: &'static [&'static str];
-    type Real: Variable<Value = f64>;
-    type Integer: Variable<Value = i32>;
-    type Boolean: Variable<Value = bool>;
-
-    fn real(&mut self, variable: Self::Real) -> &mut f64;
-    fn integer(&mut self, variable: Self::Integer) -> &mut i32;
-    fn boolean(&mut self, variable: Self::Boolean) -> &mut bool;
-
-    /// Conditions on the parameters beyond their declared types (for instance `c > 0`).
-    /// The message names the parameter and its value.
-    fn check_parameters(&self) -> Result<(), String>;
-
-    /// Whether the internal states (those that are not variables) are consistent; used on
-    /// deserialized FMU states.
-    fn check_states(&self) -> Result<(), String>;
-
-    /// Sets the internal states from the parameters for a run starting at `start_time`.
-    fn initialize(&mut self, start_time: f64);
-
-    /// Computes the outputs at `time` from the inputs and the internal states.
-    fn update_outputs(&mut self, time: f64);
-
-    /// Advances from `time` to `time + step` with the inputs held. The outputs are current:
-    /// the step must use them as the master read them. On error nothing has changed.
-    fn do_step(
-        &mut self,
-        time: f64,
-        step: f64,
-        events: &mut dyn FnMut(fmt::Arguments),
-    ) -> Result<(), String>;
 }

@@ -1,6 +1,7 @@
 //! Log categories and the per-instance filter in front of the host's logger.
 
-use super::{Logger, Status};
+use crate::abi::Logger;
+use crate::Status;
 use std::ffi::CStr;
 use std::fmt;
 

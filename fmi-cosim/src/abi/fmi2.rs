@@ -1,0 +1,601 @@
+//! The 34 functions of FMI 2.0 co-simulation (and its common part), generic over the
+//! binary's instance type. [`export_fmus!`](crate::export_fmus) exports each under its C
+//! name; the `# Safety` of each is the standard's contract on its arguments.
+
+use super::logger::{Fmi2LoggerCallback, Logger};
+use super::shared;
+use super::{free, guarded, trace};
+use crate::instance::Instance;
+use crate::model::Exports;
+use crate::standard::Call;
+use crate::Status;
+use std::ffi::{c_char, c_int, c_void};
+
+pub type Component = *mut c_void;
+pub type FmuStateHandle = *mut c_void;
+pub type Boolean = c_int;
+
+/// `fmi2CallbackFunctions`. Memory management is the FMU's own
+/// (`canNotUseMemoryManagementFunctions="true"`), so only the logger and environment are used.
+#[repr(C)]
+pub struct CallbackFunctions {
+    pub logger: Option<Fmi2LoggerCallback>,
+    pub allocate_memory: Option<unsafe extern "C" fn(usize, usize) -> *mut c_void>,
+    pub free_memory: Option<unsafe extern "C" fn(*mut c_void)>,
+    pub step_finished: Option<unsafe extern "C" fn(*mut c_void, c_int)>,
+    pub component_environment: *mut c_void,
+}
+
+const CO_SIMULATION: c_int = 1;
+/// `fmi2StatusKind` values.
+const DO_STEP_STATUS: c_int = 0;
+const LAST_SUCCESSFUL_TIME: c_int = 2;
+const TERMINATED: c_int = 3;
+
+pub fn fmi2GetTypesPlatform() -> *const c_char {
+    c"default".as_ptr()
+}
+
+pub fn fmi2GetVersion() -> *const c_char {
+    c"2.0".as_ptr()
+}
+
+/// # Safety
+/// `functions` is NULL or points to an `fmi2CallbackFunctions`; the strings are NULL or
+/// NUL-terminated.
+pub unsafe fn fmi2Instantiate<I: Exports>(
+    instance_name: *const c_char,
+    fmu_type: c_int,
+    fmu_guid: *const c_char,
+    fmu_resource_location: *const c_char,
+    functions: *const CallbackFunctions,
+    _visible: Boolean,
+    logging_on: Boolean,
+) -> Component {
+    // SAFETY: as the host promises.
+    let Some(functions) = (unsafe { functions.as_ref() }) else {
+        return std::ptr::null_mut();
+    };
+    let Some(callback) = functions.logger else {
+        return std::ptr::null_mut();
+    };
+    let environment = functions.component_environment;
+    let refusal = (fmu_type != CO_SIMULATION).then(|| {
+        format!(
+            "fmuType = {fmu_type}: this FMU implements co-simulation (fmi2CoSimulation = 1) only"
+        )
+    });
+    // SAFETY: as the host promises, for all three strings.
+    unsafe {
+        shared::instantiate::<I>(
+            "fmi2Instantiate",
+            "fmuGUID",
+            |name| Logger::fmi2(callback, environment, name),
+            instance_name,
+            fmu_guid,
+            logging_on != 0,
+            refusal,
+            || {
+                format!(
+                    "fmuResourceLocation = {:?}",
+                    super::pointers::text(fmu_resource_location)
+                )
+            },
+        )
+    }
+}
+
+/// # Safety
+/// `c` is NULL or a component from `fmi2Instantiate`, not used again afterwards.
+pub unsafe fn fmi2FreeInstance<I: Instance>(c: Component) {
+    // SAFETY: as the host promises.
+    unsafe { free::<I>(c, "fmi2FreeInstance") }
+}
+
+/// # Safety
+/// `c` is NULL or a live component; `categories` points to `n_categories` NUL-terminated
+/// strings when `n_categories > 0`.
+pub unsafe fn fmi2SetDebugLogging<I: Instance>(
+    c: Component,
+    logging_on: Boolean,
+    n_categories: usize,
+    categories: *const *const c_char,
+) -> c_int {
+    // SAFETY: as the host promises.
+    unsafe {
+        shared::set_debug_logging::<I>(
+            c,
+            "fmi2SetDebugLogging",
+            logging_on != 0,
+            n_categories,
+            categories,
+        )
+    }
+}
+
+/// # Safety
+/// `c` is NULL or a live component.
+pub unsafe fn fmi2SetupExperiment<I: Instance>(
+    c: Component,
+    _tolerance_defined: Boolean,
+    _tolerance: f64,
+    start_time: f64,
+    stop_time_defined: Boolean,
+    stop_time: f64,
+) -> c_int {
+    let function = "fmi2SetupExperiment";
+    // SAFETY: as the host promises.
+    unsafe {
+        guarded::<I>(c, function, |component| {
+            trace!(
+                component,
+                "{function}(startTime = {start_time}, stopTimeDefined = {stop_time_defined}, \
+                 stopTime = {stop_time})"
+            );
+            let stop = (stop_time_defined != 0).then_some(stop_time);
+            component
+                .instance
+                .setup_experiment(function, start_time, stop)
+        })
+    }
+}
+
+/// The functions that take the component alone.
+///
+/// # Safety
+/// `c` is NULL or a live component.
+unsafe fn plain<I: Instance>(
+    c: Component,
+    function: &'static str,
+    call: impl FnOnce(&mut I, &'static str) -> Result<(), Status>,
+) -> c_int {
+    // SAFETY: as the host promises.
+    unsafe {
+        guarded::<I>(c, function, |component| {
+            trace!(component, "{function}()");
+            call(&mut component.instance, function)
+        })
+    }
+}
+
+/// # Safety
+/// `c` is NULL or a live component.
+pub unsafe fn fmi2EnterInitializationMode<I: Instance>(c: Component) -> c_int {
+    // SAFETY: as the host promises.
+    unsafe {
+        plain::<I>(c, "fmi2EnterInitializationMode", |i, f| {
+            i.enter_initialization_mode(f, None)
+        })
+    }
+}
+
+/// # Safety
+/// `c` is NULL or a live component.
+pub unsafe fn fmi2ExitInitializationMode<I: Instance>(c: Component) -> c_int {
+    // SAFETY: as the host promises.
+    unsafe { plain::<I>(c, "fmi2ExitInitializationMode", I::exit_initialization_mode) }
+}
+
+/// # Safety
+/// `c` is NULL or a live component.
+pub unsafe fn fmi2Terminate<I: Instance>(c: Component) -> c_int {
+    // SAFETY: as the host promises.
+    unsafe { plain::<I>(c, "fmi2Terminate", I::terminate) }
+}
+
+/// # Safety
+/// `c` is NULL or a live component.
+pub unsafe fn fmi2Reset<I: Instance>(c: Component) -> c_int {
+    // SAFETY: as the host promises.
+    unsafe { plain::<I>(c, "fmi2Reset", I::reset) }
+}
+
+/// # Safety
+/// `c` is NULL or a live component; `vr` and `value` point to `nvr` elements when `nvr > 0`.
+#[inline]
+pub unsafe fn fmi2GetReal<I: Instance>(
+    c: Component,
+    vr: *const u32,
+    nvr: usize,
+    value: *mut f64,
+) -> c_int {
+    let function = "fmi2GetReal";
+    // SAFETY: as the host promises.
+    unsafe {
+        shared::get_values::<I, _>(c, function, vr, nvr, value, nvr, |i, v, x| {
+            i.get_real(function, v, x)
+        })
+    }
+}
+
+/// # Safety
+/// As for [`fmi2GetReal`].
+#[inline]
+pub unsafe fn fmi2GetInteger<I: Instance>(
+    c: Component,
+    vr: *const u32,
+    nvr: usize,
+    value: *mut c_int,
+) -> c_int {
+    let function = "fmi2GetInteger";
+    // SAFETY: as the host promises.
+    unsafe {
+        shared::get_values::<I, _>(c, function, vr, nvr, value, nvr, |i, v, x| {
+            i.get_integer(function, v, x)
+        })
+    }
+}
+
+/// # Safety
+/// As for [`fmi2GetReal`].
+#[inline]
+pub unsafe fn fmi2GetBoolean<I: Instance>(
+    c: Component,
+    vr: *const u32,
+    nvr: usize,
+    value: *mut Boolean,
+) -> c_int {
+    let function = "fmi2GetBoolean";
+    // SAFETY: as the host promises.
+    unsafe {
+        shared::get_values::<I, _>(c, function, vr, nvr, value, nvr, |i, v, x| {
+            i.get_boolean(function, v, x)
+        })
+    }
+}
+
+/// # Safety
+/// As for [`fmi2GetReal`].
+pub unsafe fn fmi2GetString<I: Instance>(
+    c: Component,
+    vr: *const u32,
+    nvr: usize,
+    value: *mut *const c_char,
+) -> c_int {
+    let function = "fmi2GetString";
+    // SAFETY: as the host promises.
+    unsafe {
+        shared::get_values::<I, _>(c, function, vr, nvr, value, nvr, |i, v, _| {
+            i.no_variables_of_type(function, Call::GetValues, v)
+        })
+    }
+}
+
+/// # Safety
+/// `c` is NULL or a live component; `vr` and `value` point to `nvr` elements when `nvr > 0`.
+#[inline]
+pub unsafe fn fmi2SetReal<I: Instance>(
+    c: Component,
+    vr: *const u32,
+    nvr: usize,
+    value: *const f64,
+) -> c_int {
+    let function = "fmi2SetReal";
+    // SAFETY: as the host promises.
+    unsafe {
+        shared::set_values::<I, _>(c, function, vr, nvr, value, nvr, |i, v, x| {
+            i.set_real(function, v, x)
+        })
+    }
+}
+
+/// # Safety
+/// As for [`fmi2SetReal`].
+#[inline]
+pub unsafe fn fmi2SetInteger<I: Instance>(
+    c: Component,
+    vr: *const u32,
+    nvr: usize,
+    value: *const c_int,
+) -> c_int {
+    let function = "fmi2SetInteger";
+    // SAFETY: as the host promises.
+    unsafe {
+        shared::set_values::<I, _>(c, function, vr, nvr, value, nvr, |i, v, x| {
+            i.set_integer(function, v, x)
+        })
+    }
+}
+
+/// # Safety
+/// As for [`fmi2SetReal`].
+#[inline]
+pub unsafe fn fmi2SetBoolean<I: Instance>(
+    c: Component,
+    vr: *const u32,
+    nvr: usize,
+    value: *const Boolean,
+) -> c_int {
+    let function = "fmi2SetBoolean";
+    // SAFETY: as the host promises.
+    unsafe {
+        shared::set_values::<I, _>(c, function, vr, nvr, value, nvr, |i, v, x| {
+            i.set_boolean(function, v, x)
+        })
+    }
+}
+
+/// # Safety
+/// As for [`fmi2SetReal`].
+pub unsafe fn fmi2SetString<I: Instance>(
+    c: Component,
+    vr: *const u32,
+    nvr: usize,
+    value: *const *const c_char,
+) -> c_int {
+    let function = "fmi2SetString";
+    // SAFETY: as the host promises.
+    unsafe {
+        shared::set_values::<I, _>(c, function, vr, nvr, value, nvr, |i, v, _| {
+            i.no_variables_of_type(function, Call::SetValues, v)
+        })
+    }
+}
+
+/// # Safety
+/// `c` is NULL or a live component; `state` is NULL or points to NULL or to a state of this
+/// library not yet freed.
+pub unsafe fn fmi2GetFMUstate<I: Instance>(c: Component, state: *mut FmuStateHandle) -> c_int {
+    // SAFETY: as the host promises.
+    unsafe { shared::get_fmu_state::<I>(c, "fmi2GetFMUstate", state) }
+}
+
+/// # Safety
+/// `c` is NULL or a live component; `state` is NULL or a state of this library not yet
+/// freed.
+pub unsafe fn fmi2SetFMUstate<I: Instance>(c: Component, state: FmuStateHandle) -> c_int {
+    // SAFETY: as the host promises.
+    unsafe { shared::set_fmu_state::<I>(c, "fmi2SetFMUstate", state) }
+}
+
+/// # Safety
+/// As for [`fmi2GetFMUstate`].
+pub unsafe fn fmi2FreeFMUstate<I: Instance>(c: Component, state: *mut FmuStateHandle) -> c_int {
+    // SAFETY: as the host promises.
+    unsafe { shared::free_fmu_state::<I>(c, "fmi2FreeFMUstate", state) }
+}
+
+/// # Safety
+/// As for [`fmi2SetFMUstate`]; `size` is NULL or writable.
+pub unsafe fn fmi2SerializedFMUstateSize<I: Instance>(
+    c: Component,
+    state: FmuStateHandle,
+    size: *mut usize,
+) -> c_int {
+    // SAFETY: as the host promises.
+    unsafe { shared::serialized_fmu_state_size::<I>(c, "fmi2SerializedFMUstateSize", state, size) }
+}
+
+/// # Safety
+/// As for [`fmi2SetFMUstate`]; `buffer` is NULL or holds `size` bytes.
+pub unsafe fn fmi2SerializeFMUstate<I: Instance>(
+    c: Component,
+    state: FmuStateHandle,
+    buffer: *mut u8,
+    size: usize,
+) -> c_int {
+    // SAFETY: as the host promises.
+    unsafe { shared::serialize_fmu_state::<I>(c, "fmi2SerializeFMUstate", state, buffer, size) }
+}
+
+/// # Safety
+/// `c` is NULL or a live component; `buffer` is NULL or holds `size` bytes; `state` is NULL
+/// or writable.
+pub unsafe fn fmi2DeSerializeFMUstate<I: Instance>(
+    c: Component,
+    buffer: *const u8,
+    size: usize,
+    state: *mut FmuStateHandle,
+) -> c_int {
+    // SAFETY: as the host promises.
+    unsafe { shared::deserialize_fmu_state::<I>(c, "fmi2DeSerializeFMUstate", buffer, size, state) }
+}
+
+/// # Safety
+/// `c` is NULL or a live component.
+pub unsafe fn fmi2GetDirectionalDerivative<I: Instance>(
+    c: Component,
+    _unknowns: *const u32,
+    _n_unknowns: usize,
+    _knowns: *const u32,
+    _n_knowns: usize,
+    _known_seed: *const f64,
+    _unknown_sensitivity: *mut f64,
+) -> c_int {
+    // SAFETY: as the host promises.
+    unsafe {
+        shared::unsupported::<I>(
+            c,
+            "fmi2GetDirectionalDerivative",
+            "providesDirectionalDerivative=\"false\"",
+        )
+    }
+}
+
+/// # Safety
+/// `c` is NULL or a live component.
+pub unsafe fn fmi2SetRealInputDerivatives<I: Instance>(
+    c: Component,
+    _vr: *const u32,
+    _nvr: usize,
+    _order: *const c_int,
+    _value: *const f64,
+) -> c_int {
+    // SAFETY: as the host promises.
+    unsafe {
+        shared::unsupported::<I>(
+            c,
+            "fmi2SetRealInputDerivatives",
+            "canInterpolateInputs=\"false\": inputs are held over each step",
+        )
+    }
+}
+
+/// # Safety
+/// `c` is NULL or a live component.
+pub unsafe fn fmi2GetRealOutputDerivatives<I: Instance>(
+    c: Component,
+    _vr: *const u32,
+    _nvr: usize,
+    _order: *const c_int,
+    _value: *mut f64,
+) -> c_int {
+    // SAFETY: as the host promises.
+    unsafe {
+        shared::unsupported::<I>(
+            c,
+            "fmi2GetRealOutputDerivatives",
+            "maxOutputDerivativeOrder=\"0\"",
+        )
+    }
+}
+
+/// # Safety
+/// `c` is NULL or a live component.
+#[inline]
+pub unsafe fn fmi2DoStep<I: Instance>(
+    c: Component,
+    current_communication_point: f64,
+    communication_step_size: f64,
+    _no_set_fmu_state_prior_to_current_point: Boolean,
+) -> c_int {
+    let function = "fmi2DoStep";
+    // SAFETY: as the host promises.
+    unsafe {
+        guarded::<I>(c, function, |component| {
+            trace!(
+                component,
+                "{function}(currentCommunicationPoint = {current_communication_point}, \
+                 communicationStepSize = {communication_step_size})"
+            );
+            component.instance.do_step(
+                function,
+                current_communication_point,
+                communication_step_size,
+            )
+        })
+    }
+}
+
+/// # Safety
+/// `c` is NULL or a live component.
+pub unsafe fn fmi2CancelStep<I: Instance>(c: Component) -> c_int {
+    let function = "fmi2CancelStep";
+    // SAFETY: as the host promises.
+    unsafe {
+        guarded::<I>(c, function, |component| {
+            Err(component.instance.refuse(format_args!(
+                "{function}: illegal call sequence: steps are synchronous, none is in progress"
+            )))
+        })
+    }
+}
+
+/// A status getter: allowed after initialization, `value` checked, `answer` decides.
+///
+/// # Safety
+/// `c` is NULL or a live component; `value` is NULL or writable.
+unsafe fn status<I: Instance, T>(
+    c: Component,
+    function: &'static str,
+    kind: c_int,
+    value: *mut T,
+    answer: impl FnOnce(&mut I) -> Result<T, Status>,
+) -> c_int {
+    // SAFETY: as the host promises.
+    unsafe {
+        guarded::<I>(c, function, |component| {
+            trace!(component, "{function}(kind = {kind})");
+            let instance = &mut component.instance;
+            let Some(value) = value.as_mut() else {
+                return Err(instance.refuse(format_args!("{function}: value is NULL")));
+            };
+            instance.check_call(function, Call::GetStatus)?;
+            *value = answer(instance)?;
+            Ok(())
+        })
+    }
+}
+
+/// The answer to a status kind this function does not provide.
+fn not_provided<I: Instance>(instance: &mut I, function: &str, kind: c_int) -> Status {
+    instance.discard(format_args!(
+        "{function}: status kind {kind} is not provided by this function (steps are \
+         synchronous)"
+    ))
+}
+
+/// # Safety
+/// `c` is NULL or a live component; `value` is NULL or writable.
+pub unsafe fn fmi2GetStatus<I: Instance>(c: Component, kind: c_int, value: *mut c_int) -> c_int {
+    let function = "fmi2GetStatus";
+    // SAFETY: as the host promises.
+    unsafe {
+        status::<I, _>(c, function, kind, value, |instance| match kind {
+            DO_STEP_STATUS => Ok(Status::Ok as c_int),
+            _ => Err(not_provided(instance, function, kind)),
+        })
+    }
+}
+
+/// # Safety
+/// `c` is NULL or a live component; `value` is NULL or writable.
+pub unsafe fn fmi2GetRealStatus<I: Instance>(c: Component, kind: c_int, value: *mut f64) -> c_int {
+    let function = "fmi2GetRealStatus";
+    // SAFETY: as the host promises.
+    unsafe {
+        status::<I, _>(c, function, kind, value, |instance| match kind {
+            LAST_SUCCESSFUL_TIME => Ok(instance.time()),
+            _ => Err(not_provided(instance, function, kind)),
+        })
+    }
+}
+
+/// # Safety
+/// `c` is NULL or a live component; `value` is NULL or writable.
+pub unsafe fn fmi2GetIntegerStatus<I: Instance>(
+    c: Component,
+    kind: c_int,
+    value: *mut c_int,
+) -> c_int {
+    let function = "fmi2GetIntegerStatus";
+    // SAFETY: as the host promises; no integer status exists, nothing is written.
+    unsafe {
+        status::<I, c_int>(c, function, kind, value, |instance| {
+            Err(not_provided(instance, function, kind))
+        })
+    }
+}
+
+/// # Safety
+/// `c` is NULL or a live component; `value` is NULL or writable.
+pub unsafe fn fmi2GetBooleanStatus<I: Instance>(
+    c: Component,
+    kind: c_int,
+    value: *mut Boolean,
+) -> c_int {
+    let function = "fmi2GetBooleanStatus";
+    // SAFETY: as the host promises.
+    unsafe {
+        status::<I, _>(c, function, kind, value, |instance| match kind {
+            TERMINATED => Ok(Boolean::from(false)),
+            _ => Err(not_provided(instance, function, kind)),
+        })
+    }
+}
+
+/// # Safety
+/// `c` is NULL or a live component; `value` is NULL or writable.
+pub unsafe fn fmi2GetStringStatus<I: Instance>(
+    c: Component,
+    kind: c_int,
+    value: *mut *const c_char,
+) -> c_int {
+    let function = "fmi2GetStringStatus";
+    // SAFETY: as the host promises; no string status exists, nothing is written.
+    unsafe {
+        status::<I, *const c_char>(c, function, kind, value, |instance| {
+            Err(not_provided(instance, function, kind))
+        })
+    }
+}

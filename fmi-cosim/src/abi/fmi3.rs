@@ -1,0 +1,688 @@
+//! The functions of FMI 3.0 co-simulation (and the common part), generic over the binary's
+//! instance type. [`export_fmus!`](crate::export_fmus) exports each under its C name, with
+//! the Model Exchange, Scheduled Execution, clock and event functions too: importers bind
+//! every symbol of the header, and those refuse with a reason.
+//!
+//! The `# Safety` of each is the standard's contract on its arguments: `instance` is NULL
+//! or a live instance of this binary, arrays hold the counts given with them, strings are
+//! NULL or NUL-terminated.
+
+pub use super::logger::Fmi3LogMessageCallback;
+use super::logger::Logger;
+use super::shared;
+use super::{free, guarded, trace};
+use crate::instance::Instance;
+use crate::model::Exports;
+use crate::standard::Call;
+use std::ffi::{c_char, c_int, c_void};
+
+pub type Instance3 = *mut c_void;
+pub type FmuStateHandle = *mut c_void;
+
+pub fn fmi3GetVersion() -> *const c_char {
+    c"3.0".as_ptr()
+}
+
+/// # Safety
+/// See the module.
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn fmi3InstantiateCoSimulation<I: Exports>(
+    instance_name: *const c_char,
+    instantiation_token: *const c_char,
+    resource_path: *const c_char,
+    _visible: bool,
+    logging_on: bool,
+    event_mode_used: bool,
+    _early_return_allowed: bool,
+    _required_intermediate_variables: *const u32,
+    _n_required_intermediate_variables: usize,
+    instance_environment: *mut c_void,
+    log_message: Option<Fmi3LogMessageCallback>,
+    _intermediate_update: *mut c_void,
+) -> Instance3 {
+    // no intermediate update ever happens (providesIntermediateUpdate="false"), so the list
+    // of intermediate variables constrains nothing; steps never return early
+    let refusal = event_mode_used.then(|| {
+        "eventModeUsed = true, but this FMU has no Event Mode (hasEventMode=\"false\")".to_owned()
+    });
+    // SAFETY: as the host promises, for all three strings.
+    unsafe {
+        shared::instantiate::<I>(
+            "fmi3InstantiateCoSimulation",
+            "instantiationToken",
+            |name| Logger::fmi3(log_message, instance_environment, name),
+            instance_name,
+            instantiation_token,
+            logging_on,
+            refusal,
+            || format!("resourcePath = {:?}", super::pointers::text(resource_path)),
+        )
+    }
+}
+
+/// Another interface type than co-simulation: NULL and the reason.
+///
+/// # Safety
+/// See the module.
+unsafe fn other_interface<I: Exports>(
+    function: &'static str,
+    instance_name: *const c_char,
+    instantiation_token: *const c_char,
+    instance_environment: *mut c_void,
+    log_message: Option<Fmi3LogMessageCallback>,
+) -> Instance3 {
+    let refusal = Some(
+        "this FMU implements co-simulation only (its description has no <ModelExchange> or \
+         <ScheduledExecution>)"
+            .to_owned(),
+    );
+    // SAFETY: as the host promises.
+    unsafe {
+        shared::instantiate::<I>(
+            function,
+            "instantiationToken",
+            |name| Logger::fmi3(log_message, instance_environment, name),
+            instance_name,
+            instantiation_token,
+            false,
+            refusal,
+            String::new,
+        )
+    }
+}
+
+/// # Safety
+/// See the module.
+pub unsafe fn fmi3InstantiateModelExchange<I: Exports>(
+    instance_name: *const c_char,
+    instantiation_token: *const c_char,
+    _resource_path: *const c_char,
+    _visible: bool,
+    _logging_on: bool,
+    instance_environment: *mut c_void,
+    log_message: Option<Fmi3LogMessageCallback>,
+) -> Instance3 {
+    // SAFETY: as the host promises.
+    unsafe {
+        other_interface::<I>(
+            "fmi3InstantiateModelExchange",
+            instance_name,
+            instantiation_token,
+            instance_environment,
+            log_message,
+        )
+    }
+}
+
+/// # Safety
+/// See the module.
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn fmi3InstantiateScheduledExecution<I: Exports>(
+    instance_name: *const c_char,
+    instantiation_token: *const c_char,
+    _resource_path: *const c_char,
+    _visible: bool,
+    _logging_on: bool,
+    instance_environment: *mut c_void,
+    log_message: Option<Fmi3LogMessageCallback>,
+    _clock_update: *mut c_void,
+    _lock_preemption: *mut c_void,
+    _unlock_preemption: *mut c_void,
+) -> Instance3 {
+    // SAFETY: as the host promises.
+    unsafe {
+        other_interface::<I>(
+            "fmi3InstantiateScheduledExecution",
+            instance_name,
+            instantiation_token,
+            instance_environment,
+            log_message,
+        )
+    }
+}
+
+/// # Safety
+/// See the module; the instance is not used again.
+pub unsafe fn fmi3FreeInstance<I: Instance>(instance: Instance3) {
+    // SAFETY: as the host promises.
+    unsafe { free::<I>(instance, "fmi3FreeInstance") }
+}
+
+/// # Safety
+/// See the module.
+pub unsafe fn fmi3SetDebugLogging<I: Instance>(
+    instance: Instance3,
+    logging_on: bool,
+    n_categories: usize,
+    categories: *const *const c_char,
+) -> c_int {
+    // SAFETY: as the host promises.
+    unsafe {
+        shared::set_debug_logging::<I>(
+            instance,
+            "fmi3SetDebugLogging",
+            logging_on,
+            n_categories,
+            categories,
+        )
+    }
+}
+
+/// # Safety
+/// See the module.
+pub unsafe fn fmi3EnterInitializationMode<I: Instance>(
+    instance: Instance3,
+    _tolerance_defined: bool,
+    _tolerance: f64,
+    start_time: f64,
+    stop_time_defined: bool,
+    stop_time: f64,
+) -> c_int {
+    let function = "fmi3EnterInitializationMode";
+    // SAFETY: as the host promises.
+    unsafe {
+        guarded::<I>(instance, function, |component| {
+            trace!(
+                component,
+                "{function}(startTime = {start_time}, stopTimeDefined = {stop_time_defined}, \
+                 stopTime = {stop_time})"
+            );
+            let stop = stop_time_defined.then_some(stop_time);
+            component
+                .instance
+                .enter_initialization_mode(function, Some((start_time, stop)))
+        })
+    }
+}
+
+/// # Safety
+/// See the module.
+unsafe fn plain<I: Instance>(
+    instance: Instance3,
+    function: &'static str,
+    call: impl FnOnce(&mut I, &'static str) -> Result<(), crate::Status>,
+) -> c_int {
+    // SAFETY: as the host promises.
+    unsafe {
+        guarded::<I>(instance, function, |component| {
+            trace!(component, "{function}()");
+            call(&mut component.instance, function)
+        })
+    }
+}
+
+/// # Safety
+/// See the module.
+pub unsafe fn fmi3ExitInitializationMode<I: Instance>(instance: Instance3) -> c_int {
+    // SAFETY: as the host promises.
+    unsafe {
+        plain::<I>(
+            instance,
+            "fmi3ExitInitializationMode",
+            I::exit_initialization_mode,
+        )
+    }
+}
+
+/// # Safety
+/// See the module.
+pub unsafe fn fmi3Terminate<I: Instance>(instance: Instance3) -> c_int {
+    // SAFETY: as the host promises.
+    unsafe { plain::<I>(instance, "fmi3Terminate", I::terminate) }
+}
+
+/// # Safety
+/// See the module.
+pub unsafe fn fmi3Reset<I: Instance>(instance: Instance3) -> c_int {
+    // SAFETY: as the host promises.
+    unsafe { plain::<I>(instance, "fmi3Reset", I::reset) }
+}
+
+/// # Safety
+/// See the module.
+#[inline]
+pub unsafe fn fmi3GetFloat64<I: Instance>(
+    instance: Instance3,
+    vr: *const u32,
+    nvr: usize,
+    values: *mut f64,
+    n_values: usize,
+) -> c_int {
+    let function = "fmi3GetFloat64";
+    // SAFETY: as the host promises.
+    unsafe {
+        shared::get_values::<I, _>(instance, function, vr, nvr, values, n_values, |i, v, x| {
+            i.get_real(function, v, x)
+        })
+    }
+}
+
+/// # Safety
+/// See the module.
+#[inline]
+pub unsafe fn fmi3GetInt32<I: Instance>(
+    instance: Instance3,
+    vr: *const u32,
+    nvr: usize,
+    values: *mut i32,
+    n_values: usize,
+) -> c_int {
+    let function = "fmi3GetInt32";
+    // SAFETY: as the host promises.
+    unsafe {
+        shared::get_values::<I, _>(instance, function, vr, nvr, values, n_values, |i, v, x| {
+            i.get_integer(function, v, x)
+        })
+    }
+}
+
+/// Enumerations, which FMI 3.0 passes as `Int64`.
+///
+/// # Safety
+/// See the module.
+#[inline]
+pub unsafe fn fmi3GetInt64<I: Instance>(
+    instance: Instance3,
+    vr: *const u32,
+    nvr: usize,
+    values: *mut i64,
+    n_values: usize,
+) -> c_int {
+    let function = "fmi3GetInt64";
+    // SAFETY: as the host promises.
+    unsafe {
+        shared::get_values::<I, _>(instance, function, vr, nvr, values, n_values, |i, v, x| {
+            i.get_int64(function, v, x)
+        })
+    }
+}
+
+/// # Safety
+/// See the module.
+#[inline]
+pub unsafe fn fmi3GetBoolean<I: Instance>(
+    instance: Instance3,
+    vr: *const u32,
+    nvr: usize,
+    values: *mut u8,
+    n_values: usize,
+) -> c_int {
+    let function = "fmi3GetBoolean";
+    // SAFETY: as the host promises.
+    unsafe {
+        shared::get_values::<I, _>(instance, function, vr, nvr, values, n_values, |i, v, x| {
+            i.get_boolean(function, v, x)
+        })
+    }
+}
+
+/// # Safety
+/// See the module.
+#[inline]
+pub unsafe fn fmi3SetFloat64<I: Instance>(
+    instance: Instance3,
+    vr: *const u32,
+    nvr: usize,
+    values: *const f64,
+    n_values: usize,
+) -> c_int {
+    let function = "fmi3SetFloat64";
+    // SAFETY: as the host promises.
+    unsafe {
+        shared::set_values::<I, _>(instance, function, vr, nvr, values, n_values, |i, v, x| {
+            i.set_real(function, v, x)
+        })
+    }
+}
+
+/// # Safety
+/// See the module.
+#[inline]
+pub unsafe fn fmi3SetInt32<I: Instance>(
+    instance: Instance3,
+    vr: *const u32,
+    nvr: usize,
+    values: *const i32,
+    n_values: usize,
+) -> c_int {
+    let function = "fmi3SetInt32";
+    // SAFETY: as the host promises.
+    unsafe {
+        shared::set_values::<I, _>(instance, function, vr, nvr, values, n_values, |i, v, x| {
+            i.set_integer(function, v, x)
+        })
+    }
+}
+
+/// # Safety
+/// See the module.
+#[inline]
+pub unsafe fn fmi3SetInt64<I: Instance>(
+    instance: Instance3,
+    vr: *const u32,
+    nvr: usize,
+    values: *const i64,
+    n_values: usize,
+) -> c_int {
+    let function = "fmi3SetInt64";
+    // SAFETY: as the host promises.
+    unsafe {
+        shared::set_values::<I, _>(instance, function, vr, nvr, values, n_values, |i, v, x| {
+            i.set_int64(function, v, x)
+        })
+    }
+}
+
+/// # Safety
+/// See the module; the values are read as bytes, any nonzero one is `true`.
+#[inline]
+pub unsafe fn fmi3SetBoolean<I: Instance>(
+    instance: Instance3,
+    vr: *const u32,
+    nvr: usize,
+    values: *const u8,
+    n_values: usize,
+) -> c_int {
+    let function = "fmi3SetBoolean";
+    // SAFETY: as the host promises.
+    unsafe {
+        shared::set_values::<I, _>(instance, function, vr, nvr, values, n_values, |i, v, x| {
+            i.set_boolean(function, v, x)
+        })
+    }
+}
+
+/// Getters and setters of the types this FMU has no variables of.
+macro_rules! no_variables_of_type {
+    ($($function:ident: $call:expr, ($($argument:ident: $type:ty),*);)+) => {
+        $(
+            /// # Safety
+            /// See the module.
+            pub unsafe fn $function<I: Instance>(
+                instance: Instance3,
+                vr: *const u32,
+                nvr: usize,
+                $($argument: $type),*
+            ) -> c_int {
+                let _ = ($($argument),*);
+                // SAFETY: as the host promises; only `vr` is read.
+                unsafe { shared::no_variables::<I>(instance, stringify!($function), $call, vr, nvr) }
+            }
+        )+
+    };
+}
+
+no_variables_of_type! {
+    fmi3GetFloat32: Call::GetValues, (_values: *mut f32, _n_values: usize);
+    fmi3GetInt8: Call::GetValues, (_values: *mut i8, _n_values: usize);
+    fmi3GetUInt8: Call::GetValues, (_values: *mut u8, _n_values: usize);
+    fmi3GetInt16: Call::GetValues, (_values: *mut i16, _n_values: usize);
+    fmi3GetUInt16: Call::GetValues, (_values: *mut u16, _n_values: usize);
+    fmi3GetUInt32: Call::GetValues, (_values: *mut u32, _n_values: usize);
+    fmi3GetUInt64: Call::GetValues, (_values: *mut u64, _n_values: usize);
+    fmi3GetString: Call::GetValues, (_values: *mut *const c_char, _n_values: usize);
+    fmi3GetBinary: Call::GetValues,
+        (_value_sizes: *mut usize, _values: *mut *const u8, _n_values: usize);
+    fmi3GetClock: Call::GetValues, (_values: *mut u8);
+    fmi3SetFloat32: Call::SetValues, (_values: *const f32, _n_values: usize);
+    fmi3SetInt8: Call::SetValues, (_values: *const i8, _n_values: usize);
+    fmi3SetUInt8: Call::SetValues, (_values: *const u8, _n_values: usize);
+    fmi3SetInt16: Call::SetValues, (_values: *const i16, _n_values: usize);
+    fmi3SetUInt16: Call::SetValues, (_values: *const u16, _n_values: usize);
+    fmi3SetUInt32: Call::SetValues, (_values: *const u32, _n_values: usize);
+    fmi3SetUInt64: Call::SetValues, (_values: *const u64, _n_values: usize);
+    fmi3SetString: Call::SetValues, (_values: *const *const c_char, _n_values: usize);
+    fmi3SetBinary: Call::SetValues,
+        (_value_sizes: *const usize, _values: *const *const u8, _n_values: usize);
+    fmi3SetClock: Call::SetValues, (_values: *const u8);
+}
+
+/// # Safety
+/// See the module.
+pub unsafe fn fmi3GetFMUState<I: Instance>(
+    instance: Instance3,
+    state: *mut FmuStateHandle,
+) -> c_int {
+    // SAFETY: as the host promises.
+    unsafe { shared::get_fmu_state::<I>(instance, "fmi3GetFMUState", state) }
+}
+
+/// # Safety
+/// See the module.
+pub unsafe fn fmi3SetFMUState<I: Instance>(instance: Instance3, state: FmuStateHandle) -> c_int {
+    // SAFETY: as the host promises.
+    unsafe { shared::set_fmu_state::<I>(instance, "fmi3SetFMUState", state) }
+}
+
+/// # Safety
+/// See the module.
+pub unsafe fn fmi3FreeFMUState<I: Instance>(
+    instance: Instance3,
+    state: *mut FmuStateHandle,
+) -> c_int {
+    // SAFETY: as the host promises.
+    unsafe { shared::free_fmu_state::<I>(instance, "fmi3FreeFMUState", state) }
+}
+
+/// # Safety
+/// See the module.
+pub unsafe fn fmi3SerializedFMUStateSize<I: Instance>(
+    instance: Instance3,
+    state: FmuStateHandle,
+    size: *mut usize,
+) -> c_int {
+    // SAFETY: as the host promises.
+    unsafe {
+        shared::serialized_fmu_state_size::<I>(instance, "fmi3SerializedFMUStateSize", state, size)
+    }
+}
+
+/// # Safety
+/// See the module.
+pub unsafe fn fmi3SerializeFMUState<I: Instance>(
+    instance: Instance3,
+    state: FmuStateHandle,
+    buffer: *mut u8,
+    size: usize,
+) -> c_int {
+    // SAFETY: as the host promises.
+    unsafe {
+        shared::serialize_fmu_state::<I>(instance, "fmi3SerializeFMUState", state, buffer, size)
+    }
+}
+
+/// # Safety
+/// See the module.
+pub unsafe fn fmi3DeserializeFMUState<I: Instance>(
+    instance: Instance3,
+    buffer: *const u8,
+    size: usize,
+    state: *mut FmuStateHandle,
+) -> c_int {
+    // SAFETY: as the host promises.
+    unsafe {
+        shared::deserialize_fmu_state::<I>(instance, "fmi3DeserializeFMUState", buffer, size, state)
+    }
+}
+
+/// # Safety
+/// See the module.
+#[inline]
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn fmi3DoStep<I: Instance>(
+    instance: Instance3,
+    current_communication_point: f64,
+    communication_step_size: f64,
+    _no_set_fmu_state_prior_to_current_point: bool,
+    event_handling_needed: *mut bool,
+    terminate_simulation: *mut bool,
+    early_return: *mut bool,
+    last_successful_time: *mut f64,
+) -> c_int {
+    let function = "fmi3DoStep";
+    // SAFETY: as the host promises.
+    unsafe {
+        guarded::<I>(instance, function, |component| {
+            trace!(
+                component,
+                "{function}(currentCommunicationPoint = {current_communication_point}, \
+                 communicationStepSize = {communication_step_size})"
+            );
+            let (Some(event), Some(terminate), Some(early), Some(last)) = (
+                event_handling_needed.as_mut(),
+                terminate_simulation.as_mut(),
+                early_return.as_mut(),
+                last_successful_time.as_mut(),
+            ) else {
+                return Err(component.instance.refuse(format_args!(
+                    "{function}: eventHandlingNeeded, terminateSimulation, earlyReturn or \
+                     lastSuccessfulTime is NULL"
+                )));
+            };
+            let result = component.instance.do_step(
+                function,
+                current_communication_point,
+                communication_step_size,
+            );
+            // synchronous steps to the end: no event, no early return, no request to stop
+            *event = false;
+            *terminate = false;
+            *early = false;
+            *last = component.instance.time();
+            result
+        })
+    }
+}
+
+/// # Safety
+/// See the module.
+pub unsafe fn fmi3EnterStepMode<I: Instance>(instance: Instance3) -> c_int {
+    let function = "fmi3EnterStepMode";
+    // SAFETY: as the host promises.
+    unsafe {
+        guarded::<I>(instance, function, |component| {
+            Err(component.instance.refuse(format_args!(
+                "{function}: illegal call sequence: this FMU has no Event Mode \
+                 (hasEventMode=\"false\"), so fmi3ExitInitializationMode enters Step Mode \
+                 itself"
+            )))
+        })
+    }
+}
+
+/// The functions of capabilities this FMU does not declare: each refuses with the reason.
+macro_rules! unsupported {
+    ($($function:ident($($argument:ident: $type:ty),*) => $why:expr;)+) => {
+        $(
+            /// # Safety
+            /// See the module.
+            #[allow(clippy::too_many_arguments)]
+            pub unsafe fn $function<I: Instance>(instance: Instance3, $($argument: $type),*)
+                -> c_int
+            {
+                let _ = ($($argument),*);
+                // SAFETY: as the host promises; no argument but the instance is read.
+                unsafe { shared::unsupported::<I>(instance, stringify!($function), $why) }
+            }
+        )+
+    };
+}
+
+const NO_EVENT_MODE: &str = "this FMU has no Event Mode (hasEventMode=\"false\")";
+const NO_CLOCKS: &str = "this FMU has no clocks";
+const CO_SIMULATION_ONLY: &str =
+    "this FMU implements co-simulation only, not Model Exchange or Scheduled Execution";
+
+unsupported! {
+    fmi3EnterEventMode() => NO_EVENT_MODE;
+    fmi3EvaluateDiscreteStates() => NO_EVENT_MODE;
+    fmi3UpdateDiscreteStates(
+        _discrete_states_need_update: *mut bool,
+        _terminate_simulation: *mut bool,
+        _nominals_of_continuous_states_changed: *mut bool,
+        _values_of_continuous_states_changed: *mut bool,
+        _next_event_time_defined: *mut bool,
+        _next_event_time: *mut f64
+    ) => NO_EVENT_MODE;
+    fmi3EnterConfigurationMode() => "this FMU has no structural parameters";
+    fmi3ExitConfigurationMode() => "this FMU has no structural parameters";
+    fmi3GetNumberOfVariableDependencies(_value_reference: u32, _n_dependencies: *mut usize)
+        => "providesPerElementDependencies=\"false\"; the dependencies are in the \
+            ModelStructure of modelDescription.xml";
+    fmi3GetVariableDependencies(
+        _dependent: u32,
+        _element_indices_of_dependent: *mut usize,
+        _independents: *mut u32,
+        _element_indices_of_independents: *mut usize,
+        _dependency_kinds: *mut c_int,
+        _n_dependencies: usize
+    ) => "providesPerElementDependencies=\"false\"; the dependencies are in the \
+          ModelStructure of modelDescription.xml";
+    fmi3GetDirectionalDerivative(
+        _unknowns: *const u32,
+        _n_unknowns: usize,
+        _knowns: *const u32,
+        _n_knowns: usize,
+        _seed: *const f64,
+        _n_seed: usize,
+        _sensitivity: *mut f64,
+        _n_sensitivity: usize
+    ) => "providesDirectionalDerivatives=\"false\"";
+    fmi3GetAdjointDerivative(
+        _unknowns: *const u32,
+        _n_unknowns: usize,
+        _knowns: *const u32,
+        _n_knowns: usize,
+        _seed: *const f64,
+        _n_seed: usize,
+        _sensitivity: *mut f64,
+        _n_sensitivity: usize
+    ) => "providesAdjointDerivatives=\"false\"";
+    fmi3GetOutputDerivatives(
+        _vr: *const u32,
+        _nvr: usize,
+        _orders: *const i32,
+        _values: *mut f64,
+        _n_values: usize
+    ) => "maxOutputDerivativeOrder=\"0\"";
+    fmi3GetIntervalDecimal(
+        _vr: *const u32, _nvr: usize, _intervals: *mut f64, _qualifiers: *mut c_int
+    ) => NO_CLOCKS;
+    fmi3GetIntervalFraction(
+        _vr: *const u32,
+        _nvr: usize,
+        _counters: *mut u64,
+        _resolutions: *mut u64,
+        _qualifiers: *mut c_int
+    ) => NO_CLOCKS;
+    fmi3GetShiftDecimal(_vr: *const u32, _nvr: usize, _shifts: *mut f64) => NO_CLOCKS;
+    fmi3GetShiftFraction(
+        _vr: *const u32, _nvr: usize, _counters: *mut u64, _resolutions: *mut u64
+    ) => NO_CLOCKS;
+    fmi3SetIntervalDecimal(_vr: *const u32, _nvr: usize, _intervals: *const f64) => NO_CLOCKS;
+    fmi3SetIntervalFraction(
+        _vr: *const u32, _nvr: usize, _counters: *const u64, _resolutions: *const u64
+    ) => NO_CLOCKS;
+    fmi3SetShiftDecimal(_vr: *const u32, _nvr: usize, _shifts: *const f64) => NO_CLOCKS;
+    fmi3SetShiftFraction(
+        _vr: *const u32, _nvr: usize, _counters: *const u64, _resolutions: *const u64
+    ) => NO_CLOCKS;
+    fmi3ActivateModelPartition(_clock_reference: u32, _activation_time: f64)
+        => CO_SIMULATION_ONLY;
+    fmi3EnterContinuousTimeMode() => CO_SIMULATION_ONLY;
+    fmi3CompletedIntegratorStep(
+        _no_set_fmu_state_prior_to_current_point: bool,
+        _enter_event_mode: *mut bool,
+        _terminate_simulation: *mut bool
+    ) => CO_SIMULATION_ONLY;
+    fmi3SetTime(_time: f64) => CO_SIMULATION_ONLY;
+    fmi3SetContinuousStates(_states: *const f64, _n_states: usize) => CO_SIMULATION_ONLY;
+    fmi3GetContinuousStateDerivatives(_derivatives: *mut f64, _n_states: usize)
+        => CO_SIMULATION_ONLY;
+    fmi3GetEventIndicators(_indicators: *mut f64, _n_indicators: usize) => CO_SIMULATION_ONLY;
+    fmi3GetContinuousStates(_states: *mut f64, _n_states: usize) => CO_SIMULATION_ONLY;
+    fmi3GetNominalsOfContinuousStates(_nominals: *mut f64, _n_states: usize)
+        => CO_SIMULATION_ONLY;
+    fmi3GetNumberOfEventIndicators(_n_indicators: *mut usize) => CO_SIMULATION_ONLY;
+    fmi3GetNumberOfContinuousStates(_n_states: *mut usize) => CO_SIMULATION_ONLY;
+}

@@ -1,0 +1,42 @@
+//! FMI 2.0 and FMI 3.0 co-simulation for models written in Rust.
+//!
+//! A model implements [`Model`]: its variables as generated enums, its physics as plain
+//! Rust. This crate does everything the standards ask around it, once for every model:
+//!
+//! - [`abi`]: the C functions of both standards, the only module with `unsafe` code. It
+//!   turns pointers into checked slices and strings, holds the host's logger, and contains
+//!   panics. A binary exports them with [`export_fmus!`], naming its models;
+//! - [`Standard`]: the two state machines, each from its own standard's table;
+//! - [`ModelInstance`]: one instance of a model: variable access and checks, steps, logging
+//!   through the host's callback, and FMU state.
+//!
+//! It knows nothing of any model: its own tests export a first-order test equation.
+
+#![deny(unsafe_code)]
+
+pub mod abi;
+pub mod fmu_state;
+mod instance;
+mod logging;
+mod model;
+mod standard;
+mod variables;
+
+pub use abi::Logger;
+pub use fmu_state::FmuState;
+pub use instance::{CBoolean, Instance, ModelInstance};
+pub use logging::Category;
+pub use model::{model_with_start_values, Exports, Model};
+pub use standard::{Call, Fmi2, Fmi3, Phase, Standard};
+pub use variables::{Causality, Variability, Variable, VariableInfo, VariableValue};
+
+/// `fmi2Status` and `fmi3Status`, which share their values.
+#[repr(i32)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+pub enum Status {
+    Ok = 0,
+    Warning = 1,
+    Discard = 2,
+    Error = 3,
+    Fatal = 4,
+}

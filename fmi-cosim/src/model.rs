@@ -1,0 +1,86 @@
+//! What a model supplies, and how a binary names the models it exports.
+
+use crate::abi::Logger;
+use crate::instance::Instance;
+use crate::variables::Variable;
+use serde::de::DeserializeOwned;
+use serde::Serialize;
+use std::fmt;
+
+/// One FMU's model: its variables as fields, its physics in the cores it wraps. The build
+/// script generates the constants and the variable enums from the model description.
+pub trait Model: Default + Clone + Serialize + DeserializeOwned + 'static {
+    const MODEL_IDENTIFIER: &'static str;
+    /// The FMI 2.0 description's `guid`.
+    const GUID: &'static str;
+    /// The FMI 3.0 description's `instantiationToken`.
+    const INSTANTIATION_TOKEN: &'static str;
+    const TIME_VALUE_REFERENCE: u32;
+    const LOG_CATEGORIES: &'static [&'static str];
+    type Real: Variable<Value = f64>;
+    type Integer: Variable<Value = i32>;
+    type Boolean: Variable<Value = bool>;
+
+    fn real(&mut self, variable: Self::Real) -> &mut f64;
+    fn integer(&mut self, variable: Self::Integer) -> &mut i32;
+    fn boolean(&mut self, variable: Self::Boolean) -> &mut bool;
+
+    /// Conditions on the parameters beyond their declared types (for instance `c > 0`).
+    /// The message names the parameter and its value.
+    fn check_parameters(&self) -> Result<(), String>;
+
+    /// Whether the internal states (those that are not variables) are consistent; used on
+    /// deserialized FMU states.
+    fn check_states(&self) -> Result<(), String>;
+
+    /// Sets the internal states from the parameters for a run starting at `start_time`.
+    fn initialize(&mut self, start_time: f64);
+
+    /// Computes the outputs at `time` from the inputs and the internal states.
+    fn update_outputs(&mut self, time: f64);
+
+    /// Advances from `time` to `time + step` with the inputs held. The outputs are current:
+    /// the step must use them as the master read them. On error nothing has changed.
+    fn do_step(
+        &mut self,
+        time: f64,
+        step: f64,
+        events: &mut dyn FnMut(fmt::Arguments),
+    ) -> Result<(), String>;
+}
+
+/// The models one binary exports, as seen by one standard's instantiate function. This is
+/// the instantiation policy: which token picks which model. [`export_fmus!`] implements it
+/// for the instance enum it declares.
+///
+/// [`export_fmus!`]: crate::export_fmus
+pub trait Exports: Instance + Sized {
+    /// How to make an instance of the model whose token (the FMI 2.0 GUID or the FMI 3.0
+    /// instantiationToken) is `token`, if one has it.
+    fn constructor(token: &str) -> Option<fn(Logger, bool) -> Self>;
+    /// The models and their tokens, for the message when no token matches.
+    fn describe() -> String;
+}
+
+/// A model with the start values of its description, initialized for a start at t = 0: what
+/// instantiation and reset begin from.
+pub fn model_with_start_values<M: Model>() -> M {
+    let mut model = M::default();
+    for &v in M::Real::ALL {
+        if let Some(start) = v.info().start {
+            *model.real(v) = start;
+        }
+    }
+    for &v in M::Integer::ALL {
+        if let Some(start) = v.info().start {
+            *model.integer(v) = start;
+        }
+    }
+    for &v in M::Boolean::ALL {
+        if let Some(start) = v.info().start {
+            *model.boolean(v) = start;
+        }
+    }
+    model.initialize(0.0);
+    model
+}

@@ -1,0 +1,213 @@
+"""The FMI 3.0 archives, dist/fmi3/<model>.fmu: what an importer sees before it runs anything.
+
+Each carries the description that the packager derives from the committed FMI 2.0 one, the
+same library as the FMI 2.0 archive of the same name under the FMI 3.0 platform folders (one
+architecture each on macOS, the slices of the FMI 2.0 archive's universal binary), and a
+documentation page generated from that description alone.
+
+FMU_PACKAGE_OUT names another directory that `fmu-package --out` wrote (default dist/), and
+FMU_PACKAGE_PLATFORMS the platforms it was given (default all three), so that the test runs
+on archives packaged for one platform: `cargo run -p fmu-package -- --platform linux64 --out
+/tmp/x`, then `FMU_PACKAGE_OUT=/tmp/x FMU_PACKAGE_PLATFORMS=linux64 pytest tests/fmpy/test_fmi3_archives.py`."""
+
+import hashlib
+import os
+import re
+import zipfile
+from html.parser import HTMLParser
+from pathlib import Path
+from xml.etree import ElementTree
+
+import fmpy
+import pytest
+from fmpy import read_model_description
+from fmpy.validation import validate_fmu
+
+import macho
+from conftest import ARCHIVES, DIST, PLATFORMS
+
+OUT = Path(os.environ.get("FMU_PACKAGE_OUT", DIST))
+PACKAGED_PLATFORMS = os.environ.get("FMU_PACKAGE_PLATFORMS", " ".join(PLATFORMS)).split()
+# FMI 2.0 platform folder -> the FMI 3.0 folders of its architectures, with Mach-O's names
+FMI3_FOLDERS = {
+    "linux64": {"x86_64-linux": None},
+    "win64": {"x86_64-windows": None},
+    "darwin64": {"x86_64-darwin": "x86_64", "aarch64-darwin": "arm64"},
+}
+FMI2_TO_FMI3_TYPES = {"Real": "Float64", "Integer": "Int32", "Boolean": "Boolean", "Enumeration": "Enumeration"}
+
+
+def fmi2_archive(model: str) -> Path:
+    path = OUT / f"{model}.fmu"
+    if not path.is_file():
+        pytest.fail(f"{path} is missing: run `cargo run --release -p fmu-package` first")
+    return path
+
+
+def fmi3_archive(model: str) -> Path:
+    path = OUT / "fmi3" / f"{model}.fmu"
+    if not path.is_file():
+        pytest.fail(f"{path} is missing: run `cargo run --release -p fmu-package` first")
+    return path
+
+
+def derived_token(xml: str) -> str:
+    """The token the packager derives: the SHA-256 of the description with the token's value
+    blanked, its first 16 bytes in the braced 8-4-4-4-12 form."""
+    blanked, count = re.subn(r'instantiationToken="[^"]*"', 'instantiationToken=""', xml, count=1)
+    assert count == 1, "no instantiationToken attribute"
+    digest = hashlib.sha256(blanked.encode()).hexdigest()[:32]
+    return "{%s-%s-%s-%s-%s}" % (digest[:8], digest[8:12], digest[12:16], digest[16:20], digest[20:])
+
+
+class Page(HTMLParser):
+    """The text of a page, and of every cell of each table by the table's id, row by row."""
+
+    def __init__(self):
+        super().__init__()
+        self.text = ""
+        self.tables: dict[str, list[list[str]]] = {}
+        self.table = None
+        self.cell = None
+
+    def handle_starttag(self, tag, attrs):
+        if tag == "table":
+            self.table = self.tables.setdefault(dict(attrs).get("id", ""), [])
+        elif tag == "tr" and self.table is not None:
+            self.table.append([])
+        elif tag == "td" and self.table is not None:
+            self.cell = ""
+
+    def handle_endtag(self, tag):
+        if tag == "td" and self.cell is not None:
+            self.table[-1].append(self.cell)
+            self.cell = None
+        elif tag == "table":
+            self.table = None
+
+    def handle_data(self, data):
+        self.text += data
+        if self.cell is not None:
+            self.cell += data
+
+
+def page(model: str) -> Page:
+    with zipfile.ZipFile(fmi3_archive(model)) as zf:
+        parsed = Page()
+        parsed.feed(zf.read("documentation/index.html").decode())
+    return parsed
+
+
+def test_there_is_an_fmi3_archive_for_every_fmi2_one():
+    assert sorted(p.stem for p in (OUT / "fmi3").glob("*.fmu")) == sorted(ARCHIVES)
+
+
+def test_fmpy_validation_finds_no_problem(any_archive):
+    assert validate_fmu(str(fmi3_archive(any_archive))) == []
+
+
+def test_archive_holds_the_description_the_fmi3_platform_folders_and_documentation(any_archive):
+    model = any_archive
+    with zipfile.ZipFile(fmi3_archive(model)) as zf:
+        names = set(zf.namelist())
+    expected = {"modelDescription.xml", "documentation/index.html"}
+    for platform in PACKAGED_PLATFORMS:
+        extension = PLATFORMS[platform]
+        expected |= {f"binaries/{folder}/{model}.{extension}" for folder in FMI3_FOLDERS[platform]}
+    assert names == expected
+
+
+def test_binaries_are_the_fmi2_archives_library_one_architecture_each(any_archive):
+    model = any_archive
+    with zipfile.ZipFile(fmi2_archive(model)) as fmi2, zipfile.ZipFile(fmi3_archive(model)) as fmi3:
+        for platform in PACKAGED_PLATFORMS:
+            extension = PLATFORMS[platform]
+            library = fmi2.read(f"binaries/{platform}/{model}.{extension}")
+            for folder, architecture in FMI3_FOLDERS[platform].items():
+                binary = fmi3.read(f"binaries/{folder}/{model}.{extension}")
+                if architecture is None:
+                    assert binary == library, folder
+                else:
+                    thin = macho.read_slice(binary)
+                    assert thin.architecture == architecture, folder
+                    assert binary == macho.read_universal(library)[architecture].data, folder
+
+
+def test_the_stated_token_is_the_hash_of_the_description(any_archive):
+    with zipfile.ZipFile(fmi3_archive(any_archive)) as zf:
+        xml = zf.read("modelDescription.xml").decode()
+    md = read_model_description(str(fmi3_archive(any_archive)))
+    assert md.fmiVersion == "3.0"
+    assert md.instantiationToken == derived_token(xml)
+    fmi2 = read_model_description(str(fmi2_archive(any_archive)))
+    assert md.instantiationToken != fmi2.guid
+
+
+def test_description_lists_the_fmi2_archives_variables_with_fmi3_types(any_archive):
+    fmi2 = read_model_description(str(fmi2_archive(any_archive)))
+    fmi3 = read_model_description(str(fmi3_archive(any_archive)))
+    assert [(v.name, v.valueReference) for v in fmi3.modelVariables] == [
+        (v.name, v.valueReference) for v in fmi2.modelVariables
+    ]
+    for old, new in zip(fmi2.modelVariables, fmi3.modelVariables):
+        assert new.type == FMI2_TO_FMI3_TYPES[old.type], old.name
+        assert (new.causality, new.variability, new.initial, new.start, new.unit) == (
+            old.causality, old.variability, old.initial, old.start, old.unit), old.name
+    # fmpy reads FMI 3.0's canGetAndSetFMUState and canSerializeFMUState into its FMI 2.0 names
+    for capability in ("modelIdentifier", "canHandleVariableCommunicationStepSize",
+                       "canGetAndSetFMUstate", "canSerializeFMUstate", "maxOutputDerivativeOrder"):
+        assert getattr(fmi3.coSimulation, capability) == getattr(fmi2.coSimulation, capability), capability
+
+
+def test_every_co_simulation_attribute_is_one_the_fmi3_schema_declares(any_archive):
+    # the schema lets any attribute through (xs:anyAttribute), so validation alone would not
+    # notice a misspelt capability, which an importer would then read as its default
+    schema = ElementTree.parse(Path(fmpy.__file__).parent / "schema" / "fmi3" / "fmi3InterfaceType.xsd")
+    xs = "{http://www.w3.org/2001/XMLSchema}"
+    declared = set()
+    for complex_type in schema.getroot().iter(f"{xs}complexType"):
+        if complex_type.get("name") in {"fmi3InterfaceType", "fmi3CoSimulation"}:
+            declared |= {a.get("name") for a in complex_type.iter(f"{xs}attribute")}
+    with zipfile.ZipFile(fmi3_archive(any_archive)) as zf:
+        root = ElementTree.fromstring(zf.read("modelDescription.xml"))
+    stated = set(root.find("CoSimulation").attrib)
+    assert stated <= declared, stated - declared
+    assert {"canGetAndSetFMUState", "canSerializeFMUState"} <= stated
+
+
+def test_model_structure_names_the_same_variables_as_the_fmi2_archive(any_archive):
+    fmi2 = read_model_description(str(fmi2_archive(any_archive)))
+    fmi3 = read_model_description(str(fmi3_archive(any_archive)))
+
+    def named(unknowns):
+        return [(u.variable.name, None if u.dependencies is None else [d.name for d in u.dependencies])
+                for u in unknowns]
+
+    assert named(fmi3.outputs) == named(fmi2.outputs)
+    assert named(fmi3.initialUnknowns) == named(fmi2.initialUnknowns)
+
+
+def test_documentation_page_names_only_its_own_variables(any_archive):
+    md = read_model_description(str(fmi3_archive(any_archive)))
+    parsed = page(any_archive)
+    rows = [row for row in parsed.tables["variables"] if row]
+    assert [row[0] for row in rows] == [v.name for v in md.modelVariables]
+    assert [row[1] for row in rows] == [str(v.valueReference) for v in md.modelVariables]
+    assert md.description in parsed.text
+    assert "FMI 3.0 co-simulation" in parsed.text
+    for other in ARCHIVES:
+        if other != any_archive:
+            # another model's own text would show the page was not written from this description
+            description = read_model_description(str(fmi3_archive(other))).description
+            assert description not in parsed.text, other
+
+
+def test_documentation_page_gives_every_enumeration_items_value(any_archive):
+    md = read_model_description(str(fmi3_archive(any_archive)))
+    tables = page(any_archive).tables
+    enumerations = [t for t in md.typeDefinitions if t.type == "Enumeration"]
+    assert sorted(name for name in tables if name.startswith("enumeration-")) == sorted(
+        f"enumeration-{t.name}" for t in enumerations)
+    for enumeration in enumerations:
+        rows = [row for row in tables[f"enumeration-{enumeration.name}"] if row]
+        assert rows == [[item.name, item.value, item.description or ""] for item in enumeration.items]
