@@ -21,6 +21,9 @@ macro_rules! export_fmus {
         // the enum is boxed once per instance, so the variants' sizes may differ: a
         // composed model holds others
         #[allow(clippy::large_enum_variant)]
+        // a plain tag, not a niche in some variant's fields: each call decodes it, and a tag
+        // compares in one instruction
+        #[repr(u8)]
         pub enum AnyInstance<S: $crate::Standard> {
             $($model($crate::ModelInstance<$model, S>)),+
         }

@@ -63,12 +63,10 @@ impl<M: Model, S: Standard> ModelInstance<M, S> {
         vrs: &[u32],
         values: &mut [f64],
     ) -> Result<(), Status> {
-        self.get_values(function, vrs, values, |s, vr| {
-            if vr == M::TIME_VALUE_REFERENCE {
-                Some(s.time)
-            } else {
-                M::Real::from_value_reference(vr).map(|v| *s.model.real(v))
-            }
+        // the variables first: time is read far less often than the outputs
+        self.get_values(function, vrs, values, |s, vr| match M::Real::from_value_reference(vr) {
+            Some(v) => Some(*s.model.real(v)),
+            None => (vr == M::TIME_VALUE_REFERENCE).then_some(s.time),
         })?;
         if self.non_finite_output.is_none() {
             return Ok(());
