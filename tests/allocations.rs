@@ -7,7 +7,7 @@
 
 mod common;
 
-use common::{Host, Model, OK};
+use common::{Host, Model, Standard, OK};
 use smc_fmu::exports::*;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
@@ -97,6 +97,64 @@ fn the_closed_loop_allocates_nothing_per_step_across_switches() {
     let switches = steps(100..20_000);
     assert_eq!(allocations() - before, 0, "allocations in 19,900 steps");
     assert_eq!(switches, 9, "the mode changes at t = 2, 4, ..., 18 s");
+}
+
+#[test]
+fn the_closed_loop_through_fmi3_allocates_nothing_per_step() {
+    let host = Host::new();
+    let plant = host.instantiate_in(Standard::Fmi3, &Model::plant(), "plant");
+    let controller = host.instantiate_in(Standard::Fmi3, &Model::controller(), "controller");
+    plant.initialize(0.0, Some(20.0));
+    controller.initialize(0.0, Some(20.0));
+    let measured = [plant.vr("theta"), plant.vr("omega")];
+    let (plant_sigma, plant_u) = (plant.vr("sigma"), plant.vr("u"));
+    let inputs = [controller.vr("theta"), controller.vr("omega")];
+    let (controller_sigma, controller_u) = (controller.vr("sigma"), controller.vr("u"));
+    let (p, c) = (plant.component, controller.component);
+    let h = 1e-3;
+    let steps = |range: std::ops::Range<usize>| {
+        let (mut values, mut sigma, mut u) = ([0.0; 2], 0, 0.0);
+        let (mut event, mut terminate, mut early, mut last) = (false, false, false, 0.0);
+        for k in range {
+            let t = k as f64 * h;
+            // SAFETY: live instances and arrays of the lengths given.
+            let statuses = unsafe {
+                [
+                    fmi3GetFloat64(p, measured.as_ptr(), 2, values.as_mut_ptr(), 2),
+                    fmi3GetInt32(p, &plant_sigma, 1, &mut sigma, 1),
+                    fmi3SetFloat64(c, inputs.as_ptr(), 2, values.as_ptr(), 2),
+                    fmi3SetInt32(c, &controller_sigma, 1, &sigma, 1),
+                    fmi3GetFloat64(c, &controller_u, 1, &mut u, 1),
+                    fmi3SetFloat64(p, &plant_u, 1, &u, 1),
+                    fmi3DoStep(
+                        p,
+                        t,
+                        h,
+                        true,
+                        &mut event,
+                        &mut terminate,
+                        &mut early,
+                        &mut last,
+                    ),
+                    fmi3DoStep(
+                        c,
+                        t,
+                        h,
+                        true,
+                        &mut event,
+                        &mut terminate,
+                        &mut early,
+                        &mut last,
+                    ),
+                ]
+            };
+            assert!(statuses.iter().all(|&s| s == OK), "step {k}: {statuses:?}");
+        }
+    };
+    steps(0..100);
+    let before = allocations();
+    steps(100..20_000);
+    assert_eq!(allocations() - before, 0, "allocations in 19,900 steps");
 }
 
 #[test]

@@ -1,13 +1,20 @@
-//! Hostile callers: every misuse a host can commit through the C ABI, for both FMUs. Each
-//! case asserts the exact status and, where the FMU has a logger to speak through, an error
-//! line with the instance name and the host's environment pointer. Nothing may crash.
+//! Hostile callers: every misuse a host can commit through the C ABI of either standard, for
+//! every model. Each case asserts the exact status and, where the FMU has a logger to speak
+//! through, an error line with the instance name (FMI 2.0; FMI 3.0's callback has none) and
+//! the host's environment pointer. Nothing may crash. One test per group and standard, so
+//! that a failure names its group and hides no other.
 
 // This file plays the host: its unsafe blocks call the C ABI with arguments it owns.
 #![allow(unsafe_code, clippy::undocumented_unsafe_blocks)]
 
 mod common;
+#[path = "hostile/fmi3.rs"]
+mod fmi3;
 
 use common::{Host, Instance, Model, Standard, ERROR, OK};
+use fmi3::{
+    fmi3_bad_arrays_and_references, fmi3_instantiation, fmi3_null_instance, fmi3_state_table,
+};
 use smc_fmu::exports::*;
 use std::ffi::{c_char, c_int, c_void, CString};
 use std::ptr::{null, null_mut};
@@ -68,9 +75,15 @@ const STATES: [State; 5] = [
     State::Error,
 ];
 
-/// An instance brought into `state` by legal calls (the error state by a failed step).
-fn instance_in<'h>(host: &'h Host, model: &Model, state: State) -> Instance<'h> {
-    let instance = host.instantiate(model, "victim");
+/// An instance brought into `state` by legal calls (the error state by a failed step, which
+/// in FMI 3.0 ends in Terminated).
+fn instance_in<'h>(
+    host: &'h Host,
+    model: &Model,
+    state: State,
+    standard: Standard,
+) -> Instance<'h> {
+    let instance = host.instantiate_in(standard, model, "victim");
     match state {
         State::Instantiated => {}
         State::InitializationMode => {
@@ -101,8 +114,9 @@ fn input_of(model: &Model) -> &'static str {
     model.facts().real_input
 }
 
-/// The calls whose legality depends on the state, and the states the spec allows them in.
-fn state_table() -> Vec<(&'static str, Call, &'static [State])> {
+/// The FMI 2.0 calls whose legality depends on the state, and the states the standard allows
+/// them in.
+fn fmi2_state_table() -> Vec<(&'static str, Call, &'static [State])> {
     use State::*;
     vec![
         (
@@ -254,10 +268,14 @@ fn state_table() -> Vec<(&'static str, Call, &'static [State])> {
     ]
 }
 
-fn every_call_in_every_state(cases: &mut Cases, host: &Host, model: &Model) {
-    for (function, call, allowed) in state_table() {
+fn every_call_in_every_state(cases: &mut Cases, host: &Host, model: &Model, standard: Standard) {
+    let table = match standard {
+        Standard::Fmi2 => fmi2_state_table(),
+        Standard::Fmi3 => fmi3_state_table(),
+    };
+    for (function, call, allowed) in table {
         for state in STATES {
-            let instance = instance_in(host, model, state);
+            let instance = instance_in(host, model, state, standard);
             let expected = if allowed.contains(&state) { OK } else { ERROR };
             let label = format!("{} {function} in {state:?}", model.identifier);
             let status = call(&instance, model);
@@ -273,7 +291,7 @@ fn every_call_in_every_state(cases: &mut Cases, host: &Host, model: &Model) {
     }
 }
 
-fn instantiation(cases: &mut Cases, host: &Host, model: &Model) {
+fn fmi2_instantiation(cases: &mut Cases, host: &Host, model: &Model) {
     let check_null =
         |cases: &mut Cases, label: &str, component: *mut c_void, instance: &str, needle: &str| {
             assert!(component.is_null(), "{label}");
@@ -381,7 +399,7 @@ fn instantiation(cases: &mut Cases, host: &Host, model: &Model) {
 }
 
 /// Every function that takes a component, with NULL for it.
-fn null_component(cases: &mut Cases, host: &Host) {
+fn fmi2_null_component(cases: &mut Cases, host: &Host) {
     let c = null_mut();
     let mut real = 0.0;
     let mut integer = 0;
@@ -460,8 +478,8 @@ fn null_component(cases: &mut Cases, host: &Host) {
     cases.count += 1;
 }
 
-fn bad_arrays_and_references(cases: &mut Cases, host: &Host, model: &Model) {
-    let instance = instance_in(host, model, State::StepComplete);
+fn fmi2_bad_arrays_and_references(cases: &mut Cases, host: &Host, model: &Model) {
+    let instance = instance_in(host, model, State::StepComplete, Standard::Fmi2);
     let c = instance.component;
     let mut real = [0.0];
     let mut integer = [0];
@@ -624,8 +642,8 @@ fn bad_arrays_and_references(cases: &mut Cases, host: &Host, model: &Model) {
     );
 }
 
-fn bad_steps_and_times(cases: &mut Cases, host: &Host, model: &Model) {
-    let instance = instance_in(host, model, State::StepComplete);
+fn bad_steps_and_times(cases: &mut Cases, host: &Host, model: &Model, standard: Standard) {
+    let instance = instance_in(host, model, State::StepComplete, standard);
     for h in [0.0, -1e-3, f64::NAN, f64::INFINITY, -f64::INFINITY] {
         cases.check(
             host,
@@ -670,29 +688,34 @@ fn bad_steps_and_times(cases: &mut Cases, host: &Host, model: &Model) {
         OK,
         "",
     );
-    // set-up values
-    let fresh = host.instantiate(model, "victim");
+    // the experiment's times: FMI 3.0 checks them when initialization is entered
     for (start, stop) in [
         (f64::NAN, Some(1.0)),
         (0.0, Some(-1.0)),
         (0.0, Some(f64::INFINITY)),
         (f64::INFINITY, None),
     ] {
-        cases.check(
-            host,
-            "victim",
-            &format!("setup {start} {stop:?}"),
-            fresh.setup(start, stop),
-            ERROR,
-            "fmi2SetupExperiment",
-        );
+        let fresh = host.instantiate_in(standard, model, "victim");
+        let label = format!("experiment {start} {stop:?}");
+        let status = match standard {
+            Standard::Fmi2 => fresh.setup(start, stop),
+            Standard::Fmi3 => {
+                assert_eq!(fresh.setup(start, stop), OK);
+                fresh.enter_initialization()
+            }
+        };
+        let function = fresh.function(match standard {
+            Standard::Fmi2 => "fmi2SetupExperiment",
+            Standard::Fmi3 => "fmi2EnterInitializationMode",
+        });
+        cases.check(host, "victim", &label, status, ERROR, &function);
     }
 }
 
-fn bad_parameters(cases: &mut Cases, host: &Host, model: &Model) {
+fn bad_parameters(cases: &mut Cases, host: &Host, model: &Model, standard: Standard) {
     let invalid = model.facts().invalid_parameters;
     for &(name, value) in invalid {
-        let instance = host.instantiate(model, "victim");
+        let instance = host.instantiate_in(standard, model, "victim");
         assert_eq!(instance.setup(0.0, None), OK);
         assert_eq!(instance.set_real(name, value), OK);
         assert_eq!(instance.enter_initialization(), OK);
@@ -710,8 +733,8 @@ fn bad_parameters(cases: &mut Cases, host: &Host, model: &Model) {
 
 /// After a numerical fault the FMU refuses to go on, never hands out a NaN as a valid
 /// output, and still answers for what is finite.
-fn numerical_faults(cases: &mut Cases, host: &Host, model: &Model) {
-    let instance = instance_in(host, model, State::Error);
+fn numerical_faults(cases: &mut Cases, host: &Host, model: &Model, standard: Standard) {
+    let instance = instance_in(host, model, State::Error, standard);
     if model.identifier != "SmcDoController" {
         // the plant (alone or in the loop) kept its last good state: theta is readable
         let output = model.facts().output;
@@ -746,7 +769,7 @@ fn numerical_faults(cases: &mut Cases, host: &Host, model: &Model) {
         );
         assert!(f_hat.is_finite());
         // a gain so large that u overflows: the step is refused and names the output
-        let tuned = instance_in(host, model, State::StepComplete);
+        let tuned = instance_in(host, model, State::StepComplete, standard);
         assert_eq!(tuned.set_real("c", 1e308), OK);
         assert_eq!(tuned.set_real("omega", -1e10), OK);
         cases.check(
@@ -758,7 +781,7 @@ fn numerical_faults(cases: &mut Cases, host: &Host, model: &Model) {
             "not finite",
         );
         // legal values whose product overflows: refused at once, not spun on
-        let stiff = host.instantiate(model, "victim");
+        let stiff = host.instantiate_in(standard, model, "victim");
         assert_eq!(stiff.set_real("k2", 1e300), OK);
         stiff.initialize(0.0, None);
         let status = stiff.step(0.0, 1e10);
@@ -775,49 +798,40 @@ fn numerical_faults(cases: &mut Cases, host: &Host, model: &Model) {
     );
 }
 
-fn fmu_state_misuse(cases: &mut Cases, host: &Host, model: &Model) {
-    let instance = instance_in(host, model, State::StepComplete);
-    let c = instance.component;
-    type Misuse = fn(*mut c_void) -> c_int;
+fn fmu_state_misuse(cases: &mut Cases, host: &Host, model: &Model, standard: Standard) {
+    let instance = instance_in(host, model, State::StepComplete, standard);
+    let argument = match standard {
+        Standard::Fmi2 => "FMUstate is NULL",
+        Standard::Fmi3 => "FMUState is NULL",
+    };
+    type Misuse = fn(&Instance) -> c_int;
     let checks: [(&str, Misuse, &str); 6] = [
-        (
-            "get into NULL",
-            |c| unsafe { fmi2GetFMUstate(c, null_mut()) },
-            "FMUstate is NULL",
-        ),
-        (
-            "set NULL",
-            |c| unsafe { fmi2SetFMUstate(c, null_mut()) },
-            "FMUstate is NULL",
-        ),
-        (
-            "free NULL",
-            |c| unsafe { fmi2FreeFMUstate(c, null_mut()) },
-            "FMUstate is NULL",
-        ),
+        ("get into NULL", |i| i.get_state_into(null_mut()), argument),
+        ("set NULL", |i| i.set_state(null_mut()), argument),
+        ("free NULL", |i| i.free_state_at(null_mut()), argument),
         (
             "size of NULL",
-            |c| unsafe { fmi2SerializedFMUstateSize(c, null_mut(), &mut 0) },
+            |i| i.serialized_size(null_mut(), &mut 0),
             "NULL",
         ),
         (
             "serialize NULL",
-            |c| unsafe { fmi2SerializeFMUstate(c, null_mut(), null_mut(), 4) },
+            |i| i.serialize_into(null_mut(), null_mut(), 4),
             "NULL",
         ),
         (
             "deserialize NULL",
-            |c| unsafe { fmi2DeSerializeFMUstate(c, null(), 4, &mut null_mut()) },
+            |i| i.deserialize_raw(null(), 4, &mut null_mut()),
             "NULL",
         ),
     ];
-    for (label, call, needle) in checks {
-        cases.check(host, "victim", label, call(c), ERROR, needle);
+    for (label, misuse, needle) in checks {
+        cases.check(host, "victim", label, misuse(&instance), ERROR, needle);
     }
     let state = instance.get_state();
     let bytes = instance.serialize(state);
     let mut short = vec![0u8; bytes.len() - 1];
-    let status = unsafe { fmi2SerializeFMUstate(c, state, short.as_mut_ptr(), short.len()) };
+    let status = instance.serialize_into(state, short.as_mut_ptr(), short.len());
     cases.check(host, "victim", "buffer too small", status, ERROR, "takes");
     let mut newer = bytes.clone();
     newer[8] = 2;
@@ -846,22 +860,103 @@ fn fmu_state_misuse(cases: &mut Cases, host: &Host, model: &Model) {
         ERROR,
         "magic",
     );
+    // a state of the same model taken through the other standard
+    let other = match standard {
+        Standard::Fmi2 => Standard::Fmi3,
+        Standard::Fmi3 => Standard::Fmi2,
+    };
+    let foreign = instance_in(host, model, State::StepComplete, other);
+    let foreign_state = foreign.get_state();
+    let foreign_bytes = foreign.serialize(foreign_state);
+    cases.check(
+        host,
+        "victim",
+        "serialized through the other standard",
+        instance.deserialize(&foreign_bytes).0,
+        ERROR,
+        "saved by another model",
+    );
+    cases.check(
+        host,
+        "victim",
+        "taken through the other standard",
+        instance.set_state(foreign_state),
+        ERROR,
+        "belongs to",
+    );
+    foreign.free_state(foreign_state);
     instance.free_state(state);
 }
 
-#[test]
-fn hostile_callers_get_the_right_status_and_a_log_line_and_the_host_survives() {
+/// Runs a group on every model and checks that it ran cases.
+fn for_every_model(group: impl Fn(&mut Cases, &Host, &Model)) {
     let host = Host::new();
     let mut cases = Cases { count: 0 };
-    null_component(&mut cases, &host);
     for model in Model::all() {
-        instantiation(&mut cases, &host, &model);
-        every_call_in_every_state(&mut cases, &host, &model);
-        bad_arrays_and_references(&mut cases, &host, &model);
-        bad_steps_and_times(&mut cases, &host, &model);
-        bad_parameters(&mut cases, &host, &model);
-        numerical_faults(&mut cases, &host, &model);
-        fmu_state_misuse(&mut cases, &host, &model);
+        group(&mut cases, &host, &model);
     }
-    println!("hostile-caller cases: {}", cases.count);
+    assert!(cases.count > 0);
+}
+
+/// One test per group and standard.
+macro_rules! groups {
+    ($($test:ident: $group:ident, $standard:ident;)+) => {
+        $(
+            #[test]
+            fn $test() {
+                for_every_model(|cases, host, model| {
+                    $group(cases, host, model, Standard::$standard)
+                });
+            }
+        )+
+    };
+}
+
+groups! {
+    fmi2_every_call_in_every_state: every_call_in_every_state, Fmi2;
+    fmi3_every_call_in_every_state: every_call_in_every_state, Fmi3;
+    fmi2_bad_steps_and_times: bad_steps_and_times, Fmi2;
+    fmi3_bad_steps_and_times: bad_steps_and_times, Fmi3;
+    fmi2_bad_parameters: bad_parameters, Fmi2;
+    fmi3_bad_parameters: bad_parameters, Fmi3;
+    fmi2_numerical_faults: numerical_faults, Fmi2;
+    fmi3_numerical_faults: numerical_faults, Fmi3;
+    fmi2_fmu_state_misuse: fmu_state_misuse, Fmi2;
+    fmi3_fmu_state_misuse: fmu_state_misuse, Fmi3;
+}
+
+#[test]
+fn fmi2_instantiation_refusals() {
+    for_every_model(fmi2_instantiation);
+}
+
+#[test]
+fn fmi3_instantiation_refusals() {
+    for_every_model(fmi3_instantiation);
+}
+
+#[test]
+fn fmi2_null_component_on_every_function() {
+    let host = Host::new();
+    let mut cases = Cases { count: 0 };
+    fmi2_null_component(&mut cases, &host);
+    assert!(cases.count > 0);
+}
+
+#[test]
+fn fmi3_null_instance_on_every_function() {
+    let host = Host::new();
+    let mut cases = Cases { count: 0 };
+    fmi3_null_instance(&mut cases, &host);
+    assert!(cases.count > 0);
+}
+
+#[test]
+fn fmi2_bad_arrays_references_and_values() {
+    for_every_model(fmi2_bad_arrays_and_references);
+}
+
+#[test]
+fn fmi3_bad_arrays_references_and_values() {
+    for_every_model(fmi3_bad_arrays_and_references);
 }

@@ -1,19 +1,24 @@
 //! Instances share nothing: 16 instances on 16 threads, each running a different scenario,
-//! produce exactly what the same scenarios produce one after the other.
+//! half of them through FMI 3.0, produce exactly what the same scenarios produce one after
+//! the other through FMI 2.0.
 
 // This file plays the host: its unsafe blocks call the C ABI with arguments it owns.
 #![allow(unsafe_code, clippy::undocumented_unsafe_blocks)]
 
 mod common;
 
-use common::{Host, Model, OK};
+use common::{Host, Model, Standard, OK};
 
 /// A closed loop of both FMUs for `seconds`, with the scenario's plant law and gains;
 /// returns theta and u at every communication point, as bits.
-fn scenario(index: usize) -> Vec<(u64, u64)> {
+fn scenario(index: usize, standard: Standard) -> Vec<(u64, u64)> {
     let host = Host::new();
-    let plant = host.instantiate(&Model::plant(), &format!("plant{index}"));
-    let controller = host.instantiate(&Model::controller(), &format!("controller{index}"));
+    let plant = host.instantiate_in(standard, &Model::plant(), &format!("plant{index}"));
+    let controller = host.instantiate_in(
+        standard,
+        &Model::controller(),
+        &format!("controller{index}"),
+    );
     assert_eq!(
         plant.set_integer("switching_law", 1 + (index % 3) as i32),
         OK
@@ -50,9 +55,11 @@ fn scenario(index: usize) -> Vec<(u64, u64)> {
 
 #[test]
 fn sixteen_instances_on_sixteen_threads_equal_serial_runs_bit_for_bit() {
-    let serial: Vec<_> = (0..16).map(scenario).collect();
+    let serial: Vec<_> = (0..16)
+        .map(|index| scenario(index, Standard::Fmi2))
+        .collect();
     let threads: Vec<_> = (0..16)
-        .map(|index| std::thread::spawn(move || scenario(index)))
+        .map(|index| std::thread::spawn(move || scenario(index, Standard::BOTH[index % 2])))
         .collect();
     let parallel: Vec<_> = threads.into_iter().map(|t| t.join().unwrap()).collect();
     for (index, (a, b)) in serial.iter().zip(&parallel).enumerate() {

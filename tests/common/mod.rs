@@ -157,6 +157,7 @@ impl Model {
                 integer_input: "mode_in",
                 output: "theta",
                 fixed_parameter: "a1",
+                enumeration: Some("switching_law"),
                 overflow: ("u", 1e308),
                 invalid_parameters: &[
                     ("tau_D", 0.0),
@@ -172,6 +173,7 @@ impl Model {
                 integer_input: "sigma",
                 output: "u",
                 fixed_parameter: "k1",
+                enumeration: None,
                 overflow: ("omega", 1e308),
                 invalid_parameters: &[
                     ("c", 0.0),
@@ -190,6 +192,7 @@ impl Model {
                 output: "plant.theta",
                 fixed_parameter: "plant.a1",
                 // a tunable gain so large that the second internal step computes an infinite torque
+                enumeration: Some("plant.switching_law"),
                 overflow: ("controller.c", 1e308),
                 invalid_parameters: &[
                     ("fixed_step", 0.0),
@@ -222,6 +225,8 @@ pub struct Facts {
     pub output: &'static str,
     /// A fixed Real parameter.
     pub fixed_parameter: &'static str,
+    /// An Enumeration parameter, if the model has one.
+    pub enumeration: Option<&'static str>,
     /// A Real input or tunable parameter and a value of it that makes the next step of 1 s
     /// fail numerically.
     pub overflow: (&'static str, f64),
@@ -267,6 +272,12 @@ impl Host {
         }
     }
 
+    /// The FMI 3.0 logger, for tests that call `fmi3InstantiateCoSimulation` themselves with
+    /// [`Host::environment`].
+    pub fn instantiate_logger(&self) -> Fmi3LogMessageCallback {
+        record3
+    }
+
     pub fn environment(&self) -> usize {
         self.callbacks.environment as usize
     }
@@ -281,11 +292,12 @@ impl Host {
 
     /// Whether an error line for `instance` containing every piece came through the logger
     /// with this host's environment pointer.
+    /// FMI 3.0's callback passes no instance name; its lines match any instance.
     pub fn logged_error(&self, instance: &str, pieces: &[&str]) -> bool {
         self.lines().iter().any(|l| {
             l.status == ERROR
                 && l.category == "logStatusError"
-                && l.instance == instance
+                && (l.instance == instance || l.instance.is_empty())
                 && l.environment == self.environment()
                 && pieces.iter().all(|p| l.message.contains(p))
         })
@@ -696,11 +708,7 @@ impl Instance<'_> {
 
     /// Whether an error line from this instance contains every piece.
     pub fn logged_error(&self, pieces: &[&str]) -> bool {
-        let name = match self.standard {
-            Standard::Fmi2 => self.name.as_str(),
-            Standard::Fmi3 => "",
-        };
-        self.host.logged_error(name, pieces)
+        self.host.logged_error(&self.name, pieces)
     }
 }
 
