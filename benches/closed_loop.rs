@@ -1,7 +1,8 @@
 //! The paper's closed loop (20 s at h = 1 ms, with observer, periodic switching), native:
-//! through the FMI C ABI of the two binaries loaded from dist/*.fmu, and through the model
-//! glue called directly (the same arithmetic with no FMI layer: the limit). Also how the
-//! cost grows with steps and with instances on threads, and memory per instance.
+//! through the FMI 2.0 and the FMI 3.0 C ABI of the two binaries loaded from the archives in
+//! dist/ and dist/fmi3/, and through the model glue called directly (the same arithmetic with
+//! no FMI layer: the limit). Also how the cost grows with steps and with instances on
+//! threads, and memory per instance.
 //!
 //! `cargo bench --bench closed_loop` (after `scripts/main.sh` or the packager); medians of
 //! several runs, side by side in one run. With `SMC_BENCH_KEEP=1` the binaries extracted
@@ -37,8 +38,64 @@ unsafe extern "C" fn discard(
 ) {
 }
 
-/// The functions a co-simulation master needs, from one loaded binary.
-struct Binary {
+/// Where one standard's archives keep what a master needs.
+struct Packaging {
+    folder: &'static str,
+    platform: &'static str,
+    token_attribute: &'static str,
+}
+
+const FMI2: Packaging = Packaging {
+    folder: "dist",
+    platform: "linux64",
+    token_attribute: "guid",
+};
+
+const FMI3: Packaging = Packaging {
+    folder: "dist/fmi3",
+    platform: "x86_64-linux",
+    token_attribute: "instantiationToken",
+};
+
+/// Extracts `<model>.so` for this platform from the model's archive, into a folder of its
+/// own per platform: overwriting a binary that is already loaded would corrupt it. Returns
+/// its path and the token from the archive's description.
+fn unpack(model: &str, packaging: &Packaging, scratch: &Path) -> (PathBuf, CString) {
+    let archive = root().join(packaging.folder).join(format!("{model}.fmu"));
+    let file = std::fs::File::open(&archive)
+        .unwrap_or_else(|e| panic!("{}: {e}; run the packager first", archive.display()));
+    let mut zip = zip::ZipArchive::new(file).unwrap();
+    let mut entry = |name: &str| {
+        let mut bytes = Vec::new();
+        zip.by_name(name).unwrap().read_to_end(&mut bytes).unwrap();
+        bytes
+    };
+    let description = String::from_utf8(entry("modelDescription.xml")).unwrap();
+    let token = root_attribute(&description, packaging.token_attribute)
+        .unwrap_or_else(|| panic!("{}: no {}", archive.display(), packaging.token_attribute));
+    let binary = entry(&format!("binaries/{}/{model}.so", packaging.platform));
+    let folder = scratch.join(packaging.platform);
+    std::fs::create_dir_all(&folder).unwrap();
+    let path = folder.join(format!("{model}.so"));
+    std::fs::write(&path, binary).unwrap();
+    (path, CString::new(token).unwrap())
+}
+
+/// An attribute of a model description's root element: the GUID or instantiation token.
+fn root_attribute(description: &str, name: &str) -> Option<String> {
+    let doc = roxmltree::Document::parse(description).ok()?;
+    doc.root_element().attribute(name).map(str::to_owned)
+}
+
+/// # Safety
+/// `T` is the type of the C function `name`.
+unsafe fn symbol<T: Copy>(library: &libloading::Library, name: &[u8]) -> T {
+    *unsafe { library.get::<T>(name) }
+        .unwrap_or_else(|e| panic!("{}: {e}", String::from_utf8_lossy(name)))
+}
+
+/// The FMI 2.0 functions a co-simulation master needs, from one loaded binary.
+struct Fmi2Binary {
     _library: libloading::Library,
     instantiate: unsafe extern "C" fn(
         *const c_char,
@@ -61,49 +118,141 @@ struct Binary {
     guid: CString,
 }
 
-fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-}
+impl Fmi2Binary {
+    fn load(model: &str, scratch: &Path) -> Self {
+        let (path, guid) = unpack(model, &FMI2, scratch);
+        Self::open(&path, guid)
+    }
 
-/// Extracts `binaries/linux64/<model>.so` from the archive and loads it.
-fn load(model: &str, guid: &str, scratch: &Path) -> Binary {
-    let archive = root().join("dist").join(format!("{model}.fmu"));
-    let file = std::fs::File::open(&archive)
-        .unwrap_or_else(|e| panic!("{}: {e}; run the packager first", archive.display()));
-    let mut zip = zip::ZipArchive::new(file).unwrap();
-    let mut bytes = Vec::new();
-    zip.by_name(&format!("binaries/linux64/{model}.so"))
-        .unwrap()
-        .read_to_end(&mut bytes)
-        .unwrap();
-    let path = scratch.join(format!("{model}.so"));
-    std::fs::write(&path, bytes).unwrap();
-    load_from(&path, guid)
-}
-
-fn load_from(path: &Path, guid: &str) -> Binary {
-    unsafe {
-        let library = libloading::Library::new(path).unwrap();
-        macro_rules! symbol {
-            ($name:literal) => {
-                *library.get($name).unwrap()
-            };
-        }
-        Binary {
-            instantiate: symbol!(b"fmi2Instantiate"),
-            setup: symbol!(b"fmi2SetupExperiment"),
-            enter: symbol!(b"fmi2EnterInitializationMode"),
-            exit: symbol!(b"fmi2ExitInitializationMode"),
-            get_real: symbol!(b"fmi2GetReal"),
-            get_integer: symbol!(b"fmi2GetInteger"),
-            set_real: symbol!(b"fmi2SetReal"),
-            set_integer: symbol!(b"fmi2SetInteger"),
-            do_step: symbol!(b"fmi2DoStep"),
-            free: symbol!(b"fmi2FreeInstance"),
-            guid: CString::new(guid).unwrap(),
-            _library: library,
+    fn open(path: &Path, guid: CString) -> Self {
+        unsafe {
+            let library = libloading::Library::new(path).unwrap();
+            Self {
+                instantiate: symbol(&library, b"fmi2Instantiate"),
+                setup: symbol(&library, b"fmi2SetupExperiment"),
+                enter: symbol(&library, b"fmi2EnterInitializationMode"),
+                exit: symbol(&library, b"fmi2ExitInitializationMode"),
+                get_real: symbol(&library, b"fmi2GetReal"),
+                get_integer: symbol(&library, b"fmi2GetInteger"),
+                set_real: symbol(&library, b"fmi2SetReal"),
+                set_integer: symbol(&library, b"fmi2SetInteger"),
+                do_step: symbol(&library, b"fmi2DoStep"),
+                free: symbol(&library, b"fmi2FreeInstance"),
+                guid,
+                _library: library,
+            }
         }
     }
+
+    /// An instance ready to step. FMI 2.0 keeps the pointer to `callbacks`: they must outlive
+    /// the instance.
+    fn start(&self, callbacks: &Callbacks, stop: f64) -> Component {
+        unsafe {
+            let c = (self.instantiate)(
+                c"bench".as_ptr(),
+                1,
+                self.guid.as_ptr(),
+                std::ptr::null(),
+                callbacks,
+                0,
+                0,
+            );
+            assert!(!c.is_null());
+            assert_eq!((self.setup)(c, 0, 0.0, 0.0, 1, stop), 0);
+            assert_eq!((self.enter)(c), 0);
+            assert_eq!((self.exit)(c), 0);
+            c
+        }
+    }
+}
+
+type Fmi3LogMessage = unsafe extern "C" fn(*mut c_void, c_int, *const c_char, *const c_char);
+
+/// The FMI 3.0 functions a co-simulation master needs, from one loaded binary.
+struct Fmi3Binary {
+    _library: libloading::Library,
+    instantiate: unsafe extern "C" fn(
+        *const c_char,
+        *const c_char,
+        *const c_char,
+        bool,
+        bool,
+        bool,
+        bool,
+        *const u32,
+        usize,
+        *mut c_void,
+        Option<Fmi3LogMessage>,
+        *mut c_void,
+    ) -> Component,
+    enter: unsafe extern "C" fn(Component, bool, f64, f64, bool, f64) -> c_int,
+    exit: unsafe extern "C" fn(Component) -> c_int,
+    get_float64: unsafe extern "C" fn(Component, *const u32, usize, *mut f64, usize) -> c_int,
+    get_int32: unsafe extern "C" fn(Component, *const u32, usize, *mut i32, usize) -> c_int,
+    set_float64: unsafe extern "C" fn(Component, *const u32, usize, *const f64, usize) -> c_int,
+    set_int32: unsafe extern "C" fn(Component, *const u32, usize, *const i32, usize) -> c_int,
+    do_step: unsafe extern "C" fn(
+        Component,
+        f64,
+        f64,
+        bool,
+        *mut bool,
+        *mut bool,
+        *mut bool,
+        *mut f64,
+    ) -> c_int,
+    free: unsafe extern "C" fn(Component),
+    token: CString,
+}
+
+impl Fmi3Binary {
+    fn load(model: &str, scratch: &Path) -> Self {
+        let (path, token) = unpack(model, &FMI3, scratch);
+        unsafe {
+            let library = libloading::Library::new(path).unwrap();
+            Self {
+                instantiate: symbol(&library, b"fmi3InstantiateCoSimulation"),
+                enter: symbol(&library, b"fmi3EnterInitializationMode"),
+                exit: symbol(&library, b"fmi3ExitInitializationMode"),
+                get_float64: symbol(&library, b"fmi3GetFloat64"),
+                get_int32: symbol(&library, b"fmi3GetInt32"),
+                set_float64: symbol(&library, b"fmi3SetFloat64"),
+                set_int32: symbol(&library, b"fmi3SetInt32"),
+                do_step: symbol(&library, b"fmi3DoStep"),
+                free: symbol(&library, b"fmi3FreeInstance"),
+                token,
+                _library: library,
+            }
+        }
+    }
+
+    /// An instance ready to step. Logging is off, so the log callback may be NULL.
+    fn start(&self, stop: f64) -> Component {
+        unsafe {
+            let c = (self.instantiate)(
+                c"bench".as_ptr(),
+                self.token.as_ptr(),
+                std::ptr::null(),
+                false,
+                false,
+                false,
+                false,
+                std::ptr::null(),
+                0,
+                std::ptr::null_mut(),
+                None,
+                std::ptr::null_mut(),
+            );
+            assert!(!c.is_null());
+            assert_eq!((self.enter)(c, false, 0.0, 0.0, true, stop), 0);
+            assert_eq!((self.exit)(c), 0);
+            c
+        }
+    }
+}
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
 
 fn callbacks() -> Callbacks {
@@ -118,25 +267,6 @@ fn callbacks() -> Callbacks {
     }
 }
 
-fn start(binary: &Binary, callbacks: &Callbacks, stop: f64) -> Component {
-    unsafe {
-        let c = (binary.instantiate)(
-            c"bench".as_ptr(),
-            1,
-            binary.guid.as_ptr(),
-            std::ptr::null(),
-            callbacks,
-            0,
-            0,
-        );
-        assert!(!c.is_null());
-        assert_eq!((binary.setup)(c, 0, 0.0, 0.0, 1, stop), 0);
-        assert_eq!((binary.enter)(c), 0);
-        assert_eq!((binary.exit)(c), 0);
-        c
-    }
-}
-
 // value references, from modelDescription/*.xml
 const PLANT_THETA_OMEGA_F: [u32; 3] = [3, 4, 6];
 const PLANT_SIGMA: u32 = 5;
@@ -146,16 +276,16 @@ const CONTROLLER_SIGMA: u32 = 3;
 const CONTROLLER_U: u32 = 7;
 const INSTANCES: usize = 1000;
 
-/// The Gauss-Seidel loop through the C ABI; returns the final theta. Never inlined, so that
-/// a profiler can single it out.
+/// The Gauss-Seidel loop through the FMI 2.0 C ABI; returns the final theta. Never inlined,
+/// so that a profiler can single it out.
 #[inline(never)]
-fn fmi_loop(plant: &Binary, controller: &Binary, steps: usize) -> f64 {
+fn fmi_loop(plant: &Fmi2Binary, controller: &Fmi2Binary, steps: usize) -> f64 {
     let callbacks = callbacks();
     let h = 1e-3;
     let stop = steps as f64 * h;
     let (p, c) = (
-        start(plant, &callbacks, stop),
-        start(controller, &callbacks, stop),
+        plant.start(&callbacks, stop),
+        controller.start(&callbacks, stop),
     );
     let mut measured = [0.0; 3];
     let mut sigma = 0;
@@ -173,6 +303,54 @@ fn fmi_loop(plant: &Binary, controller: &Binary, steps: usize) -> f64 {
             (controller.do_step)(c, t, h, 1);
         }
         (plant.get_real)(p, PLANT_THETA_OMEGA_F.as_ptr(), 3, measured.as_mut_ptr());
+        (plant.free)(p);
+        (controller.free)(c);
+    }
+    measured[0]
+}
+
+/// The same loop through the FMI 3.0 C ABI, never inlined for the same reason.
+#[inline(never)]
+fn fmi3_loop(plant: &Fmi3Binary, controller: &Fmi3Binary, steps: usize) -> f64 {
+    let h = 1e-3;
+    let stop = steps as f64 * h;
+    let (p, c) = (plant.start(stop), controller.start(stop));
+    let mut measured = [0.0; 3];
+    let mut sigma = 0;
+    let mut u = 0.0;
+    // neither FMU has Event Mode or returns early: the flags are written and never set
+    let (mut event, mut terminate, mut early, mut reached) = (false, false, false, 0.0);
+    unsafe {
+        for k in 0..steps {
+            let t = k as f64 * h;
+            (plant.get_float64)(p, PLANT_THETA_OMEGA_F.as_ptr(), 3, measured.as_mut_ptr(), 3);
+            (plant.get_int32)(p, &PLANT_SIGMA, 1, &mut sigma, 1);
+            (controller.set_float64)(c, CONTROLLER_THETA_OMEGA.as_ptr(), 2, measured.as_ptr(), 2);
+            (controller.set_int32)(c, &CONTROLLER_SIGMA, 1, &sigma, 1);
+            (controller.get_float64)(c, &CONTROLLER_U, 1, &mut u, 1);
+            (plant.set_float64)(p, &PLANT_U, 1, &u, 1);
+            (plant.do_step)(
+                p,
+                t,
+                h,
+                true,
+                &mut event,
+                &mut terminate,
+                &mut early,
+                &mut reached,
+            );
+            (controller.do_step)(
+                c,
+                t,
+                h,
+                true,
+                &mut event,
+                &mut terminate,
+                &mut early,
+                &mut reached,
+            );
+        }
+        (plant.get_float64)(p, PLANT_THETA_OMEGA_F.as_ptr(), 3, measured.as_mut_ptr(), 3);
         (plant.free)(p);
         (controller.free)(c);
     }
@@ -220,7 +398,12 @@ fn references(description: &str, names: [&str; 3]) -> [u32; 3] {
 
 /// One controller's `fmi2DoStep` alone, its inputs set before each call: ns per call.
 /// `vrs` are the controller's theta, omega and u.
-fn do_step_cost(binary: &Binary, vrs: [u32; 3], resources: Option<&CString>, steps: usize) -> f64 {
+fn do_step_cost(
+    binary: &Fmi2Binary,
+    vrs: [u32; 3],
+    resources: Option<&CString>,
+    steps: usize,
+) -> f64 {
     let callbacks = callbacks();
     let h = 1e-3;
     unsafe {
@@ -256,7 +439,7 @@ fn do_step_cost(binary: &Binary, vrs: [u32; 3], resources: Option<&CString>, ste
 /// scripts/bench.sh), both driven natively: set the measurements, get u, step. The peer's
 /// binary embeds Python, so libpython (SMC_LIBPYTHON) is loaded globally first.
 #[allow(non_snake_case)]
-fn peer_doStep_comparison(ours: &Binary, scratch: &Path) -> Result<String, String> {
+fn peer_doStep_comparison(ours: &Fmi2Binary, scratch: &Path) -> Result<String, String> {
     let archive = root().join("dist/peer/SmcDoControllerPeer.fmu");
     let libpython = std::env::var("SMC_LIBPYTHON").map_err(|_| "SMC_LIBPYTHON is not set")?;
     if !archive.is_file() {
@@ -275,15 +458,10 @@ fn peer_doStep_comparison(ours: &Binary, scratch: &Path) -> Result<String, Strin
     zip.extract(&folder).map_err(|e| e.to_string())?;
     let description =
         std::fs::read_to_string(folder.join("modelDescription.xml")).map_err(|e| e.to_string())?;
-    let guid = description
-        .split("guid=\"")
-        .nth(1)
-        .and_then(|rest| rest.split('"').next())
-        .ok_or("no guid in the peer's model description")?
-        .to_owned();
-    let peer = load_from(
+    let guid = root_attribute(&description, "guid").ok_or("no guid in the peer's description")?;
+    let peer = Fmi2Binary::open(
         &folder.join("binaries/linux64/SmcDoControllerPeer.so"),
-        &guid,
+        CString::new(guid).map_err(|e| e.to_string())?,
     );
     let location = format!("file://{}", folder.join("resources").display());
     let resources = CString::new(location).map_err(|e| e.to_string())?;
@@ -375,8 +553,10 @@ fn main() {
         |name: &str| (chosen.is_empty() && name != "once") || chosen.iter().any(|c| c == name);
     let scratch = std::env::temp_dir().join(format!("smc-fmu-bench-{}", std::process::id()));
     std::fs::create_dir_all(&scratch).unwrap();
-    let plant = load("SwitchedManipulator", SwitchedManipulator::GUID, &scratch);
-    let controller = load("SmcDoController", SmcDoController::GUID, &scratch);
+    let plant = Fmi2Binary::load("SwitchedManipulator", &scratch);
+    let controller = Fmi2Binary::load("SmcDoController", &scratch);
+    let plant3 = Fmi3Binary::load("SwitchedManipulator", &scratch);
+    let controller3 = Fmi3Binary::load("SmcDoController", &scratch);
 
     println!("| measurement | value |");
     println!("|---|---|");
@@ -385,12 +565,22 @@ fn main() {
         memory(&plant, &controller);
     }
     if runs_section("ratio") {
-        ratio(&plant, &controller);
+        ratio(&plant, &controller, &plant3, &controller3);
     }
     if runs_section("once") {
-        let theta = fmi_loop(&plant, &controller, STEPS);
-        assert_eq!(theta.to_bits(), direct_loop(STEPS).to_bits());
+        let theta = direct_loop(STEPS);
+        for (standard, theta_fmi) in [
+            ("FMI 2.0", fmi_loop(&plant, &controller, STEPS)),
+            ("FMI 3.0", fmi3_loop(&plant3, &controller3, STEPS)),
+        ] {
+            assert_eq!(
+                theta_fmi.to_bits(),
+                theta.to_bits(),
+                "the loop through {standard} computes the direct loop's run"
+            );
+        }
         println!("| steps in one run of each loop | {STEPS} |");
+        println!("| final theta, bit for bit the same in the three loops | {theta:?} rad |");
     }
     if runs_section("scaling") {
         scaling(&plant, &controller);
@@ -418,7 +608,7 @@ fn main() {
 const STEPS: usize = 20_000;
 const RUNS: usize = 21;
 
-fn memory(plant: &Binary, controller: &Binary) {
+fn memory(plant: &Fmi2Binary, controller: &Fmi2Binary) {
     let callbacks = callbacks();
     for (name, binary) in [
         ("SwitchedManipulator", plant),
@@ -426,7 +616,7 @@ fn memory(plant: &Binary, controller: &Binary) {
     ] {
         let (before, heap_before) = (resident_bytes(), heap_bytes_in_use());
         let instances: Vec<Component> = (0..INSTANCES)
-            .map(|_| start(binary, &callbacks, 20.0))
+            .map(|_| binary.start(&callbacks, 20.0))
             .collect();
         let (after, heap_after) = (resident_bytes(), heap_bytes_in_use());
         println!(
@@ -447,53 +637,67 @@ fn memory(plant: &Binary, controller: &Binary) {
     }
 }
 
-/// FMI and direct runs interleaved, so that the machine's load drifts over both alike.
-fn ratio(plant: &Binary, controller: &Binary) {
-    let (mut fmi_runs, mut direct_runs) = (Vec::new(), Vec::new());
-    let (mut theta_fmi, mut theta_direct) = (0.0, 0.0);
+/// FMI and direct runs interleaved, so that the machine's load drifts over all alike.
+fn ratio(
+    plant: &Fmi2Binary,
+    controller: &Fmi2Binary,
+    plant3: &Fmi3Binary,
+    controller3: &Fmi3Binary,
+) {
+    let through: [(&str, &dyn Fn() -> f64); 2] = [
+        ("FMI 2.0", &|| fmi_loop(plant, controller, STEPS)),
+        ("FMI 3.0", &|| fmi3_loop(plant3, controller3, STEPS)),
+    ];
+    let (mut direct_runs, mut fmi_runs) = (Vec::new(), [Vec::new(), Vec::new()]);
     for _ in 0..RUNS {
-        let (seconds, theta) = time(1, || fmi_loop(plant, controller, STEPS));
-        fmi_runs.push(seconds);
-        theta_fmi = theta;
-        let (seconds, theta) = time(1, || direct_loop(STEPS));
+        let (seconds, theta_direct) = time(1, || direct_loop(STEPS));
         direct_runs.push(seconds);
-        theta_direct = theta;
+        for ((standard, run), runs) in through.iter().zip(&mut fmi_runs) {
+            let (seconds, theta) = time(1, run);
+            runs.push(seconds);
+            assert_eq!(
+                theta.to_bits(),
+                theta_direct.to_bits(),
+                "the loop through {standard} computes the direct loop's run"
+            );
+        }
     }
-    let ratios: Vec<f64> = fmi_runs
-        .iter()
-        .zip(&direct_runs)
-        .map(|(f, d)| f / d)
-        .collect();
-    let (fmi, direct) = (median(fmi_runs), median(direct_runs));
-    assert_eq!(
-        theta_fmi.to_bits(),
-        theta_direct.to_bits(),
-        "both loops compute the same run"
-    );
+    let per_step = |seconds: f64| {
+        format!(
+            "{:.2} ms, {:.0} ns per step",
+            seconds * 1e3,
+            seconds / STEPS as f64 * 1e9
+        )
+    };
+    for ((standard, _), runs) in through.iter().zip(&fmi_runs) {
+        println!(
+            "| paper scenario through the {standard} C ABI (20,000 steps) | {} |",
+            per_step(median(runs.clone()))
+        );
+    }
+    let direct = median(direct_runs.clone());
     println!(
-        "| paper scenario through the FMI C ABI (20,000 steps) | {:.2} ms, {:.0} ns per step |",
-        fmi * 1e3,
-        fmi / STEPS as f64 * 1e9
+        "| the same loop on the model glue directly | {} |",
+        per_step(direct)
     );
-    println!(
-        "| the same loop on the model glue directly | {:.2} ms, {:.0} ns per step |",
-        direct * 1e3,
-        direct / STEPS as f64 * 1e9
-    );
-    println!(
-        "| ratio FMI / direct (median of the {RUNS} interleaved pairs) | {:.2} |",
-        median(ratios)
-    );
-    // for benches/fmpy_master.py, which puts it against the Python master's time per step
+    for ((standard, _), runs) in through.iter().zip(&fmi_runs) {
+        let ratios = runs.iter().zip(&direct_runs).map(|(f, d)| f / d).collect();
+        println!(
+            "| ratio {standard} / direct (median of the {RUNS} interleaved pairs) | {:.2} |",
+            median(ratios)
+        );
+    }
+    // for benches/fmpy_master.py, which puts it against the Python master's time per step;
+    // that master drives FMI 2.0
     let figures = format!(
         "{{\"fmi_ns_per_step\": {}, \"direct_ns_per_step\": {}}}\n",
-        fmi / STEPS as f64 * 1e9,
+        median(fmi_runs[0].clone()) / STEPS as f64 * 1e9,
         direct / STEPS as f64 * 1e9
     );
     std::fs::write(root().join("target/closed_loop.json"), figures).unwrap();
 }
 
-fn scaling(plant: &Binary, controller: &Binary) {
+fn scaling(plant: &Fmi2Binary, controller: &Fmi2Binary) {
     for n in [1_000usize, 10_000, 100_000, 1_000_000, 10_000_000] {
         let repeat = if n >= 1_000_000 { 3 } else { RUNS };
         let (seconds, _) = time(repeat, || fmi_loop(plant, controller, n));
@@ -505,7 +709,7 @@ fn scaling(plant: &Binary, controller: &Binary) {
     }
 }
 
-fn threads(plant: &std::sync::Arc<Binary>, controller: &std::sync::Arc<Binary>) {
+fn threads(plant: &std::sync::Arc<Fmi2Binary>, controller: &std::sync::Arc<Fmi2Binary>) {
     for threads in [1usize, 2, 4, 8, 16] {
         let (seconds, _) = time(3, || {
             let handles: Vec<_> = (0..threads)

@@ -1,8 +1,10 @@
-"""python -m smc_cosim [--scenario NAME ...] [--step H] [--stop T] [--set fmu.name=value ...]
+"""python -m smc_cosim [--scenario NAME ...] [--step H] [--stop T] [--set fmu.name=value ...] [--fmi 2|3]
 
 Runs the scenarios of scenarios/paper.toml (all by default) through dist/*.fmu and writes
 results/<scenario>/metrics.json and figures, and results/comparison/ for the cross-scenario
-figure. `--set plant.tau_D=3` or `--set controller.c=2` overrides one variable."""
+figure. `--set plant.tau_D=3` or `--set controller.c=2` overrides one variable. `--fmi 3`
+runs the FMI 3.0 archives of dist/fmi3/ instead, into results/fmi3/ unless --results says
+otherwise, so that the two standards' results sit side by side."""
 
 from __future__ import annotations
 
@@ -15,6 +17,10 @@ from . import figures, master, scenarios
 from .metrics import diagnostics, metrics
 
 RESULTS = master.ROOT / "results"
+
+
+def default_results(fmi: int) -> Path:
+    return RESULTS if fmi == 2 else RESULTS / f"fmi{fmi}"
 
 
 def parse_override(text: str) -> tuple[str, str, object]:
@@ -36,8 +42,11 @@ def main() -> None:
     parser.add_argument("--step", type=float, help="communication step in s (overrides)")
     parser.add_argument("--stop", type=float, help="stop time in s (overrides)")
     parser.add_argument("--set", type=parse_override, action="append", default=[], dest="overrides")
-    parser.add_argument("--results", type=Path, default=RESULTS)
+    parser.add_argument("--fmi", type=int, choices=master.FMI_VERSIONS, default=2,
+                        help="the FMI version of the archives to run (default 2)")
+    parser.add_argument("--results", type=Path, help="output directory (default results/, for --fmi 3 results/fmi3/)")
     args = parser.parse_args()
+    args.results = args.results or default_results(args.fmi)
 
     defined = scenarios.load(args.scenario_file)
     chosen = args.scenario or list(defined)
@@ -56,6 +65,7 @@ def main() -> None:
             values["controller"],
             step=args.step or scenario.step,
             stop=args.stop or scenario.stop,
+            fmi=args.fmi,
         )
         directory = args.results / name
         directory.mkdir(parents=True, exist_ok=True)

@@ -64,10 +64,15 @@ impl<M: Model, S: Standard> ModelInstance<M, S> {
         values: &mut [f64],
     ) -> Result<(), Status> {
         // the variables first: time is read far less often than the outputs
-        self.get_values(function, vrs, values, |s, vr| match M::Real::from_value_reference(vr) {
-            Some(v) => Some(*s.model.real(v)),
-            None => (vr == M::TIME_VALUE_REFERENCE).then_some(s.time),
-        })?;
+        self.get_values(
+            function,
+            vrs,
+            values,
+            |s, vr| match M::Real::from_value_reference(vr) {
+                Some(v) => Some(*s.model.real(v)),
+                None => (vr == M::TIME_VALUE_REFERENCE).then_some(s.time),
+            },
+        )?;
         if self.non_finite_output.is_none() {
             return Ok(());
         }
