@@ -6,10 +6,12 @@
 //! archive's description is refused by the new binary.
 //!
 //! The committed FMI 2.0 descriptions are the one source of the interface: the FMI 3.0
-//! description of each model is derived from its FMI 2.0 one by [`fmi3_description`].
+//! description of each model is derived from its FMI 2.0 one by [`fmi3_description`], and a
+//! crate's build script generates the models' Rust bindings with [`bindings`].
 
 use sha2::{Digest, Sha256};
 
+pub mod bindings;
 mod fmi3;
 
 pub use fmi3::fmi3_description;

@@ -1,0 +1,3 @@
+fn main() {
+    fmi_description::bindings::generate_bindings();
+}
