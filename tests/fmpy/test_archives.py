@@ -8,17 +8,7 @@ from fmpy import read_model_description
 from fmpy.validation import validate_fmu
 
 from conftest import PLATFORMS, ROOT, archive
-
-FMI2_CO_SIMULATION_FUNCTIONS = sorted(
-    """fmi2GetTypesPlatform fmi2GetVersion fmi2SetDebugLogging fmi2Instantiate fmi2FreeInstance
-    fmi2SetupExperiment fmi2EnterInitializationMode fmi2ExitInitializationMode fmi2Terminate
-    fmi2Reset fmi2GetReal fmi2GetInteger fmi2GetBoolean fmi2GetString fmi2SetReal
-    fmi2SetInteger fmi2SetBoolean fmi2SetString fmi2GetFMUstate fmi2SetFMUstate
-    fmi2FreeFMUstate fmi2SerializedFMUstateSize fmi2SerializeFMUstate fmi2DeSerializeFMUstate
-    fmi2GetDirectionalDerivative fmi2SetRealInputDerivatives fmi2GetRealOutputDerivatives
-    fmi2DoStep fmi2CancelStep fmi2GetStatus fmi2GetRealStatus fmi2GetIntegerStatus
-    fmi2GetBooleanStatus fmi2GetStringStatus""".split()
-)
+from exports import EXPORTED_FUNCTIONS
 
 
 def extracted_binary(model, tmp_path):
@@ -68,10 +58,10 @@ def test_controller_output_u_depends_exactly_on_the_measurements_and_reference_i
     assert outputs["f_hat"] == set() and outputs["x_hat"] == set()
 
 
-def test_binary_exports_the_34_functions_and_nothing_else(any_archive, tmp_path):
+def test_binary_exports_the_functions_of_both_standards_and_nothing_else(any_archive, tmp_path):
     binary = extracted_binary(any_archive, tmp_path)
     listing = subprocess.run(
         ["nm", "-D", "--defined-only", binary], capture_output=True, text=True, check=True
     ).stdout
     exported = sorted(line.split()[-1] for line in listing.splitlines() if line.strip())
-    assert exported == FMI2_CO_SIMULATION_FUNCTIONS
+    assert exported == EXPORTED_FUNCTIONS

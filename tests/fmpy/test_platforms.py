@@ -2,7 +2,7 @@
 
 - linux64: the .so runs on glibc 2.17 and later and needs no library beyond glibc and libgcc_s
   (the other tests and importers load this very binary);
-- win64: the .dll exports exactly the FMI 2.0 co-simulation functions and imports only DLLs
+- win64: the .dll exports exactly the functions of both standards and imports only DLLs
   that every Windows 10 has; a plain C host (tests/hosts/paper_loop.c) built with mingw runs
   the paper's scenario under wine with the two DLLs and agrees with the same host built with
   gcc on the two .so files;
@@ -27,7 +27,7 @@ from fmpy import read_model_description
 
 import macho
 from conftest import ARCHIVES, MODELS, PLATFORMS, ROOT, archive
-from test_archives import FMI2_CO_SIMULATION_FUNCTIONS
+from exports import EXPORTED_FUNCTIONS
 
 
 # glibc 2.17 (CentOS 7, the manylinux2014 baseline) is the oldest the .so must load on; before
@@ -123,9 +123,9 @@ def pe_exports_and_imports(path: Path) -> tuple[list[str], list[str]]:
 
 
 @pytest.mark.parametrize("model", ARCHIVES)
-def test_win64_dll_exports_the_34_functions_and_imports_only_windows_system_dlls(binary, model):
+def test_win64_dll_exports_the_functions_of_both_standards_and_imports_only_windows_system_dlls(binary, model):
     exports, imports = pe_exports_and_imports(binary("win64", model))
-    assert sorted(exports) == FMI2_CO_SIMULATION_FUNCTIONS
+    assert sorted(exports) == EXPORTED_FUNCTIONS
     assert imports, "objdump -p listed no import at all"
     lowered = {name.lower() for name in imports}
     assert lowered <= WINDOWS_SYSTEM_DLLS, f"imports {sorted(lowered - WINDOWS_SYSTEM_DLLS)}"
@@ -252,11 +252,11 @@ def test_darwin64_dylib_is_universal_with_exactly_an_x86_64_and_an_arm64_slice(b
 
 @pytest.mark.parametrize("architecture", DARWIN_ARCHITECTURES)
 @pytest.mark.parametrize("model", ARCHIVES)
-def test_darwin64_slice_is_a_dylib_exporting_the_34_functions_and_linking_only_libsystem(darwin, model,
-                                                                                         architecture):
+def test_darwin64_slice_is_a_dylib_exporting_both_standards_and_linking_only_libsystem(darwin, model,
+                                                                                        architecture):
     image = darwin[model][architecture]
     assert image.filetype == macho.MH_DYLIB
-    expected = sorted("_" + name for name in FMI2_CO_SIMULATION_FUNCTIONS)
+    expected = sorted("_" + name for name in EXPORTED_FUNCTIONS)
     # dyld resolves dlsym through the export trie; the symbol table is what nm shows
     assert sorted(image.trie_exports()) == expected
     assert sorted(image.symbol_table_exports()) == expected
@@ -300,4 +300,4 @@ def test_darwin64_exports_agree_with_llvm_nm(binary, darwin, model):
                        str(binary("darwin64", model))])
         names = {line.split()[-1] for line in listing.splitlines() if re.match(r"^[0-9a-f]+ [A-Z] ", line)}
         assert names == darwin[model][architecture].symbol_table_exports()
-        assert len(names) == len(FMI2_CO_SIMULATION_FUNCTIONS)
+        assert len(names) == len(EXPORTED_FUNCTIONS)

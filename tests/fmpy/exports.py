@@ -1,0 +1,41 @@
+"""The functions every binary exports: FMI 2.0 co-simulation's and all of FMI 3.0's (the
+functions of Model Exchange, Scheduled Execution, clocks and events too, which importers
+bind and which refuse with a reason), and nothing else."""
+
+FMI2_CO_SIMULATION_FUNCTIONS = sorted(
+    """fmi2GetTypesPlatform fmi2GetVersion fmi2SetDebugLogging fmi2Instantiate fmi2FreeInstance
+    fmi2SetupExperiment fmi2EnterInitializationMode fmi2ExitInitializationMode fmi2Terminate
+    fmi2Reset fmi2GetReal fmi2GetInteger fmi2GetBoolean fmi2GetString fmi2SetReal
+    fmi2SetInteger fmi2SetBoolean fmi2SetString fmi2GetFMUstate fmi2SetFMUstate
+    fmi2FreeFMUstate fmi2SerializedFMUstateSize fmi2SerializeFMUstate fmi2DeSerializeFMUstate
+    fmi2GetDirectionalDerivative fmi2SetRealInputDerivatives fmi2GetRealOutputDerivatives
+    fmi2DoStep fmi2CancelStep fmi2GetStatus fmi2GetRealStatus fmi2GetIntegerStatus
+    fmi2GetBooleanStatus fmi2GetStringStatus""".split()
+)
+
+# the function types of the FMI 3.0 header, fmi3FunctionTypes.h
+FMI3_FUNCTIONS = sorted(
+    """
+    fmi3ActivateModelPartition fmi3CompletedIntegratorStep fmi3DeserializeFMUState
+    fmi3DoStep fmi3EnterConfigurationMode fmi3EnterContinuousTimeMode fmi3EnterEventMode
+    fmi3EnterInitializationMode fmi3EnterStepMode fmi3EvaluateDiscreteStates
+    fmi3ExitConfigurationMode fmi3ExitInitializationMode fmi3FreeFMUState fmi3FreeInstance
+    fmi3GetAdjointDerivative fmi3GetBinary fmi3GetBoolean fmi3GetClock
+    fmi3GetContinuousStateDerivatives fmi3GetContinuousStates fmi3GetDirectionalDerivative
+    fmi3GetEventIndicators fmi3GetFMUState fmi3GetFloat32 fmi3GetFloat64 fmi3GetInt16
+    fmi3GetInt32 fmi3GetInt64 fmi3GetInt8 fmi3GetIntervalDecimal fmi3GetIntervalFraction
+    fmi3GetNominalsOfContinuousStates fmi3GetNumberOfContinuousStates
+    fmi3GetNumberOfEventIndicators fmi3GetNumberOfVariableDependencies
+    fmi3GetOutputDerivatives fmi3GetShiftDecimal fmi3GetShiftFraction fmi3GetString
+    fmi3GetUInt16 fmi3GetUInt32 fmi3GetUInt64 fmi3GetUInt8 fmi3GetVariableDependencies
+    fmi3GetVersion fmi3InstantiateCoSimulation fmi3InstantiateModelExchange
+    fmi3InstantiateScheduledExecution fmi3Reset fmi3SerializeFMUState
+    fmi3SerializedFMUStateSize fmi3SetBinary fmi3SetBoolean fmi3SetClock
+    fmi3SetContinuousStates fmi3SetDebugLogging fmi3SetFMUState fmi3SetFloat32
+    fmi3SetFloat64 fmi3SetInt16 fmi3SetInt32 fmi3SetInt64 fmi3SetInt8 fmi3SetIntervalDecimal
+    fmi3SetIntervalFraction fmi3SetShiftDecimal fmi3SetShiftFraction fmi3SetString
+    fmi3SetTime fmi3SetUInt16 fmi3SetUInt32 fmi3SetUInt64 fmi3SetUInt8 fmi3Terminate
+    fmi3UpdateDiscreteStates""".split()
+)
+
+EXPORTED_FUNCTIONS = sorted(FMI2_CO_SIMULATION_FUNCTIONS + FMI3_FUNCTIONS)
