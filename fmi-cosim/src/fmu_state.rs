@@ -173,12 +173,12 @@ pub fn snapshot_problem<M: Model>(snapshot: &Snapshot<M>) -> Option<String> {
         return Some("its time is not finite".into());
     }
     // what could have been set must be admissible; outputs are recomputed on restore
-    let mut model = snapshot.model.clone();
+    let model = &snapshot.model;
     let settable = |causality| causality != Causality::Output;
     for &v in M::Integer::ALL {
         let info = v.info();
         if settable(info.causality) {
-            if let Some(problem) = model.integer(v).refusal(info) {
+            if let Some(problem) = model.integer_value(v).refusal(info) {
                 return Some(problem);
             }
         }
@@ -186,7 +186,7 @@ pub fn snapshot_problem<M: Model>(snapshot: &Snapshot<M>) -> Option<String> {
     for &v in M::Real::ALL {
         let info = v.info();
         if settable(info.causality) {
-            if let Some(problem) = model.real(v).refusal(info) {
+            if let Some(problem) = model.real_value(v).refusal(info) {
                 return Some(problem);
             }
         }
@@ -206,11 +206,10 @@ pub fn snapshot_problem<M: Model>(snapshot: &Snapshot<M>) -> Option<String> {
 
 /// All declared-range and model conditions on the parameters; the first failure, named.
 pub fn parameter_problem<M: Model>(model: &M) -> Option<String> {
-    let mut model = model.clone();
     for &v in M::Real::ALL {
         let info = v.info();
         if info.causality == Causality::Parameter {
-            if let Some(problem) = model.real(v).parameter_problem(info) {
+            if let Some(problem) = model.real_value(v).parameter_problem(info) {
                 return Some(problem);
             }
         }
@@ -218,7 +217,7 @@ pub fn parameter_problem<M: Model>(model: &M) -> Option<String> {
     for &v in M::Integer::ALL {
         let info = v.info();
         if info.causality == Causality::Parameter {
-            if let Some(problem) = model.integer(v).parameter_problem(info) {
+            if let Some(problem) = model.integer_value(v).parameter_problem(info) {
                 return Some(problem);
             }
         }

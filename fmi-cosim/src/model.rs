@@ -21,9 +21,16 @@ pub trait Model: Default + Clone + Serialize + DeserializeOwned + 'static {
     type Integer: Variable<Value = i32>;
     type Boolean: Variable<Value = bool>;
 
+    /// The variable's field, to set it. [`accessors!`](crate::accessors) writes these six
+    /// methods from one table of variables and fields.
     fn real(&mut self, variable: Self::Real) -> &mut f64;
     fn integer(&mut self, variable: Self::Integer) -> &mut i32;
     fn boolean(&mut self, variable: Self::Boolean) -> &mut bool;
+    /// The variable's value, borrowing the model: the checks of parameters and restored
+    /// states read every variable without a copy of the model.
+    fn real_value(&self, variable: Self::Real) -> f64;
+    fn integer_value(&self, variable: Self::Integer) -> i32;
+    fn boolean_value(&self, variable: Self::Boolean) -> bool;
 
     /// Conditions on the parameters beyond their declared types (for instance `c > 0`).
     /// The message names the parameter and its value.
@@ -83,4 +90,42 @@ pub fn model_with_start_values<M: Model>() -> M {
     }
     model.initialize(0.0);
     model
+}
+
+/// The six accessors of [`Model`] from one table: each variable of the generated enums and
+/// the field (or field path) that holds it.
+///
+/// ```ignore
+/// fmi_cosim::accessors! {
+///     Real { U => u, Theta => joint.theta }
+///     Integer { Sigma => sigma }
+///     Boolean {}
+/// }
+/// ```
+#[macro_export]
+macro_rules! accessors {
+    (
+        $real_type:ident { $($real:ident => $($real_field:ident).+),* $(,)? }
+        $integer_type:ident { $($integer:ident => $($integer_field:ident).+),* $(,)? }
+        $boolean_type:ident { $($boolean:ident => $($boolean_field:ident).+),* $(,)? }
+    ) => {
+        fn real(&mut self, variable: $real_type) -> &mut f64 {
+            match variable { $($real_type::$real => &mut self.$($real_field).+,)* }
+        }
+        fn integer(&mut self, variable: $integer_type) -> &mut i32 {
+            match variable { $($integer_type::$integer => &mut self.$($integer_field).+,)* }
+        }
+        fn boolean(&mut self, variable: $boolean_type) -> &mut bool {
+            match variable { $($boolean_type::$boolean => &mut self.$($boolean_field).+,)* }
+        }
+        fn real_value(&self, variable: $real_type) -> f64 {
+            match variable { $($real_type::$real => self.$($real_field).+,)* }
+        }
+        fn integer_value(&self, variable: $integer_type) -> i32 {
+            match variable { $($integer_type::$integer => self.$($integer_field).+,)* }
+        }
+        fn boolean_value(&self, variable: $boolean_type) -> bool {
+            match variable { $($boolean_type::$boolean => self.$($boolean_field).+,)* }
+        }
+    };
 }

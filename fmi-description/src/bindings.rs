@@ -317,12 +317,30 @@ fn generate_parts(code: &mut String, topology: &Topology, variables: &Variables)
             let target = match v.name.split_once('.') {
                 None => format!("&mut self.{}", v.name),
                 Some((component, name)) => format!(
-                    "fmi_cosim::Model::{accessor}(&mut self.{component},                      crate::models::{}::{type_name}::{})",
+                    "fmi_cosim::Model::{accessor}(&mut self.{component}, crate::models::{}::{type_name}::{})",
                     module_name(model_of(component)),
                     variant_name(name)
                 ),
             };
             let _ = writeln!(code, "            {type_name}::{} => {target},", v.variant);
+        }
+        let _ = writeln!(code, "        }}");
+        let _ = writeln!(code, "    }}");
+        let _ = writeln!(
+            code,
+            "    pub fn {accessor}_value(&self, variable: {type_name}) -> {value_type} {{"
+        );
+        let _ = writeln!(code, "        match variable {{");
+        for v in list.iter() {
+            let source = match v.name.split_once('.') {
+                None => format!("self.{}", v.name),
+                Some((component, name)) => format!(
+                    "fmi_cosim::Model::{accessor}_value(&self.{component}, crate::models::{}::{type_name}::{})",
+                    module_name(model_of(component)),
+                    variant_name(name)
+                ),
+            };
+            let _ = writeln!(code, "            {type_name}::{} => {source},", v.variant);
         }
         let _ = writeln!(code, "        }}");
         let _ = writeln!(code, "    }}");

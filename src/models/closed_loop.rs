@@ -83,6 +83,18 @@ impl Model for ClosedLoop {
         self.parts.boolean(variable)
     }
 
+    fn real_value(&self, variable: Real) -> f64 {
+        self.parts.real_value(variable)
+    }
+
+    fn integer_value(&self, variable: Integer) -> i32 {
+        self.parts.integer_value(variable)
+    }
+
+    fn boolean_value(&self, variable: Boolean) -> bool {
+        self.parts.boolean_value(variable)
+    }
+
     fn check_parameters(&self) -> Result<(), String> {
         super::require(
             "fixed_step",

@@ -98,45 +98,39 @@ impl Model for SmcDoController {
     type Integer = Integer;
     type Boolean = Boolean;
 
-    fn real(&mut self, variable: Real) -> &mut f64 {
-        match variable {
-            Real::Theta => &mut self.theta,
-            Real::Omega => &mut self.omega,
-            Real::R => &mut self.r,
-            Real::RDot => &mut self.r_dot,
-            Real::RDdot => &mut self.r_ddot,
-            Real::U => &mut self.u,
-            Real::E => &mut self.e,
-            Real::EDot => &mut self.e_dot,
-            Real::S => &mut self.s,
-            Real::FHat => &mut self.f_hat,
-            Real::XHat => &mut self.x_hat,
-            Real::C => &mut self.c,
-            Real::KF => &mut self.k_f,
-            Real::K1 => &mut self.k1,
-            Real::K2 => &mut self.k2,
-            Real::A1 => &mut self.a1,
-            Real::A2 => &mut self.a2,
-            Real::B1 => &mut self.b1,
-            Real::B2 => &mut self.b2,
-            Real::FHatStart => &mut self.f_hat_start,
-            Real::XHatStart => &mut self.x_hat_start,
-            Real::RAmplitude => &mut self.r_amplitude,
-            Real::RFrequency => &mut self.r_frequency,
-            Real::RPhase => &mut self.r_phase,
+    fmi_cosim::accessors! {
+        Real {
+            Theta => theta,
+            Omega => omega,
+            R => r,
+            RDot => r_dot,
+            RDdot => r_ddot,
+            U => u,
+            E => e,
+            EDot => e_dot,
+            S => s,
+            FHat => f_hat,
+            XHat => x_hat,
+            C => c,
+            KF => k_f,
+            K1 => k1,
+            K2 => k2,
+            A1 => a1,
+            A2 => a2,
+            B1 => b1,
+            B2 => b2,
+            FHatStart => f_hat_start,
+            XHatStart => x_hat_start,
+            RAmplitude => r_amplitude,
+            RFrequency => r_frequency,
+            RPhase => r_phase,
         }
-    }
-
-    fn integer(&mut self, variable: Integer) -> &mut i32 {
-        match variable {
-            Integer::Sigma => &mut self.sigma,
+        Integer {
+            Sigma => sigma,
         }
-    }
-
-    fn boolean(&mut self, variable: Boolean) -> &mut bool {
-        match variable {
-            Boolean::UseObserver => &mut self.use_observer,
-            Boolean::InternalReference => &mut self.internal_reference,
+        Boolean {
+            UseObserver => use_observer,
+            InternalReference => internal_reference,
         }
     }
 

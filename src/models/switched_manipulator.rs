@@ -100,42 +100,36 @@ impl Model for SwitchedManipulator {
     type Integer = Integer;
     type Boolean = Boolean;
 
-    fn real(&mut self, variable: Real) -> &mut f64 {
-        match variable {
-            Real::U => &mut self.u,
-            Real::Theta => &mut self.theta,
-            Real::Omega => &mut self.omega,
-            Real::F => &mut self.f,
-            Real::A1 => &mut self.a1,
-            Real::A2 => &mut self.a2,
-            Real::B1 => &mut self.b1,
-            Real::B2 => &mut self.b2,
-            Real::FOffset1 => &mut self.f_offset1,
-            Real::FOffset2 => &mut self.f_offset2,
-            Real::FAmplitude1 => &mut self.f_amplitude1,
-            Real::FAmplitude2 => &mut self.f_amplitude2,
-            Real::FFrequency => &mut self.f_frequency,
-            Real::ThetaStart => &mut self.theta_start,
-            Real::OmegaStart => &mut self.omega_start,
-            Real::TauD => &mut self.tau_d,
-            Real::TauA => &mut self.tau_a,
+    fmi_cosim::accessors! {
+        Real {
+            U => u,
+            Theta => theta,
+            Omega => omega,
+            F => f,
+            A1 => a1,
+            A2 => a2,
+            B1 => b1,
+            B2 => b2,
+            FOffset1 => f_offset1,
+            FOffset2 => f_offset2,
+            FAmplitude1 => f_amplitude1,
+            FAmplitude2 => f_amplitude2,
+            FFrequency => f_frequency,
+            ThetaStart => theta_start,
+            OmegaStart => omega_start,
+            TauD => tau_d,
+            TauA => tau_a,
         }
-    }
-
-    fn integer(&mut self, variable: Integer) -> &mut i32 {
-        match variable {
-            Integer::ModeIn => &mut self.mode_in,
-            Integer::Sigma => &mut self.sigma,
-            Integer::ModeStart => &mut self.mode_start,
-            Integer::SwitchingLaw => &mut self.switching_law,
-            Integer::SwitchingLawCode => &mut self.switching_law_code,
-            Integer::N0 => &mut self.n0,
-            Integer::Seed => &mut self.seed,
+        Integer {
+            ModeIn => mode_in,
+            Sigma => sigma,
+            ModeStart => mode_start,
+            SwitchingLaw => switching_law,
+            SwitchingLawCode => switching_law_code,
+            N0 => n0,
+            Seed => seed,
         }
-    }
-
-    fn boolean(&mut self, variable: Boolean) -> &mut bool {
-        match variable {}
+        Boolean {}
     }
 
     fn check_parameters(&self) -> Result<(), String> {

@@ -208,11 +208,11 @@ impl<M: Model, S: Standard> ModelInstance<M, S> {
         }
         self.model.update_outputs(self.time);
         self.outputs_stale = false;
-        let model = &mut self.model;
+        let model = &self.model;
         self.non_finite_output = M::Real::OUTPUTS
             .iter()
             .copied()
-            .find(|&v| !model.real(v).is_finite());
+            .find(|&v| !model.real_value(v).is_finite());
     }
 
     /// The outputs brought up to date, or an error naming the first that is not finite:
@@ -222,7 +222,7 @@ impl<M: Model, S: Standard> ModelInstance<M, S> {
         self.refresh();
         match self.non_finite_output {
             Some(v) => {
-                let value = *self.model.real(v);
+                let value = self.model.real_value(v);
                 Err(self.non_finite(function, v.info().name, value))
             }
             None => Ok(()),
@@ -402,7 +402,8 @@ impl<M: Model, S: Standard> Instance for ModelInstance<M, S> {
         values: &mut [i32],
     ) -> Result<(), Status> {
         self.get_values(function, vrs, values, |s, vr| {
-            s.integer_variable(vr, false).map(|v| *s.model.integer(v))
+            s.integer_variable(vr, false)
+                .map(|v| s.model.integer_value(v))
         })
     }
 
@@ -414,7 +415,7 @@ impl<M: Model, S: Standard> Instance for ModelInstance<M, S> {
     ) -> Result<(), Status> {
         self.get_values(function, vrs, values, |s, vr| {
             s.integer_variable(vr, true)
-                .map(|v| i64::from(*s.model.integer(v)))
+                .map(|v| i64::from(s.model.integer_value(v)))
         })
     }
 
@@ -425,7 +426,7 @@ impl<M: Model, S: Standard> Instance for ModelInstance<M, S> {
         values: &mut [B],
     ) -> Result<(), Status> {
         self.get_values(function, vrs, values, |s, vr| {
-            M::Boolean::from_value_reference(vr).map(|v| B::from_model(*s.model.boolean(v)))
+            M::Boolean::from_value_reference(vr).map(|v| B::from_model(s.model.boolean_value(v)))
         })
     }
 

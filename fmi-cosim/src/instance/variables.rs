@@ -42,7 +42,7 @@ impl<M: Model, S: Standard> ModelInstance<M, S> {
         function: &str,
         vrs: &[u32],
         values: &mut [O],
-        lookup: impl Fn(&mut Self, u32) -> Option<O>,
+        lookup: impl Fn(&Self, u32) -> Option<O>,
     ) -> Result<(), Status> {
         self.check(Call::GetValues, function)?;
         self.refresh();
@@ -69,7 +69,7 @@ impl<M: Model, S: Standard> ModelInstance<M, S> {
             vrs,
             values,
             |s, vr| match M::Real::from_value_reference(vr) {
-                Some(v) => Some(*s.model.real(v)),
+                Some(v) => Some(s.model.real_value(v)),
                 None => (vr == M::TIME_VALUE_REFERENCE).then_some(s.time),
             },
         )?;

@@ -42,25 +42,19 @@ impl Model for FirstOrderLag {
     type Integer = Integer;
     type Boolean = Boolean;
 
-    fn real(&mut self, variable: Real) -> &mut f64 {
-        match variable {
-            Real::U => &mut self.u,
-            Real::Y => &mut self.y,
-            Real::K => &mut self.gain,
-            Real::T => &mut self.time_constant,
-            Real::YStart => &mut self.y_start,
+    fmi_cosim::accessors! {
+        Real {
+            U => u,
+            Y => y,
+            K => gain,
+            T => time_constant,
+            YStart => y_start,
         }
-    }
-
-    fn integer(&mut self, variable: Integer) -> &mut i32 {
-        match variable {
-            Integer::Method => &mut self.method,
+        Integer {
+            Method => method,
         }
-    }
-
-    fn boolean(&mut self, variable: Boolean) -> &mut bool {
-        match variable {
-            Boolean::Frozen => &mut self.frozen,
+        Boolean {
+            Frozen => frozen,
         }
     }
 
