@@ -24,8 +24,14 @@ use std::ptr::null_mut;
 
 const FATAL: c_int = 4;
 
-fn models() -> [Model; 3] {
+fn models() -> Vec<Model> {
     Model::all()
+}
+
+/// The model a generated index picks, whatever the number of models.
+fn model(which: usize) -> Model {
+    let mut models = models();
+    models.swap_remove(which % models.len())
 }
 
 fn standard(which: usize) -> Standard {
@@ -96,11 +102,11 @@ proptest! {
     #[test]
     fn random_bytes_are_refused_without_harm(
         bytes in vec(any::<u8>(), 0..600),
-        which in 0..3usize,
+        which in 0..64usize,
         through in 0..2usize,
     ) {
         let host = Host::new();
-        let model = &models()[which];
+        let model = &model(which);
         let instance = host.instantiate_in(standard(through), model, "fuzz");
         instance.initialize(0.0, None);
         deserialize_and_use(&host, model, &instance, &bytes)?;
@@ -112,11 +118,11 @@ proptest! {
         flips in vec((any::<usize>(), any::<u8>()), 0..8),
         cut in any::<usize>(),
         extra in vec(any::<u8>(), 0..16),
-        which in 0..3usize,
+        which in 0..64usize,
         through in 0..2usize,
     ) {
         let host = Host::new();
-        let model = &models()[which];
+        let model = &model(which);
         let standard = standard(through);
         let instance = host.instantiate_in(standard, model, "fuzz");
         instance.initialize(0.0, None);
@@ -137,11 +143,11 @@ proptest! {
     #[test]
     fn random_call_sequences_never_panic_and_never_fail_silently(
         calls in vec(call(), 1..60),
-        which in 0..3usize,
+        which in 0..64usize,
         through in 0..2usize,
     ) {
         let host = Host::new();
-        let model = &models()[which];
+        let model = &model(which);
         let instance = host.instantiate_in(standard(through), model, "fuzz");
         let mut time = 0.0;
         for call in calls {

@@ -144,9 +144,23 @@ impl Model {
         Model::load("ClosedLoop")
     }
 
-    /// Every model of the binary.
-    pub fn all() -> [Model; 3] {
-        [Model::plant(), Model::controller(), Model::closed_loop()]
+    /// Every model of the binary: one per description in `modelDescription/`, as the build
+    /// finds them.
+    pub fn all() -> Vec<Model> {
+        let directory = format!("{}/modelDescription", env!("CARGO_MANIFEST_DIR"));
+        let mut identifiers: Vec<String> = std::fs::read_dir(directory)
+            .unwrap()
+            .filter_map(|entry| {
+                let path = entry.ok()?.path();
+                let xml = path.extension().is_some_and(|e| e == "xml");
+                xml.then(|| path.file_stem()?.to_str().map(str::to_owned))?
+            })
+            .collect();
+        identifiers.sort();
+        identifiers
+            .into_iter()
+            .map(|identifier| Model::load(Box::leak(identifier.into_boxed_str())))
+            .collect()
     }
 
     /// What the suites need to know of the model beyond its description.
