@@ -1,18 +1,25 @@
 #!/usr/bin/env bash
 # The main job: build the FMUs into dist/ (the plant, the controller and the closed loop of
-# both), check them with fmpy, run the paper's scenarios into results/ and build the SSP
-# dist/ClosedLoop.ssp.
+# both) and their FMI 3.0 twins into dist/fmi3/, check them with fmpy, run the paper's
+# scenarios into results/ and through the FMI 3.0 archives into results/fmi3/, and build the
+# SSP dist/ClosedLoop.ssp.
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 
 ensure_python
 package_fmus
-for fmu in dist/SwitchedManipulator.fmu dist/SmcDoController.fmu dist/ClosedLoop.fmu; do
-  step "fmpy validate $fmu"
-  fmpy validate "$fmu"
+for model in SwitchedManipulator SmcDoController ClosedLoop; do
+  for fmu in "dist/$model.fmu" "dist/fmi3/$model.fmu"; do
+    step "fmpy validate $fmu"
+    fmpy validate "$fmu"
+  done
 done
 
 step "Paper scenarios through the FMUs (results/)"
 python -m smc_cosim
+
+# the same binaries behind the other standard: a metric that differs is a bug in one of them
+step "Paper scenarios through the FMI 3.0 FMUs (results/fmi3/), against the FMI 2.0 metrics"
+python -m smc_cosim --fmi 3 --expect-metrics results
 
 step "Closed-loop SSP (dist/ClosedLoop.ssp)"
 python -m smc_cosim.ssp

@@ -44,9 +44,12 @@ def main() -> None:
     parser.add_argument("--set", type=parse_override, action="append", default=[], dest="overrides")
     parser.add_argument("--fmi", type=int, choices=master.FMI_VERSIONS, default=2,
                         help="the FMI version of the archives to run (default 2)")
-    parser.add_argument("--results", type=Path, help="output directory (default results/, for --fmi 3 results/fmi3/)")
+    parser.add_argument("--results", type=Path,
+                        help="output directory (default results/, for --fmi 3 results/fmi3/)")
+    parser.add_argument("--expect-metrics", type=Path, metavar="DIR",
+                        help="fail unless the metrics, but the wall time, equal DIR/<scenario>/metrics.json")
     args = parser.parse_args()
-    args.results = args.results or default_results(args.fmi)
+    output = args.results or default_results(args.fmi)
 
     defined = scenarios.load(args.scenario_file)
     chosen = args.scenario or list(defined)
@@ -67,7 +70,7 @@ def main() -> None:
             stop=args.stop or scenario.stop,
             fmi=args.fmi,
         )
-        directory = args.results / name
+        directory = output / name
         directory.mkdir(parents=True, exist_ok=True)
         summary = metrics(result)
         (directory / "metrics.json").write_text(json.dumps(summary, indent=2) + "\n")
@@ -77,10 +80,31 @@ def main() -> None:
         figures.scenario_figures(result, name, directory)
         results[name] = result
         print(f"{name} (v{scenario.version}): " + ", ".join(f"{k} = {v}" for k, v in summary.items()))
-    comparison = args.results / "comparison"
+    comparison = output / "comparison"
     comparison.mkdir(parents=True, exist_ok=True)
     figures.compare_errors(results, comparison / "tracking_errors_log.png")
     (comparison / "summary.md").write_text(summary_table(results))
+    if args.expect_metrics:
+        differing = differing_metrics(results, args.expect_metrics)
+        if differing:
+            raise SystemExit(f"metrics differ from {args.expect_metrics}:\n" + "\n".join(differing))
+        print(f"every metric but the wall time equals {args.expect_metrics}'s")
+
+
+def differing_metrics(results: dict, directory: Path) -> list[str]:
+    """One line per metric of `results` that differs from the one written in directory
+    (json keeps every float exactly), leaving out the wall time, which no two runs share."""
+    lines = []
+    for name, result in results.items():
+        written = directory / name / "metrics.json"
+        if not written.is_file():
+            lines.append(f"{name}: {written} is missing")
+            continue
+        ours, theirs = metrics(result), json.loads(written.read_text())
+        for key in ours.keys() - {"wall_seconds"}:
+            if ours[key] != theirs.get(key):
+                lines.append(f"{name}: {key} = {ours[key]!r}, {directory} has {theirs.get(key)!r}")
+    return sorted(lines)
 
 
 def summary_table(results: dict) -> str:

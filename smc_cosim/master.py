@@ -121,9 +121,9 @@ class Fmi3:
 
         def do_step(t: c_double) -> int:
             status = function(t, *arguments)
-            # an FMU may ask to end the run with any status, even fmi3OK
-            if terminate_simulation.value:
-                raise RuntimeError(f"{slave.name} asked to terminate the simulation in the step from t = {t.value}")
+            # a step that succeeds can still ask to end the run; a failed one is reported as such
+            if status <= WARNING and terminate_simulation.value:
+                raise RuntimeError(f"{slave.name} asked to end the simulation in the step from t = {t.value}")
             return status
 
         return do_step
@@ -332,7 +332,9 @@ def _loop(plant: Slave, controller: Slave, start: float, step: float, steps: int
         calls = (get_measured, get_mode, get_control, set_measured, set_mode, set_control)
     else:
         calls = (get_measured, get_mode, set_measured, set_mode, get_control, set_control)
-    do_steps = [(f"{slave.standard.prefix}DoStep", slave.standard.stepper(slave, step)) for slave in (plant, controller)]
+    do_steps = [
+        (f"{slave.standard.prefix}DoStep", slave.standard.stepper(slave, step)) for slave in (plant, controller)
+    ]
 
     record = np.empty((steps + 1, len(EXCHANGED)))
     modes = np.empty(steps + 1, dtype=np.int32)
