@@ -1,40 +1,56 @@
-"""A plain C host (tests/hosts/lifecycle_cycles.c) runs 10,000 whole lifecycles of each
-packaged binary under valgrind's memcheck: nothing may leak and nothing may be misused."""
+"""Plain C hosts (tests/hosts/lifecycle_cycles.c through FMI 2.0, lifecycle_cycles_fmi3.c
+through FMI 3.0) run 10,000 whole lifecycles of each packaged binary under valgrind's
+memcheck: nothing may leak and nothing may be misused."""
 
 import re
 import subprocess
 import zipfile
 
 import pytest
+from fmpy import read_model_description
 
-from conftest import ROOT, archive
+from conftest import ARCHIVES, DIST, ROOT, archive
+
+# standard: (host source, archive folder, binary folder, the description's token attribute)
+STANDARDS = {
+    "fmi2": ("lifecycle_cycles.c", DIST, "linux64", "guid"),
+    "fmi3": ("lifecycle_cycles_fmi3.c", DIST / "fmi3", "x86_64-linux", "instantiationToken"),
+}
 
 
 @pytest.fixture(scope="module")
-def host(tmp_path_factory):
-    binary = tmp_path_factory.mktemp("host") / "lifecycle_cycles"
-    source = ROOT / "tests" / "hosts" / "lifecycle_cycles.c"
-    subprocess.run(["cc", "-O2", "-Wall", "-Wextra", "-Werror", "-o", str(binary), str(source), "-ldl"], check=True)
-    return binary
+def hosts(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("hosts")
+    built = {}
+    for standard, (source, *_) in STANDARDS.items():
+        binary = folder / source.removesuffix(".c")
+        subprocess.run(["cc", "-O2", "-Wall", "-Wextra", "-Werror", "-o", str(binary),
+                        str(ROOT / "tests" / "hosts" / source), "-ldl"], check=True)
+        built[standard] = binary
+    return built
 
 
-@pytest.mark.parametrize(
-    "model, input_name",
-    [("SwitchedManipulator", "u"), ("SmcDoController", "theta"), ("ClosedLoop", "controller.r")],
-)
-def test_ten_thousand_lifecycles_under_valgrind_lose_no_byte(host, model, input_name, tmp_path):
-    from fmpy import read_model_description
-
-    description = read_model_description(str(archive(model)))
-    input_vr = next(v.valueReference for v in description.modelVariables if v.name == input_name)
-    with zipfile.ZipFile(archive(model)) as zf:
-        library = zf.extract(f"binaries/linux64/{model}.so", tmp_path)
+@pytest.mark.parametrize("standard", STANDARDS)
+@pytest.mark.parametrize("model", ARCHIVES)
+def test_ten_thousand_lifecycles_under_valgrind_lose_no_byte(hosts, standard, model, tmp_path):
+    _, folder, platform, token_attribute = STANDARDS[standard]
+    path = folder / f"{model}.fmu"
+    if standard == "fmi2":
+        path = archive(model)
+    description = read_model_description(str(path))
+    # the first Real input, which every model has
+    input_vr = next(v.valueReference for v in description.modelVariables
+                    if v.causality == "input" and v.type in ("Real", "Float64"))
+    with zipfile.ZipFile(path) as zf:
+        library = zf.extract(f"binaries/{platform}/{model}.so", tmp_path)
+        token = re.search(rf'{token_attribute}="([^"]+)"', zf.read("modelDescription.xml").decode())[1]
     run = subprocess.run(
         ["valgrind", "--leak-check=full", "--errors-for-leak-kinds=definite,indirect,possible",
-         "--error-exitcode=9", str(host), library, description.guid, str(input_vr), "10000"],
+         "--error-exitcode=9", str(hosts[standard]), library, token, str(input_vr), "10000"],
         capture_output=True, text=True,
     )
     assert run.returncode == 0, run.stderr[-3000:]
+    # a refused call per cycle, and instantiated, initialized, terminated every other cycle
     assert "10000 cycles, 25000 log lines" in run.stdout
     assert "ERROR SUMMARY: 0 errors" in run.stderr
     in_use = re.search(r"in use at exit: ([\d,]+) bytes", run.stderr)
