@@ -7,11 +7,9 @@ source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 
 ensure_python
 package_fmus
-for model in SwitchedManipulator SmcDoController ClosedLoop; do
-  for fmu in "dist/$model.fmu" "dist/fmi3/$model.fmu"; do
-    step "fmpy validate $fmu"
-    fmpy validate "$fmu"
-  done
+for fmu in dist/*.fmu dist/fmi3/*.fmu; do
+  step "fmpy validate $fmu"
+  fmpy validate "$fmu"
 done
 
 step "Paper scenarios through the FMUs (results/)"

@@ -9,9 +9,13 @@ ROOT = Path(__file__).resolve().parents[2]
 # the co-simulation package lives at the repository root
 sys.path.insert(0, str(ROOT))
 DIST = ROOT / "dist"
-# the two components of the loop, and every archive the packager writes
-MODELS = ("SwitchedManipulator", "SmcDoController")
-ARCHIVES = (*MODELS, "ClosedLoop")
+
+from smc_cosim.topology import COMPONENTS  # noqa: E402  (needs the path above)
+
+# the loop's components (plant, controller), and every archive the packager writes: one per
+# description
+MODELS = tuple(COMPONENTS.values())
+ARCHIVES = tuple(sorted(path.stem for path in (ROOT / "modelDescription").glob("*.xml")))
 # binaries/<folder>/<model>.<extension> of every archive
 PLATFORMS = {"linux64": "so", "win64": "dll", "darwin64": "dylib"}
 
