@@ -13,7 +13,11 @@
 //!   same items).
 //! - A `ScalarVariable` and its type element become one element, `Real` -> `Float64`,
 //!   `Integer` -> `Int32` (FMI 2.0's Integer is 32 bits), `Boolean` and `Enumeration` keeping
-//!   their names, with the attributes of both.
+//!   their names, with the attributes of both, but for the `unit` of a Real: it moves to a
+//!   `Float64Type` named after the unit, which the variable declares as its type. Both forms
+//!   are FMI 3.0; this one is the Reference FMUs', and the one importers that accept only
+//!   the attributes of their own schema read (the `fmi` crate 0.8 refuses a `unit` on a
+//!   `Float64` variable).
 //! - FMI 2.0 refers to variables by their 1-based index in `ModelVariables`, FMI 3.0 by value
 //!   reference: `derivative`, the unknowns of `ModelStructure` and their `dependencies` are
 //!   mapped. An absent `dependencies` (depends on every known) stays absent, an empty one
@@ -44,10 +48,23 @@ pub fn fmi3_description(fmi2_xml: &str) -> Result<String, String> {
         .find(|n| n.has_tag_name("ModelVariables"))
         .ok_or("no ModelVariables")?;
     let references = value_references(variables)?;
+    let units = real_units(variables);
     let mut xml = format!("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n{ORIGIN}\n");
     write_root(&mut xml, root)?;
+    let mut types_written = false;
     for section in root.children().filter(Node::is_element) {
-        match section.tag_name().name() {
+        let name = section.tag_name().name();
+        let after_types = matches!(
+            name,
+            "LogCategories" | "DefaultExperiment" | "ModelVariables"
+        );
+        if after_types && !types_written && !units.is_empty() {
+            xml.push_str("  <TypeDefinitions>\n");
+            write_unit_types(&mut xml, &units);
+            xml.push_str("  </TypeDefinitions>\n\n");
+            types_written = true;
+        }
+        match name {
             "CoSimulation" => write_co_simulation(&mut xml, section)?,
             "UnitDefinitions" | "LogCategories" => {
                 let name = section.tag_name().name();
@@ -60,7 +77,10 @@ pub fn fmi3_description(fmi2_xml: &str) -> Result<String, String> {
             "DefaultExperiment" => {
                 let _ = writeln!(xml, "  {}\n", copied(section));
             }
-            "TypeDefinitions" => write_types(&mut xml, section)?,
+            "TypeDefinitions" => {
+                write_types(&mut xml, section, &units)?;
+                types_written = true;
+            }
             "ModelVariables" => write_variables(&mut xml, section, &references)?,
             "ModelStructure" => write_structure(&mut xml, section, &references)?,
             other => return Err(format!("{other} is not carried over to FMI 3.0")),
@@ -205,8 +225,32 @@ fn write_co_simulation(xml: &mut String, co_simulation: Node) -> Result<(), Stri
     Ok(())
 }
 
-fn write_types(xml: &mut String, definitions: Node) -> Result<(), String> {
+/// The units of the Real variables that state one and no declared type, in name order:
+/// each becomes a `Float64Type` of that name.
+fn real_units<'a>(variables: Node<'a, '_>) -> Vec<&'a str> {
+    let mut units: Vec<&str> = variables
+        .children()
+        .filter_map(|scalar| scalar.children().find(|n| n.has_tag_name("Real")))
+        .filter(|real| real.attribute("declaredType").is_none())
+        .filter_map(|real| real.attribute("unit"))
+        .collect();
+    units.sort_unstable();
+    units.dedup();
+    units
+}
+
+fn write_unit_types(xml: &mut String, units: &[&str]) {
+    for unit in units {
+        xml.push_str("    <Float64Type");
+        write_attribute(xml, "name", unit);
+        write_attribute(xml, "unit", unit);
+        xml.push_str("/>\n");
+    }
+}
+
+fn write_types(xml: &mut String, definitions: Node, units: &[&str]) -> Result<(), String> {
     xml.push_str("  <TypeDefinitions>\n");
+    write_unit_types(xml, units);
     for simple in definitions.children().filter(Node::is_element) {
         if !simple.has_tag_name("SimpleType") {
             return Err(format!(
@@ -215,6 +259,9 @@ fn write_types(xml: &mut String, definitions: Node) -> Result<(), String> {
             ));
         }
         let name = simple.attribute("name").unwrap_or_default();
+        if units.contains(&name) {
+            return Err(format!("the type {name} has the name of a unit"));
+        }
         let kind = only_element_child(simple, name)?;
         let (fmi3, allowed): (&str, &[&str]) = match kind.tag_name().name() {
             "Real" => (
@@ -308,8 +355,10 @@ fn write_variables(xml: &mut String, variables: Node, references: &[u32]) -> Res
                 other => return Err(unknown_attribute(scalar, other)),
             }
         }
+        let unit_type = typed.has_tag_name("Real") && typed.attribute("declaredType").is_none();
         for attribute in typed.attributes() {
             match attribute.name() {
+                "unit" if unit_type => write_attribute(xml, "declaredType", attribute.value()),
                 "derivative" => write_attribute(
                     xml,
                     "derivative",

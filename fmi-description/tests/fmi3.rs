@@ -75,11 +75,26 @@ fn every_variable_appears_once_with_its_type_value_reference_and_attributes() {
                 fmi3_type(typed.tag_name().name()),
                 "{model}: {name}"
             );
-            // the ScalarVariable's attributes and its type element's, on one element
+            // the ScalarVariable's attributes and its type element's, on one element, with
+            // a Real's unit as the Float64Type of that name
             let mut expected = attributes(scalar);
-            expected.extend(attributes(typed));
+            let own_unit = typed.has_tag_name("Real") && typed.attribute("declaredType").is_none();
+            expected.extend(attributes(typed).into_iter().map(|(key, value)| {
+                if own_unit && key == "unit" {
+                    ("declaredType".to_owned(), value)
+                } else {
+                    (key, value)
+                }
+            }));
             expected.sort();
             assert_eq!(attributes(*variable), expected, "{model}: {name}");
+            if let (true, Some(unit)) = (own_unit, typed.attribute("unit")) {
+                let declared = fmi3
+                    .descendants()
+                    .find(|n| n.has_tag_name("Float64Type") && n.attribute("name") == Some(unit))
+                    .unwrap_or_else(|| panic!("{model}: no Float64Type {unit}"));
+                assert_eq!(declared.attribute("unit"), Some(unit));
+            }
             if scalar.attribute("causality") == Some("independent") {
                 assert_eq!(variable.tag_name().name(), "Float64");
                 assert_eq!(variable.attribute("start"), None);
@@ -287,10 +302,16 @@ fn enumeration_types_keep_their_items() {
             .descendants()
             .filter(|n| n.has_tag_name("SimpleType"))
             .collect();
+        // the types the FMI 2.0 description declares, apart from those of the units
         let derived: Vec<Node> = fmi3
             .descendants()
             .find(|n| n.has_tag_name("TypeDefinitions"))
-            .map(|n| n.children().filter(Node::is_element).collect())
+            .map(|n| {
+                n.children()
+                    .filter(Node::is_element)
+                    .filter(|t| t.attribute("name") != t.attribute("unit"))
+                    .collect()
+            })
             .unwrap_or_default();
         assert_eq!(simple_types.len(), derived.len(), "{model}");
         for (simple, fmi3_type) in simple_types.iter().zip(&derived) {

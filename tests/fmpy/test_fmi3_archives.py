@@ -143,6 +143,13 @@ def test_the_stated_token_is_the_hash_of_the_description(any_archive):
     assert md.instantiationToken != fmi2.guid
 
 
+def unit(variable):
+    """A variable's unit, its own or its declared type's: the FMI 3.0 descriptions state a
+    Real's unit through a Float64Type named after it."""
+    declared = variable.declaredType
+    return variable.unit or (declared.unit if declared is not None else None)
+
+
 def test_description_lists_the_fmi2_archives_variables_with_fmi3_types(any_archive):
     fmi2 = read_model_description(str(fmi2_archive(any_archive)))
     fmi3 = read_model_description(str(fmi3_archive(any_archive)))
@@ -151,8 +158,8 @@ def test_description_lists_the_fmi2_archives_variables_with_fmi3_types(any_archi
     ]
     for old, new in zip(fmi2.modelVariables, fmi3.modelVariables):
         assert new.type == FMI2_TO_FMI3_TYPES[old.type], old.name
-        assert (new.causality, new.variability, new.initial, new.start, new.unit) == (
-            old.causality, old.variability, old.initial, old.start, old.unit), old.name
+        assert (new.causality, new.variability, new.initial, new.start, unit(new)) == (
+            old.causality, old.variability, old.initial, old.start, unit(old)), old.name
     # fmpy reads FMI 3.0's canGetAndSetFMUState and canSerializeFMUState into its FMI 2.0 names
     for capability in ("modelIdentifier", "canHandleVariableCommunicationStepSize",
                        "canGetAndSetFMUstate", "canSerializeFMUstate", "maxOutputDerivativeOrder"):
