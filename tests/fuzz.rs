@@ -67,10 +67,7 @@ fn deserialize_and_use(
     instance.free_state(state);
     let (read, time) = instance.try_real("time");
     let t = if read == OK { time } else { 0.0 };
-    for status in [
-        instance.step(t, 1e-3),
-        instance.try_real(model.facts().output).0,
-    ] {
+    for status in [instance.step(t, 1e-3), instance.try_real(model.output()).0] {
         prop_assert_ne!(status, FATAL);
     }
     Ok(OK)

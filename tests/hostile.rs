@@ -110,8 +110,8 @@ fn instance_in<'h>(
 type Call = fn(&Instance, &Model) -> c_int;
 
 /// A Real input of the model, finite whatever the state.
-fn input_of(model: &Model) -> &'static str {
-    model.facts().real_input
+fn input_of(model: &Model) -> &str {
+    model.real_input()
 }
 
 /// The FMI 2.0 calls whose legality depends on the state, and the states the standard allows
@@ -148,7 +148,7 @@ fn fmi2_state_table() -> Vec<(&'static str, Call, &'static [State])> {
         (
             "fmi2GetInteger",
             |i, m| {
-                let vr = m.vr(m.facts().integer_input);
+                let vr = m.vr(m.integer_input());
                 let mut value = 0;
                 unsafe { fmi2GetInteger(i.component, &vr, 1, &mut value) }
             },
@@ -484,7 +484,7 @@ fn fmi2_bad_arrays_and_references(cases: &mut Cases, host: &Host, model: &Model)
     let mut real = [0.0];
     let mut integer = [0];
     let mut text = [null::<c_char>()];
-    let vr = [model.vr(model.facts().real_input)];
+    let vr = [model.vr(model.real_input())];
     let unknown = [4096u32];
     // the same four cases for every getter and setter; `$null` makes the value array NULL
     macro_rules! array_cases {
@@ -538,8 +538,8 @@ fn fmi2_bad_arrays_and_references(cases: &mut Cases, host: &Host, model: &Model)
         "not the value reference of a Integer",
     );
     // time, outputs and fixed parameters cannot be set after initialization
-    let fixed = model.facts().fixed_parameter;
-    let output = model.facts().output;
+    let fixed = model.fixed_parameter();
+    let output = model.output();
     for (name, needle) in [
         ("time", "independent variable"),
         (output, "output"),
@@ -556,7 +556,7 @@ fn fmi2_bad_arrays_and_references(cases: &mut Cases, host: &Host, model: &Model)
         );
     }
     // non-finite inputs
-    let input = model.facts().real_input;
+    let input = model.real_input();
     for value in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
         let status = instance.set_real(input, value);
         cases.check(
@@ -569,7 +569,7 @@ fn fmi2_bad_arrays_and_references(cases: &mut Cases, host: &Host, model: &Model)
         );
     }
     // out-of-range integers
-    let integer_input = model.facts().integer_input;
+    let integer_input = model.integer_input();
     for value in [0, 3, i32::MIN, i32::MAX] {
         let status = instance.set_integer(integer_input, value);
         cases.check(
@@ -737,7 +737,7 @@ fn numerical_faults(cases: &mut Cases, host: &Host, model: &Model, standard: Sta
     let instance = instance_in(host, model, State::Error, standard);
     if model.identifier != "SmcDoController" {
         // the plant (alone or in the loop) kept its last good state: theta is readable
-        let output = model.facts().output;
+        let output = model.output();
         let (status, theta) = instance.try_real(output);
         cases.check(
             host,

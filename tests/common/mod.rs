@@ -89,6 +89,16 @@ pub struct Model {
     references: HashMap<String, u32>,
     /// The variables declared as Enumerations, which FMI 3.0 reaches as Int64.
     enumerations: Vec<String>,
+    /// What the suites pick from the description: see [`Model::real_input`] and the others.
+    picked: Picked,
+}
+
+/// Variables of the kinds the suites need, the first of each in the description.
+struct Picked {
+    real_input: String,
+    integer_input: String,
+    output: String,
+    fixed_parameter: String,
 }
 
 impl Model {
@@ -115,13 +125,73 @@ impl Model {
             .collect();
         let fmi3 = fmi_description::fmi3_description(&xml).unwrap();
         let token = fmi_description::stated_token(&fmi3).unwrap().to_owned();
+        let first = |what: &str, wanted: &dyn Fn(roxmltree::Node, roxmltree::Node) -> bool| {
+            doc.descendants()
+                .filter(|n| n.has_tag_name("ScalarVariable"))
+                .find(|n| {
+                    n.children()
+                        .find(|t| t.is_element())
+                        .is_some_and(|t| wanted(*n, t))
+                })
+                .and_then(|n| n.attribute("name"))
+                .unwrap_or_else(|| panic!("{identifier} has no {what}"))
+                .to_owned()
+        };
+        let is = |node: roxmltree::Node, attribute: &str, value: &str| {
+            node.attribute(attribute) == Some(value)
+        };
+        let picked = Picked {
+            real_input: first("Real input", &|v, t| {
+                is(v, "causality", "input") && t.has_tag_name("Real")
+            }),
+            integer_input: first("Integer input in [1, 2]", &|v, t| {
+                is(v, "causality", "input")
+                    && t.has_tag_name("Integer")
+                    && is(t, "min", "1")
+                    && is(t, "max", "2")
+            }),
+            output: first("Real output", &|v, t| {
+                is(v, "causality", "output") && t.has_tag_name("Real")
+            }),
+            fixed_parameter: first("fixed Real parameter", &|v, t| {
+                is(v, "causality", "parameter")
+                    && is(v, "variability", "fixed")
+                    && t.has_tag_name("Real")
+            }),
+        };
         Model {
             identifier,
             guid,
             token,
             references,
             enumerations,
+            picked,
         }
+    }
+
+    /// A Real input, which may take any finite value in any state.
+    pub fn real_input(&self) -> &str {
+        &self.picked.real_input
+    }
+
+    /// An Integer input declared with the range [1, 2].
+    pub fn integer_input(&self) -> &str {
+        &self.picked.integer_input
+    }
+
+    /// A Real output.
+    pub fn output(&self) -> &str {
+        &self.picked.output
+    }
+
+    /// A fixed Real parameter.
+    pub fn fixed_parameter(&self) -> &str {
+        &self.picked.fixed_parameter
+    }
+
+    /// An Enumeration variable, if the model has one.
+    pub fn enumeration(&self) -> Option<&str> {
+        self.enumerations.first().map(String::as_str)
     }
 
     /// The string instantiation takes in `standard`.
@@ -163,15 +233,11 @@ impl Model {
             .collect()
     }
 
-    /// What the suites need to know of the model beyond its description.
+    /// What the suites need to know of the model that its description does not say: the
+    /// one table a new model adds a row to.
     pub fn facts(&self) -> &'static Facts {
         match self.identifier {
             "SwitchedManipulator" => &Facts {
-                real_input: "u",
-                integer_input: "mode_in",
-                output: "theta",
-                fixed_parameter: "a1",
-                enumeration: Some("switching_law"),
                 overflow: ("u", 1e308),
                 invalid_parameters: &[
                     ("tau_D", 0.0),
@@ -183,11 +249,6 @@ impl Model {
                 ],
             },
             "SmcDoController" => &Facts {
-                real_input: "theta",
-                integer_input: "sigma",
-                output: "u",
-                fixed_parameter: "k1",
-                enumeration: None,
                 overflow: ("omega", 1e308),
                 invalid_parameters: &[
                     ("c", 0.0),
@@ -201,12 +262,7 @@ impl Model {
                 ],
             },
             "ClosedLoop" => &Facts {
-                real_input: "controller.r",
-                integer_input: "plant.mode_in",
-                output: "plant.theta",
-                fixed_parameter: "plant.a1",
                 // a tunable gain so large that the second internal step computes an infinite torque
-                enumeration: Some("plant.switching_law"),
                 overflow: ("controller.c", 1e308),
                 invalid_parameters: &[
                     ("fixed_step", 0.0),
@@ -231,16 +287,6 @@ impl Model {
 
 /// The per-model facts of [`Model::facts`].
 pub struct Facts {
-    /// A Real input that may take any finite value in any state.
-    pub real_input: &'static str,
-    /// An Integer input declared with the range [1, 2].
-    pub integer_input: &'static str,
-    /// A Real output.
-    pub output: &'static str,
-    /// A fixed Real parameter.
-    pub fixed_parameter: &'static str,
-    /// An Enumeration parameter, if the model has one.
-    pub enumeration: Option<&'static str>,
     /// A Real input or tunable parameter and a value of it that makes the next step of 1 s
     /// fail numerically.
     pub overflow: (&'static str, f64),

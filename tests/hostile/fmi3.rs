@@ -40,22 +40,22 @@ pub fn fmi3_state_table() -> Vec<(&'static str, Call, &'static [State])> {
         ("fmi3DoStep", |i, _| i.step(0.0, 1e-3), &[StepComplete]),
         (
             "fmi3GetFloat64",
-            |i, m| i.get_real_vr(m.vr(m.facts().real_input)),
+            |i, m| i.get_real_vr(m.vr(m.real_input())),
             GET,
         ),
         (
             "fmi3GetInt32",
-            |i, m| i.get_integer_vr(m.vr(m.facts().integer_input)),
+            |i, m| i.get_integer_vr(m.vr(m.integer_input())),
             GET,
         ),
         (
             "fmi3SetFloat64",
-            |i, m| i.set_real(m.facts().real_input, 0.1),
+            |i, m| i.set_real(m.real_input(), 0.1),
             SET,
         ),
         (
             "fmi3SetInt32",
-            |i, m| i.set_integer(m.facts().integer_input, 1),
+            |i, m| i.set_integer(m.integer_input(), 1),
             SET,
         ),
         ("fmi3Reset", |i, _| i.reset(), &STATES),
@@ -383,7 +383,7 @@ pub fn fmi3_null_instance(cases: &mut Cases, host: &Host) {
 pub fn fmi3_bad_arrays_and_references(cases: &mut Cases, host: &Host, model: &Model) {
     let instance = super::instance_in(host, model, State::StepComplete, Standard::Fmi3);
     let i = instance.component;
-    let vr = [model.vr(model.facts().real_input)];
+    let vr = [model.vr(model.real_input())];
     let two = [vr[0], vr[0]];
     let unknown = [4096u32];
     let (mut real, mut int32, mut int64, mut byte) = ([0.0; 2], [0i32; 2], [0i64; 2], [0u8; 2]);
@@ -458,7 +458,7 @@ pub fn fmi3_bad_arrays_and_references(cases: &mut Cases, host: &Host, model: &Mo
         cases.check(host, "", type_name, call(i, &vr[0]), ERROR, &needle);
     }
     // an Enumeration is an Int64 in FMI 3.0, never an Int32
-    if let Some(name) = model.facts().enumeration {
+    if let Some(name) = model.enumeration() {
         let enumeration = [model.vr(name)];
         let status = unsafe { fmi3GetInt32(i, enumeration.as_ptr(), 1, int32.as_mut_ptr(), 1) };
         cases.check(host, "", "Enumeration as Int32", status, ERROR, "Int32");
@@ -470,18 +470,18 @@ pub fn fmi3_bad_arrays_and_references(cases: &mut Cases, host: &Host, model: &Mo
             cases.check(host, "", &label, status, ERROR, name);
         }
         // and an Int32 is no Int64
-        let integer = [model.vr(model.facts().integer_input)];
+        let integer = [model.vr(model.integer_input())];
         let status = unsafe { fmi3GetInt64(i, integer.as_ptr(), 1, int64.as_mut_ptr(), 1) };
         cases.check(host, "", "Int32 as Int64", status, ERROR, "Int64");
     }
     // non-finite inputs, out-of-range integers
-    let input = model.facts().real_input;
+    let input = model.real_input();
     for value in [f64::NAN, f64::INFINITY] {
         let status = instance.set_real(input, value);
         let label = format!("{input} = {value}");
         cases.check(host, "", &label, status, ERROR, "not a finite number");
     }
-    let integer_input = model.facts().integer_input;
+    let integer_input = model.integer_input();
     for value in [0, 3, i32::MIN] {
         let status = instance.set_integer(integer_input, value);
         let label = format!("{integer_input} = {value}");
