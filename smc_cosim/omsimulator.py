@@ -164,14 +164,21 @@ def run_ssp(path: Path = SSP, stop: float = 20.0, folder: Path = OMSIMULATOR) ->
     return Run(theta, lines, seconds)
 
 
+def _archives(fmi: int) -> Path:
+    """Where the archives of FMI `fmi` are: dist/, or dist/fmi3/ under the same names."""
+    return ROOT / "dist" if fmi == 2 else ROOT / "dist" / "fmi3"
+
+
 def run_lua(step: float = STEP, stop: float = 20.0, folder: Path = OMSIMULATOR) -> Run:
     """lua_script, run by `OMSimulator script.lua` in a directory of its own."""
     return _run_script(lua_script, step, stop, folder, THETA)
 
 
-def run_closed_loop_fmu(step: float = STEP, stop: float = 20.0, folder: Path = OMSIMULATOR) -> Run:
-    """dist/ClosedLoop.fmu alone, as the one submodel `loop`, through the same API calls."""
-    fmu = ROOT / "dist" / "ClosedLoop.fmu"
+def run_closed_loop_fmu(step: float = STEP, stop: float = 20.0, folder: Path = OMSIMULATOR,
+                        fmi: int = 2) -> Run:
+    """ClosedLoop.fmu of FMI `fmi` alone, as the one submodel `loop`, through the same API
+    calls."""
+    fmu = _archives(fmi) / "ClosedLoop.fmu"
 
     def script(work, result_file, step, stop):
         return lua_script(work, result_file, step, stop, components={"loop": fmu}, connections=())

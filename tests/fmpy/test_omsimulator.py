@@ -22,6 +22,15 @@ from smc_cosim import master, omsimulator, ssp
 TOOL = ROOT.parent / "shared" / "tools" / "omsimulator"
 
 
+# the SSP, the two archives through the Lua API, ClosedLoop.fmu through it, and the FMI 3.0
+# ClosedLoop.fmu the same way. (This build's FMI 3.0 import takes the two FMI 3.0 archives
+# connected for an algebraic loop and then reads sigma, an Int32, as a Real: "Unknown signal
+# plant.sigma"; the FMI 2.0 ones, with the same dependencies, it couples in order.)
+WAYS = ["ssp", "lua", "closed-loop-fmu", "closed-loop-fmu-fmi3"]
+# what this build prints to stdout for an FMI 3.0 archive, the one line without a level
+FMI3_LOADING = "Loading FMI version 3..."
+
+
 @functools.cache
 def master_theta(coupling):
     return master.run({"switching_law": "periodic"}, {}, coupling=coupling)["theta"]
@@ -31,7 +40,13 @@ def master_theta(coupling):
 def run(way):
     if not (TOOL / "bin" / "OMSimulator").is_file():
         pytest.fail(f"OMSimulator is not at {TOOL}: it is expected prebuilt in ../shared/tools/omsimulator")
-    runner = {"ssp": omsimulator.run_ssp, "lua": omsimulator.run_lua, "closed-loop-fmu": omsimulator.run_closed_loop_fmu}[way]
+    runner = {
+        "ssp": omsimulator.run_ssp,
+        "lua": omsimulator.run_lua,
+        "closed-loop-fmu": omsimulator.run_closed_loop_fmu,
+        "lua-fmi3": functools.partial(omsimulator.run_lua, fmi=3),
+        "closed-loop-fmu-fmi3": functools.partial(omsimulator.run_closed_loop_fmu, fmi=3),
+    }[way]
     return runner(folder=TOOL)
 
 
@@ -54,7 +69,7 @@ def test_the_lua_script_has_one_connection_per_connection_of_the_loop():
     assert [tuple(a) for a in added] == list(ssp.CONNECTIONS)
 
 
-@pytest.mark.parametrize("way", ["ssp", "lua", "closed-loop-fmu"])
+@pytest.mark.parametrize("way", WAYS)
 def test_omsimulator_agrees_with_the_gauss_seidel_master_at_every_point(way):
     theta = run(way).theta
     assert len(theta) == 20_001
@@ -63,11 +78,16 @@ def test_omsimulator_agrees_with_the_gauss_seidel_master_at_every_point(way):
     assert np.max(np.abs(theta - master_theta("jacobi"))) > 1e-3
 
 
-@pytest.mark.parametrize("way", ["ssp", "lua", "closed-loop-fmu"])
+@pytest.mark.parametrize("way", WAYS)
 def test_omsimulator_prints_only_information(way):
-    # our FMUs' log messages would come as "warning:"/"error:" lines ("[fmi2logger] ..."),
+    # our FMUs' log messages would come as "warning:"/"error:" lines ("[fmi2logger] ...",
+    # "[fmi3logger] ..."),
     # and any warning or error is followed by its count in an "info:" line
     lines = run(way).lines
     assert lines, "OMSimulator printed nothing"
-    assert [line for line in lines if not line.startswith("info:")] == []
-    assert not any("fmi2logger" in line or re.search(r"\d+ (warnings|errors)$", line) for line in lines), lines
+    assert [line for line in lines if not line.startswith("info:") and line != FMI3_LOADING] == []
+    assert not any("logger]" in line or re.search(r"\d+ (warnings|errors)$", line) for line in lines), lines
+
+
+def test_omsimulator_runs_the_fmi3_closed_loop_exactly_as_the_fmi2_one():
+    assert np.array_equal(run("closed-loop-fmu-fmi3").theta, run("closed-loop-fmu").theta)
