@@ -10,18 +10,20 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from conftest import ARCHIVES, archive
+from conftest import ARCHIVES, DIST, archive
 from smc_cosim import master, ssp
 
 
+@pytest.mark.parametrize("version", ["2", "3"])
 @pytest.mark.parametrize("model", ARCHIVES)
-def test_fmu_manipulation_toolbox_check_is_clean(model):
+def test_fmu_manipulation_toolbox_check_is_clean(model, version):
     fmutool = Path(sys.executable).parent / "fmutool"
-    run = subprocess.run([str(fmutool), "-input", str(archive(model)), "-check"], capture_output=True, text=True)
+    path = archive(model) if version == "2" else DIST / "fmi3" / f"{model}.fmu"
+    run = subprocess.run([str(fmutool), "-input", str(path), "-check"], capture_output=True, text=True)
     output = run.stdout + run.stderr
     assert run.returncode == 0, output
-    assert "This FMU seems to be compliant with FMI-2.0." in output
-    assert "No semantic error against the FMI-2 standard." in output
+    assert f"This FMU seems to be compliant with FMI-{version}.0." in output
+    assert f"No semantic error against the FMI-{version} standard." in output
     assert "ERROR" not in output and "WARNING" not in output, output
 
 
