@@ -4,6 +4,7 @@
 use criterion::{criterion_group, criterion_main, Criterion};
 use smc_fmu::core::observer::{DisturbanceObserver, ObserverGains, ObserverInputs};
 use smc_fmu::core::plant::{Disturbance, JointState, ModeDynamics};
+use smc_fmu::core::reaching_law::ReachingLaw;
 use smc_fmu::core::reference::SineReference;
 use smc_fmu::core::sliding_mode::{NominalMode, SlidingModeLaw};
 use std::hint::black_box;
@@ -11,20 +12,39 @@ use std::hint::black_box;
 const H: f64 = 1e-3;
 
 fn cores(c: &mut Criterion) {
-    let law = SlidingModeLaw { c: 2.5, k_f: 0.25 };
     let reference = SineReference {
         amplitude: 1.0,
         frequency: 1.0,
         phase: 0.0,
     };
-    c.bench_function("controller law (reference + eq. 6)", |b| {
-        let mut t = 0.0;
-        b.iter(|| {
-            t += H;
-            let sample = reference.sample(black_box(t));
-            black_box(law.control(NominalMode { a: 6.0, b: 12.0 }, sample, 0.3, 0.2, 3.0))
-        })
-    });
+    let (k_f, phi) = (0.25, 0.05);
+    for (name, reaching) in [
+        ("sign", ReachingLaw::Sign { k_f }),
+        ("saturation", ReachingLaw::Saturation { k_f, phi }),
+        ("tanh", ReachingLaw::Tanh { k_f, phi }),
+        ("exponential", ReachingLaw::Exponential { k_f, q: 5.0 }),
+        (
+            "super_twisting",
+            ReachingLaw::SuperTwisting {
+                alpha: 1.5,
+                beta: 1.1,
+            },
+        ),
+    ] {
+        let law = SlidingModeLaw { c: 2.5, reaching };
+        c.bench_function(
+            &format!("controller law, {name} (reference + eq. 6)"),
+            |b| {
+                let mut t = 0.0;
+                b.iter(|| {
+                    t += H;
+                    let sample = reference.sample(black_box(t));
+                    let mode = NominalMode { a: 6.0, b: 12.0 };
+                    black_box(law.control(mode, sample, 0.3, 0.2, 3.0, 0.1))
+                })
+            },
+        );
+    }
 
     let gains = ObserverGains {
         k1: 1200.0,

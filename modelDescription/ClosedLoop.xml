@@ -3,7 +3,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="ClosedLoop"
-  guid="{79f7fa10-8d75-9be1-c467-ad230163841a}"
+  guid="{a4a0c9f9-2da4-cdde-c7a0-96913494cf74}"
   description="SwitchedManipulator and SmcDoController in one FMU, coupled Gauss-Seidel at every internal step: the paper's closed loop (defaults: with observer, periodic switching tau_D = 2 s)"
   author="smc-fmu contributors"
   version="0.1.0"
@@ -33,6 +33,8 @@
     <Unit name="N.m"><BaseUnit kg="1" m="2" s="-2"/></Unit>
     <Unit name="rad/(N.m.s2)"><BaseUnit rad="1" kg="-1" m="-2"/></Unit>
     <Unit name="1/s2"><BaseUnit s="-2"/></Unit>
+    <Unit name="N.m/s"><BaseUnit kg="1" m="2" s="-3"/></Unit>
+    <Unit name="rad/s3"><BaseUnit rad="1" s="-3"/></Unit>
   </UnitDefinitions>
 
   <TypeDefinitions>
@@ -41,6 +43,27 @@
         <Item name="periodic" value="1" description="Alternate between mode 1 and 2 every tau_D seconds"/>
         <Item name="random" value="2" description="Random switching with average dwell time tau_a and chatter bound N0, reproducible from seed"/>
         <Item name="external" value="3" description="The mode is the input mode_in, held over each communication step"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="ReachingLaw" description="The reaching term R(s) of u = (c e' + r'' + b_i theta' + f_hat + R(s)) / a_i">
+      <Enumeration>
+        <Item name="sign" value="1" description="k_f sgn(s), the paper's"/>
+        <Item name="saturation" value="2" description="k_f sat(s / phi), sat(x) = min(1, max(-1, x)): a boundary layer against chattering"/>
+        <Item name="tanh" value="3" description="k_f tanh(s / phi)"/>
+        <Item name="exponential" value="4" description="k_f sgn(s) + q s"/>
+        <Item name="super_twisting" value="5" description="st_alpha sqrt(|s|) sgn(s) + v, v_(k+1) = v_k + h st_beta sgn(s_k), v_0 = 0"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="ObserverInit" description="Where the observer's x_hat starts">
+      <Enumeration>
+        <Item name="zero" value="1" description="At x_hat_start (the paper's, with x_hat_start = 0)"/>
+        <Item name="measured" value="2" description="At the measured e'(t0) of the first step, so that f_hat does not peak at start-up"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="ObserverMode" description="One observer, or one per mode">
+      <Enumeration>
+        <Item name="single" value="1" description="One observer using the active mode's nominal a_i, b_i (the paper's)"/>
+        <Item name="per_mode" value="2" description="One estimate per mode: only the active mode's observer runs, the others hold their f_hat; x_hat carries over a switch"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -197,7 +220,7 @@
       <Real unit="1/s" start="2.5"/>
     </ScalarVariable>
     <!-- index 36 -->
-    <ScalarVariable name="controller.k_f" valueReference="35" causality="parameter" variability="tunable" initial="exact" description="Switching gain of the sgn(s) term (k_f &gt;= 0); the sliding condition needs k_f &gt; |f - f_hat|">
+    <ScalarVariable name="controller.k_f" valueReference="35" causality="parameter" variability="tunable" initial="exact" description="Switching gain of the sgn(s) term (k_f &gt;= 0), also of the saturation, tanh and exponential laws; the sliding condition needs k_f &gt; |f - f_hat|">
       <Real unit="rad/s2" start="0.25"/>
     </ScalarVariable>
     <!-- index 37 -->
@@ -252,6 +275,54 @@
     <ScalarVariable name="controller.r_phase" valueReference="48" causality="parameter" variability="fixed" initial="exact" description="Phase of the internal reference">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
+    <!-- index 50 -->
+    <ScalarVariable name="controller.reaching_law" valueReference="49" causality="parameter" variability="fixed" initial="exact" description="The reaching term R(s) of the law">
+      <Enumeration declaredType="ReachingLaw" start="1"/>
+    </ScalarVariable>
+    <!-- index 51 -->
+    <ScalarVariable name="controller.phi" valueReference="50" causality="parameter" variability="tunable" initial="exact" description="Boundary layer of the saturation and tanh laws (phi &gt; 0)">
+      <Real unit="rad/s" start="0.05"/>
+    </ScalarVariable>
+    <!-- index 52 -->
+    <ScalarVariable name="controller.q" valueReference="51" causality="parameter" variability="tunable" initial="exact" description="Proportional rate of the exponential law (q &gt;= 0)">
+      <Real unit="1/s" start="0"/>
+    </ScalarVariable>
+    <!-- index 53 -->
+    <ScalarVariable name="controller.st_alpha" valueReference="52" causality="parameter" variability="tunable" initial="exact" description="Super-twisting gain alpha of alpha sqrt(|s|) sgn(s) (&gt;= 0)">
+      <Real start="1.5"/>
+    </ScalarVariable>
+    <!-- index 54 -->
+    <ScalarVariable name="controller.st_beta" valueReference="53" causality="parameter" variability="tunable" initial="exact" description="Super-twisting gain beta of v' = beta sgn(s) (&gt;= 0)">
+      <Real unit="rad/s3" start="1.1"/>
+    </ScalarVariable>
+    <!-- index 55 -->
+    <ScalarVariable name="controller.u_min" valueReference="54" causality="parameter" variability="tunable" initial="exact" description="Lowest torque the actuator applies (u_min &lt;= u_max; the default is no limit)">
+      <Real unit="N.m" start="-1.7976931348623157e308"/>
+    </ScalarVariable>
+    <!-- index 56 -->
+    <ScalarVariable name="controller.u_max" valueReference="55" causality="parameter" variability="tunable" initial="exact" description="Highest torque the actuator applies (the default is no limit)">
+      <Real unit="N.m" start="1.7976931348623157e308"/>
+    </ScalarVariable>
+    <!-- index 57 -->
+    <ScalarVariable name="controller.du_max" valueReference="56" causality="parameter" variability="tunable" initial="exact" description="Largest rate of change of the applied torque between communication points (du_max &gt; 0; the default is no limit)">
+      <Real unit="N.m/s" start="1.7976931348623157e308"/>
+    </ScalarVariable>
+    <!-- index 58 -->
+    <ScalarVariable name="controller.observer_init" valueReference="57" causality="parameter" variability="fixed" initial="exact" description="Where the observer's x_hat starts">
+      <Enumeration declaredType="ObserverInit" start="1"/>
+    </ScalarVariable>
+    <!-- index 59 -->
+    <ScalarVariable name="controller.observer_mode" valueReference="58" causality="parameter" variability="fixed" initial="exact" description="One observer, or one per mode">
+      <Enumeration declaredType="ObserverMode" start="1"/>
+    </ScalarVariable>
+    <!-- index 60 -->
+    <ScalarVariable name="controller.u_demand" valueReference="59" causality="output" variability="continuous" initial="calculated" description="The torque the law demands, before the actuator's rate and range limits">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 61 -->
+    <ScalarVariable name="controller.u_saturated" valueReference="60" causality="output" variability="discrete" initial="calculated" description="Whether a limit holds the applied u away from u_demand">
+      <Boolean/>
+    </ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>
@@ -264,20 +335,24 @@
       <Unknown index="30" dependencies="26"/>
       <Unknown index="31" dependencies="27"/>
       <Unknown index="32" dependencies="26 27"/>
-      <Unknown index="33" dependencies=""/>
+      <Unknown index="33" dependencies="3"/>
       <Unknown index="34" dependencies=""/>
+      <Unknown index="60" dependencies="3 26 27 28"/>
+      <Unknown index="61" dependencies="3 26 27 28"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="4" dependencies="17"/>
       <Unknown index="5" dependencies="18"/>
       <Unknown index="6" dependencies="3 19 20 25"/>
       <Unknown index="7" dependencies="3 12 13 14 15 16 19 20 25"/>
-      <Unknown index="29" dependencies="3 17 18 19 20 25 26 27 28 35 36 39 40 41 42 43 44 46 47 48 49"/>
+      <Unknown index="29" dependencies="3 17 18 19 20 25 26 27 28 35 36 39 40 41 42 43 44 46 47 48 49 50 51 52 53 55 56"/>
       <Unknown index="30" dependencies="17 26 46 47 48 49"/>
       <Unknown index="31" dependencies="18 27 46 47 48 49"/>
       <Unknown index="32" dependencies="17 18 26 27 35 46 47 48 49"/>
       <Unknown index="33" dependencies="44"/>
       <Unknown index="34" dependencies="45"/>
+      <Unknown index="60" dependencies="3 17 18 19 20 25 26 27 28 35 36 39 40 41 42 43 44 46 47 48 49 50 51 52 53"/>
+      <Unknown index="61" dependencies="3 17 18 19 20 25 26 27 28 35 36 39 40 41 42 43 44 46 47 48 49 50 51 52 53 55 56"/>
     </InitialUnknowns>
   </ModelStructure>
 

@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="SmcDoController"
-  guid="{091fa106-7c11-b083-5bdd-85c6dcb55c8f}"
+  guid="{b4409b91-96ca-c816-3a6f-c28aaed6adc3}"
   description="Sliding-mode switching controller u = (c e' + r'' + b_i theta' + f_hat + k_f sgn(s)) / a_i, s = c e + e', with a disturbance observer that estimates the lumped disturbance f"
   author="smc-fmu contributors"
   version="0.1.0"
@@ -32,7 +32,33 @@
     <Unit name="rad/s2"><BaseUnit rad="1" s="-2"/></Unit>
     <Unit name="N.m"><BaseUnit kg="1" m="2" s="-2"/></Unit>
     <Unit name="rad/(N.m.s2)"><BaseUnit rad="1" kg="-1" m="-2"/></Unit>
+    <Unit name="N.m/s"><BaseUnit kg="1" m="2" s="-3"/></Unit>
+    <Unit name="rad/s3"><BaseUnit rad="1" s="-3"/></Unit>
   </UnitDefinitions>
+
+  <TypeDefinitions>
+    <SimpleType name="ReachingLaw" description="The reaching term R(s) of u = (c e' + r'' + b_i theta' + f_hat + R(s)) / a_i">
+      <Enumeration>
+        <Item name="sign" value="1" description="k_f sgn(s), the paper's"/>
+        <Item name="saturation" value="2" description="k_f sat(s / phi), sat(x) = min(1, max(-1, x)): a boundary layer against chattering"/>
+        <Item name="tanh" value="3" description="k_f tanh(s / phi)"/>
+        <Item name="exponential" value="4" description="k_f sgn(s) + q s"/>
+        <Item name="super_twisting" value="5" description="st_alpha sqrt(|s|) sgn(s) + v, v_(k+1) = v_k + h st_beta sgn(s_k), v_0 = 0"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="ObserverInit" description="Where the observer's x_hat starts">
+      <Enumeration>
+        <Item name="zero" value="1" description="At x_hat_start (the paper's, with x_hat_start = 0)"/>
+        <Item name="measured" value="2" description="At the measured e'(t0) of the first step, so that f_hat does not peak at start-up"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="ObserverMode" description="One observer, or one per mode">
+      <Enumeration>
+        <Item name="single" value="1" description="One observer using the active mode's nominal a_i, b_i (the paper's)"/>
+        <Item name="per_mode" value="2" description="One estimate per mode: only the active mode's observer runs, the others hold their f_hat; x_hat carries over a switch"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
 
   <LogCategories>
     <Category name="logEvents" description="Lifecycle events"/>
@@ -102,7 +128,7 @@
       <Real unit="1/s" start="2.5"/>
     </ScalarVariable>
     <!-- index 15 -->
-    <ScalarVariable name="k_f" valueReference="14" causality="parameter" variability="tunable" initial="exact" description="Switching gain of the sgn(s) term (k_f >= 0); the sliding condition needs k_f > |f - f_hat|">
+    <ScalarVariable name="k_f" valueReference="14" causality="parameter" variability="tunable" initial="exact" description="Switching gain of the sgn(s) term (k_f >= 0), also of the saturation, tanh and exponential laws; the sliding condition needs k_f > |f - f_hat|">
       <Real unit="rad/s2" start="0.25"/>
     </ScalarVariable>
     <!-- index 16 -->
@@ -157,6 +183,54 @@
     <ScalarVariable name="r_phase" valueReference="27" causality="parameter" variability="fixed" initial="exact" description="Phase of the internal reference">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
+    <!-- index 29 -->
+    <ScalarVariable name="reaching_law" valueReference="28" causality="parameter" variability="fixed" initial="exact" description="The reaching term R(s) of the law">
+      <Enumeration declaredType="ReachingLaw" start="1"/>
+    </ScalarVariable>
+    <!-- index 30 -->
+    <ScalarVariable name="phi" valueReference="29" causality="parameter" variability="tunable" initial="exact" description="Boundary layer of the saturation and tanh laws (phi > 0)">
+      <Real unit="rad/s" start="0.05"/>
+    </ScalarVariable>
+    <!-- index 31 -->
+    <ScalarVariable name="q" valueReference="30" causality="parameter" variability="tunable" initial="exact" description="Proportional rate of the exponential law (q >= 0)">
+      <Real unit="1/s" start="0"/>
+    </ScalarVariable>
+    <!-- index 32 -->
+    <ScalarVariable name="st_alpha" valueReference="31" causality="parameter" variability="tunable" initial="exact" description="Super-twisting gain alpha of alpha sqrt(|s|) sgn(s) (>= 0)">
+      <Real start="1.5"/>
+    </ScalarVariable>
+    <!-- index 33 -->
+    <ScalarVariable name="st_beta" valueReference="32" causality="parameter" variability="tunable" initial="exact" description="Super-twisting gain beta of v' = beta sgn(s) (>= 0)">
+      <Real unit="rad/s3" start="1.1"/>
+    </ScalarVariable>
+    <!-- index 34 -->
+    <ScalarVariable name="u_min" valueReference="33" causality="parameter" variability="tunable" initial="exact" description="Lowest torque the actuator applies (u_min &lt;= u_max; the default is no limit)">
+      <Real unit="N.m" start="-1.7976931348623157e308"/>
+    </ScalarVariable>
+    <!-- index 35 -->
+    <ScalarVariable name="u_max" valueReference="34" causality="parameter" variability="tunable" initial="exact" description="Highest torque the actuator applies (the default is no limit)">
+      <Real unit="N.m" start="1.7976931348623157e308"/>
+    </ScalarVariable>
+    <!-- index 36 -->
+    <ScalarVariable name="du_max" valueReference="35" causality="parameter" variability="tunable" initial="exact" description="Largest rate of change of the applied torque between communication points (du_max > 0; the default is no limit)">
+      <Real unit="N.m/s" start="1.7976931348623157e308"/>
+    </ScalarVariable>
+    <!-- index 37 -->
+    <ScalarVariable name="observer_init" valueReference="36" causality="parameter" variability="fixed" initial="exact" description="Where the observer's x_hat starts">
+      <Enumeration declaredType="ObserverInit" start="1"/>
+    </ScalarVariable>
+    <!-- index 38 -->
+    <ScalarVariable name="observer_mode" valueReference="37" causality="parameter" variability="fixed" initial="exact" description="One observer, or one per mode">
+      <Enumeration declaredType="ObserverMode" start="1"/>
+    </ScalarVariable>
+    <!-- index 39 -->
+    <ScalarVariable name="u_demand" valueReference="38" causality="output" variability="continuous" initial="calculated" description="The torque the law demands, before the actuator's rate and range limits">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 40 -->
+    <ScalarVariable name="u_saturated" valueReference="39" causality="output" variability="discrete" initial="calculated" description="Whether a limit holds the applied u away from u_demand">
+      <Boolean/>
+    </ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>
@@ -165,16 +239,20 @@
       <Unknown index="9" dependencies="2 5"/>
       <Unknown index="10" dependencies="3 6"/>
       <Unknown index="11" dependencies="2 3 5 6"/>
-      <Unknown index="12" dependencies=""/>
+      <Unknown index="12" dependencies="4"/>
       <Unknown index="13" dependencies=""/>
+      <Unknown index="39" dependencies="2 3 4 5 6 7"/>
+      <Unknown index="40" dependencies="2 3 4 5 6 7"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="8" dependencies="2 3 4 5 6 7 14 15 18 19 20 21 22 23 25 26 27 28"/>
+      <Unknown index="8" dependencies="2 3 4 5 6 7 14 15 18 19 20 21 22 23 25 26 27 28 29 30 31 32 34 35"/>
       <Unknown index="9" dependencies="2 5 25 26 27 28"/>
       <Unknown index="10" dependencies="3 6 25 26 27 28"/>
       <Unknown index="11" dependencies="2 3 5 6 14 25 26 27 28"/>
       <Unknown index="12" dependencies="23"/>
       <Unknown index="13" dependencies="24"/>
+      <Unknown index="39" dependencies="2 3 4 5 6 7 14 15 18 19 20 21 22 23 25 26 27 28 29 30 31 32"/>
+      <Unknown index="40" dependencies="2 3 4 5 6 7 14 15 18 19 20 21 22 23 25 26 27 28 29 30 31 32 34 35"/>
     </InitialUnknowns>
   </ModelStructure>
 

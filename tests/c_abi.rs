@@ -555,7 +555,9 @@ fn output_moves(model: &Model, output: &str, input: &str, input_type: &str) -> b
     trials.iter().any(|&value| {
         let host = Host::new();
         let instance = host.instantiate(model, "probe");
+        // per-mode observers show f_hat's dependency on the active mode
         if model.identifier == "SmcDoController" {
+            assert_eq!(instance.set_integer("observer_mode", 2), OK);
             assert_eq!(instance.set_boolean("internal_reference", false), OK);
             for (name, start) in [("theta", 0.3), ("omega", -0.2), ("r", 0.5), ("r_dot", 0.1)] {
                 assert_eq!(instance.set_real(name, start), OK);
@@ -565,6 +567,7 @@ fn output_moves(model: &Model, output: &str, input: &str, input_type: &str) -> b
                 instance.set_boolean("controller.internal_reference", false),
                 OK
             );
+            assert_eq!(instance.set_integer("controller.observer_mode", 2), OK);
             assert_eq!(instance.set_integer("plant.switching_law", 3), OK);
             assert_eq!(instance.set_real("plant.theta_start", 0.3), OK);
             for (name, start) in [("controller.r", 0.5), ("controller.r_dot", 0.1)] {
@@ -576,6 +579,14 @@ fn output_moves(model: &Model, output: &str, input: &str, input_type: &str) -> b
         }
         instance.initialize(0.0, None);
         assert_eq!(instance.step(0.0, 0.01), OK);
+        // whether u saturates shows where the range binds: pinned at the demand, any move of
+        // the demand saturates
+        if let Some(prefix) = output.strip_suffix("u_saturated") {
+            let demand = read_as_real(&instance, &format!("{prefix}u_demand"));
+            for bound in ["u_max", "u_min"] {
+                assert_eq!(instance.set_real(&format!("{prefix}{bound}"), demand), OK);
+            }
+        }
         let before = read_as_real(&instance, output);
         if input_type == "Integer" {
             let mode = read_as_real(&instance, input) as i32;
@@ -593,8 +604,10 @@ fn read_as_real(instance: &Instance, name: &str) -> f64 {
     unsafe {
         if fmi2GetReal(instance.component, &vr, 1, &mut real) == OK {
             real
+        } else if fmi2GetInteger(instance.component, &vr, 1, &mut integer) == OK {
+            f64::from(integer)
         } else {
-            assert_eq!(fmi2GetInteger(instance.component, &vr, 1, &mut integer), OK);
+            assert_eq!(fmi2GetBoolean(instance.component, &vr, 1, &mut integer), OK);
             f64::from(integer)
         }
     }
@@ -726,6 +739,8 @@ struct Declared {
     kind: String,
     start: f64,
     max: Option<f64>,
+    /// An Enumeration's lowest and highest item values.
+    items: Option<(f64, f64)>,
 }
 
 fn declared_variables(model: &Model) -> (Vec<Declared>, Vec<(usize, Vec<usize>)>) {
@@ -736,6 +751,19 @@ fn declared_variables(model: &Model) -> (Vec<Declared>, Vec<(usize, Vec<usize>)>
     ))
     .unwrap();
     let doc = roxmltree::Document::parse(&xml).unwrap();
+    let items = |declared: &str| -> Option<(f64, f64)> {
+        let values: Vec<f64> = doc
+            .descendants()
+            .find(|n| n.has_tag_name("SimpleType") && n.attribute("name") == Some(declared))?
+            .descendants()
+            .filter(|n| n.has_tag_name("Item"))
+            .filter_map(|n| n.attribute("value")?.parse().ok())
+            .collect();
+        Some((
+            values.iter().copied().fold(f64::MAX, f64::min),
+            values.iter().copied().fold(f64::MIN, f64::max),
+        ))
+    };
     let number = |text: Option<&str>| match text {
         Some("true") => Some(1.0),
         Some("false") => Some(0.0),
@@ -753,6 +781,7 @@ fn declared_variables(model: &Model) -> (Vec<Declared>, Vec<(usize, Vec<usize>)>
                 kind: typed.tag_name().name().to_owned(),
                 start: number(typed.attribute("start")).unwrap_or(0.0),
                 max: number(typed.attribute("max")),
+                items: typed.attribute("declaredType").and_then(items),
             }
         })
         .collect();
@@ -785,13 +814,18 @@ fn set_as(instance: &Instance, variable: &Declared, value: f64) {
     assert_eq!(status, OK, "set {} = {value}", variable.name);
 }
 
-/// Other admissible values: a flipped Boolean or mode, the external switching law or away
-/// from it, moved numbers (far enough, too, to flip the sign of `s` in `k_f sgn(s)`).
+/// Other admissible values: a flipped Boolean or mode, the last item of an Enumeration or
+/// away from it (the external switching law, super-twisting), moved numbers (far enough,
+/// too, to flip the sign of `s` in `k_f sgn(s)`).
 fn perturbed(variable: &Declared, value: f64) -> Vec<f64> {
     match (variable.kind.as_str(), variable.max) {
         ("Boolean", _) => vec![1.0 - value],
         ("Integer", Some(2.0)) => vec![3.0 - value],
-        ("Enumeration", _) | ("Integer", Some(3.0)) => vec![if value == 3.0 { 1.0 } else { 3.0 }],
+        ("Enumeration", _) => {
+            let (low, high) = variable.items.expect("an Enumeration's items");
+            vec![if value == high { low } else { high }]
+        }
+        ("Integer", Some(3.0)) => vec![if value == 3.0 { 1.0 } else { 3.0 }],
         ("Integer", _) => vec![value + 1.0],
         _ => vec![value * 1.5 + 0.25, value - 5.0, value + 50.0],
     }
@@ -821,6 +855,9 @@ fn dependency_bases(model: &Model) -> Vec<Vec<(&'static str, f64)>> {
                 with(&[]),
                 with(&[("internal_reference", 0.0)]),
                 with(&[("sigma", 2.0)]),
+                with(&[("reaching_law", 2.0)]),
+                with(&[("reaching_law", 4.0)]),
+                with(&[("reaching_law", 5.0)]),
             ]
         }
         _ => {
@@ -842,6 +879,9 @@ fn dependency_bases(model: &Model) -> Vec<Vec<(&'static str, f64)>> {
                     ("plant.mode_start", 2.0),
                 ]),
                 with(&[("plant.switching_law", 3.0)]),
+                with(&[("controller.reaching_law", 2.0)]),
+                with(&[("controller.reaching_law", 4.0)]),
+                with(&[("controller.reaching_law", 5.0)]),
             ]
         }
     }
@@ -871,14 +911,37 @@ fn initial_unknowns_depend_on_exactly_the_knowns_their_description_declares() {
                 .collect()
         };
         let mut moved = vec![std::collections::BTreeSet::new(); initial_unknowns.len()];
-        for base in dependency_bases(&model) {
-            let base: Vec<(usize, f64)> = base
+        let index_of = |suffix: &str| {
+            variables
                 .iter()
-                .map(|&(name, value)| {
-                    let index = variables.iter().position(|v| v.name == name).unwrap() + 1;
-                    (index, value)
-                })
-                .collect();
+                .position(|v| v.name == suffix || v.name.ends_with(&format!(".{suffix}")))
+                .map(|i| i + 1)
+        };
+        let mut bases: Vec<Vec<(usize, f64)>> = dependency_bases(&model)
+            .iter()
+            .map(|base| {
+                base.iter()
+                    .map(|&(name, value)| (index_of(name).unwrap(), value))
+                    .collect()
+            })
+            .collect();
+        // the actuator's range shows only where it binds: each base again with each bound
+        // at the demand, so that a move of the demand or of the bound saturates
+        if let (Some(demand), Some(low), Some(high)) =
+            (index_of("u_demand"), index_of("u_min"), index_of("u_max"))
+        {
+            let position = initial_unknowns
+                .iter()
+                .position(|(i, _)| *i == demand)
+                .unwrap();
+            for base in bases.clone() {
+                let value = f64::from_bits(initial_values(&base)[position]);
+                for bound in [low, high] {
+                    bases.push([&base[..], &[(bound, value)]].concat());
+                }
+            }
+        }
+        for base in bases {
             let baseline = initial_values(&base);
             for &known in &knowns {
                 let current = base

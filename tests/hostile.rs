@@ -713,12 +713,17 @@ fn bad_steps_and_times(cases: &mut Cases, host: &Host, model: &Model, standard: 
 }
 
 fn bad_parameters(cases: &mut Cases, host: &Host, model: &Model, standard: Standard) {
-    let invalid = model.facts().invalid_parameters;
-    for &(name, value) in invalid {
+    let facts = model.facts();
+    let single = facts.invalid_parameters.iter().map(std::slice::from_ref);
+    for settings in single.chain(facts.invalid_combinations.iter().copied()) {
         let instance = host.instantiate_in(standard, model, "victim");
         assert_eq!(instance.setup(0.0, None), OK);
-        assert_eq!(instance.set_real(name, value), OK);
+        for &(name, value) in settings {
+            assert_eq!(instance.set_real(name, value), OK);
+        }
         assert_eq!(instance.enter_initialization(), OK);
+        // the message names the first value set
+        let (name, value) = settings[0];
         let needle = format!("{name} = {value:?}");
         cases.check(
             host,

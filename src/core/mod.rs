@@ -1,9 +1,12 @@
-//! Pure model cores: the switched plant, the switching signals, the sliding-mode law, the
-//! disturbance observer and the reference generator. Nothing here knows about FMI, and
+//! Pure model cores: the switched plant, the switching signals, the sliding-mode law and its
+//! reaching laws, the actuator's limits, the disturbance observer and the reference
+//! generator. Nothing here knows about FMI, and
 //! nothing here is `unsafe`.
 
+pub mod actuator;
 pub mod observer;
 pub mod plant;
+pub mod reaching_law;
 pub mod reference;
 pub mod sliding_mode;
 pub mod switching;

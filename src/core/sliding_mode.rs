@@ -1,12 +1,14 @@
 //! The sliding-mode law of the paper's eqs. (5)-(6):
-//! `s = c e + e'`, `u = (c e' + r'' + b_i theta' + f_hat + k_f sgn(s)) / a_i`, `e = r - theta`.
+//! `s = c e + e'`, `u = (c e' + r'' + b_i theta' + f_hat + k_f sgn(s)) / a_i`, `e = r - theta`,
+//! with `k_f sgn(s)` generalized to the reaching term `R(s)` of [`ReachingLaw`].
 
+use super::reaching_law::ReachingLaw;
 use super::reference::ReferenceSample;
 
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SlidingModeLaw {
     pub c: f64,
-    pub k_f: f64,
+    pub reaching: ReachingLaw,
 }
 
 /// The controller's model of the active mode: `theta'' = -b theta' + a u - f`.
@@ -36,8 +38,9 @@ pub fn sgn(x: f64) -> f64 {
 }
 
 impl SlidingModeLaw {
-    /// The torque for the measured state, the reference and the disturbance estimate
-    /// (`f_hat = 0` gives the law without observer).
+    /// The torque the law demands for the measured state, the reference, the disturbance
+    /// estimate (`f_hat = 0` gives the law without observer) and the super-twisting
+    /// integral `v`.
     pub fn control(
         &self,
         mode: NominalMode,
@@ -45,12 +48,13 @@ impl SlidingModeLaw {
         theta: f64,
         omega: f64,
         f_hat: f64,
+        v: f64,
     ) -> ControlAction {
         let e = reference.r - theta;
         let e_dot = reference.r_dot - omega;
         let s = self.c * e + e_dot;
-        let u = (self.c * e_dot + reference.r_ddot + mode.b * omega + f_hat + self.k_f * sgn(s))
-            / mode.a;
+        let reaching = self.reaching.term(s, v);
+        let u = (self.c * e_dot + reference.r_ddot + mode.b * omega + f_hat + reaching) / mode.a;
         ControlAction { u, e, e_dot, s }
     }
 }
@@ -63,18 +67,35 @@ mod tests {
 
     #[test]
     fn law_matches_eq_6_by_hand() {
-        let law = SlidingModeLaw { c: 2.5, k_f: 0.25 };
+        let law = SlidingModeLaw {
+            c: 2.5,
+            reaching: ReachingLaw::Sign { k_f: 0.25 },
+        };
         let reference = ReferenceSample {
             r: 0.5,
             r_dot: 0.8,
             r_ddot: -0.5,
         };
-        let action = law.control(NominalMode { a: 6.0, b: 12.0 }, reference, 0.4, 0.7, 3.1);
+        let action = law.control(
+            NominalMode { a: 6.0, b: 12.0 },
+            reference,
+            0.4,
+            0.7,
+            3.1,
+            0.0,
+        );
         // e = 0.1, e' = 0.1, s = 0.35 > 0
         let by_hand = (2.5 * 0.1 - 0.5 + 12.0 * 0.7 + 3.1 + 0.25) / 6.0;
         assert!((action.u - by_hand).abs() < 1e-15);
         assert!((action.s - 0.35).abs() < 1e-15);
-        let negative = law.control(NominalMode { a: 6.0, b: 12.0 }, reference, 0.6, 0.9, 0.0);
+        let negative = law.control(
+            NominalMode { a: 6.0, b: 12.0 },
+            reference,
+            0.6,
+            0.9,
+            0.0,
+            0.0,
+        );
         let by_hand = (2.5 * -0.1 - 0.5 + 12.0 * 0.9 - 0.25) / 6.0;
         assert!((negative.u - by_hand).abs() < 1e-15);
         assert_eq!(sgn(0.0), 0.0);
@@ -93,7 +114,10 @@ mod tests {
                 frequency: 1.0,
             },
         };
-        let law = SlidingModeLaw { c: 2.5, k_f: 0.25 };
+        let law = SlidingModeLaw {
+            c: 2.5,
+            reaching: ReachingLaw::Sign { k_f: 0.25 },
+        };
         let reference = SineReference {
             amplitude: 1.0,
             frequency: 1.0,
@@ -113,6 +137,7 @@ mod tests {
                 state.theta,
                 state.omega,
                 3.0,
+                0.0,
             );
             if t > 5.0 {
                 late_s = late_s.max(action.s.abs());

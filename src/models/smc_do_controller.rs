@@ -2,11 +2,19 @@
 //! disturbance observer and the reference generator.
 //!
 //! Sampled-data semantics: at a communication point the inputs are read and `u` is computed
-//! (direct feedthrough); `fmi2DoStep` then propagates the observer over the step exactly,
-//! with `u` and the inputs held.
+//! (direct feedthrough): the law's demand, then the actuator's rate and range; a step then
+//! propagates the observer over the step exactly, with the applied `u` and the inputs held,
+//! and the super-twisting integral by one Euler step.
+//!
+//! With `observer_mode = per_mode` one estimate is held per mode and only the active mode's
+//! observer runs: at a step in another mode than the last one, the estimate of the mode left
+//! is held and the one of the mode entered resumes (from `f_hat_start` the first time), while
+//! `x_hat`, an estimate of the continuous `e'`, carries on.
 
 use super::require;
+use crate::core::actuator::ActuatorLimits;
 use crate::core::observer::{DisturbanceObserver, ObserverGains, ObserverInputs, MAX_SCALED_ENTRY};
+use crate::core::reaching_law::ReachingLaw;
 use crate::core::reference::{ReferenceSample, SineReference};
 use crate::core::sliding_mode::{NominalMode, SlidingModeLaw};
 use crate::core::switching::Mode;
@@ -48,7 +56,28 @@ pub struct SmcDoController {
     r_amplitude: f64,
     r_frequency: f64,
     r_phase: f64,
+    reaching_law: i32,
+    phi: f64,
+    q: f64,
+    st_alpha: f64,
+    st_beta: f64,
+    u_min: f64,
+    u_max: f64,
+    du_max: f64,
+    u_demand: f64,
+    u_saturated: bool,
+    observer_init: i32,
+    observer_mode: i32,
+    /// The running observer: the active mode's under `per_mode`.
     observer: DisturbanceObserver,
+    /// Under `per_mode`, the estimate each mode's observer held when it was last left.
+    held_f_hat: [Option<f64>; 2],
+    /// The mode of the last step, `None` before the first.
+    last_mode: Option<i32>,
+    /// The super-twisting integral `v`.
+    twisting: f64,
+    /// The time and the applied torque of the last step, for the rate limit.
+    last_applied: Option<(f64, f64)>,
     /// The reference the outputs were computed from; the step propagates with it. Derived,
     /// so recomputed after a restore rather than saved.
     #[serde(skip)]
@@ -70,6 +99,55 @@ impl SmcDoController {
         }
     }
 
+    /// The range-checked item of `reaching_law`, with its gains.
+    fn reaching(&self) -> ReachingLaw {
+        use variables::ReachingLaw as Item;
+        let k_f = self.k_f;
+        match Item::from_value(self.reaching_law) {
+            Some(Item::Saturation) => ReachingLaw::Saturation { k_f, phi: self.phi },
+            Some(Item::Tanh) => ReachingLaw::Tanh { k_f, phi: self.phi },
+            Some(Item::Exponential) => ReachingLaw::Exponential { k_f, q: self.q },
+            Some(Item::SuperTwisting) => ReachingLaw::SuperTwisting {
+                alpha: self.st_alpha,
+                beta: self.st_beta,
+            },
+            Some(Item::Sign) | None => ReachingLaw::Sign { k_f },
+        }
+    }
+
+    fn limits(&self) -> ActuatorLimits {
+        ActuatorLimits {
+            u_min: self.u_min,
+            u_max: self.u_max,
+            du_max: self.du_max,
+        }
+    }
+
+    fn per_mode(&self) -> bool {
+        variables::ObserverMode::from_value(self.observer_mode)
+            == Some(variables::ObserverMode::PerMode)
+    }
+
+    fn measured_start(&self) -> bool {
+        variables::ObserverInit::from_value(self.observer_init)
+            == Some(variables::ObserverInit::Measured)
+    }
+
+    /// Whether a step in mode `sigma` enters another mode's observer.
+    fn switches_observer(&self) -> bool {
+        self.per_mode() && self.last_mode.is_some_and(|mode| mode != self.sigma)
+    }
+
+    /// The estimate the law uses at this sample: the running one, or under `per_mode` right
+    /// after a switch the one held for the mode entered.
+    fn estimate(&self) -> f64 {
+        if self.switches_observer() {
+            self.held_f_hat[mode_index(self.sigma)].unwrap_or(self.f_hat_start)
+        } else {
+            self.observer.f_hat
+        }
+    }
+
     fn reference(&self, time: f64) -> ReferenceSample {
         if self.internal_reference {
             SineReference {
@@ -85,6 +163,15 @@ impl SmcDoController {
                 r_ddot: self.r_ddot,
             }
         }
+    }
+}
+
+/// `sigma` is range-checked when set (declared min 1, max 2).
+fn mode_index(sigma: i32) -> usize {
+    if sigma == 2 {
+        1
+    } else {
+        0
     }
 }
 
@@ -124,13 +211,25 @@ impl Model for SmcDoController {
             RAmplitude => r_amplitude,
             RFrequency => r_frequency,
             RPhase => r_phase,
+            Phi => phi,
+            Q => q,
+            StAlpha => st_alpha,
+            StBeta => st_beta,
+            UMin => u_min,
+            UMax => u_max,
+            DuMax => du_max,
+            UDemand => u_demand,
         }
         Integer {
             Sigma => sigma,
+            ReachingLaw => reaching_law,
+            ObserverInit => observer_init,
+            ObserverMode => observer_mode,
         }
         Boolean {
             UseObserver => use_observer,
             InternalReference => internal_reference,
+            USaturated => u_saturated,
         }
     }
 
@@ -170,35 +269,78 @@ impl Model for SmcDoController {
             self.a2,
             self.a2 > 0.0,
             "the nominal input gain must be > 0",
-        )
+        )?;
+        require(
+            "phi",
+            self.phi,
+            self.phi > 0.0,
+            "the boundary layer must be > 0",
+        )?;
+        require("q", self.q, self.q >= 0.0, "the proportional rate must be >= 0")?;
+        require(
+            "st_alpha",
+            self.st_alpha,
+            self.st_alpha >= 0.0,
+            "the super-twisting gain must be >= 0",
+        )?;
+        require(
+            "st_beta",
+            self.st_beta,
+            self.st_beta >= 0.0,
+            "the super-twisting gain must be >= 0",
+        )?;
+        require(
+            "du_max",
+            self.du_max,
+            self.du_max > 0.0,
+            "the rate limit must be > 0",
+        )?;
+        if self.u_min > self.u_max {
+            return Err(format!(
+                "u_min = {:?} is invalid: it is above u_max = {:?}",
+                self.u_min, self.u_max
+            ));
+        }
+        Ok(())
     }
 
     fn check_states(&self) -> Result<(), String> {
         let observer = &self.observer;
-        if observer.f_hat.is_finite() && observer.x_hat.is_finite() {
-            Ok(())
-        } else {
-            Err(format!(
-                "the observer state (f_hat {}, x_hat {}) is not finite",
-                observer.f_hat, observer.x_hat
-            ))
+        let held = self.held_f_hat.iter().flatten();
+        let applied = self.last_applied.iter().flat_map(|&(t, u)| [t, u]);
+        let finite = [observer.f_hat, observer.x_hat, self.twisting]
+            .into_iter()
+            .chain(held.copied())
+            .chain(applied)
+            .all(f64::is_finite);
+        if !finite {
+            return Err(format!(
+                "the controller state (observer f_hat {}, x_hat {}, held {:?}, v {}, last \
+                 applied {:?}) is not finite",
+                observer.f_hat, observer.x_hat, self.held_f_hat, self.twisting, self.last_applied
+            ));
         }
+        if self.last_mode.is_some_and(|mode| !(1..=2).contains(&mode)) {
+            return Err(format!("the last mode {:?} is not 1 or 2", self.last_mode));
+        }
+        Ok(())
     }
 
     fn initialize(&mut self, _start_time: f64) {
         self.observer = DisturbanceObserver::new(self.f_hat_start, self.x_hat_start);
+        self.held_f_hat = [None; 2];
+        self.last_mode = None;
+        self.twisting = 0.0;
+        self.last_applied = None;
     }
 
     fn update_outputs(&mut self, time: f64) {
         let law = SlidingModeLaw {
             c: self.c,
-            k_f: self.k_f,
+            reaching: self.reaching(),
         };
-        let f_hat_used = if self.use_observer {
-            self.observer.f_hat
-        } else {
-            0.0
-        };
+        let estimate = self.estimate();
+        let f_hat_used = if self.use_observer { estimate } else { 0.0 };
         self.reference_used = self.reference(time);
         let action = law.control(
             self.nominal(),
@@ -206,21 +348,37 @@ impl Model for SmcDoController {
             self.theta,
             self.omega,
             f_hat_used,
+            self.twisting,
         );
-        self.u = action.u;
+        self.u_demand = action.u;
+        self.u = self.limits().applied(action.u, time, self.last_applied);
+        self.u_saturated = self.u != self.u_demand;
         self.e = action.e;
         self.e_dot = action.e_dot;
         self.s = action.s;
-        self.f_hat = self.observer.f_hat;
+        self.f_hat = estimate;
+        // the observer's own state: a measured start sets it at the first step, so that the
+        // outputs at a point depend on that point's inputs as ModelStructure says
         self.x_hat = self.observer.x_hat;
     }
 
     fn do_step(
         &mut self,
-        _time: f64,
+        time: f64,
         step: f64,
         _events: &mut dyn FnMut(fmt::Arguments),
     ) -> Result<(), String> {
+        let mut observer = self.observer.clone();
+        let mut held_f_hat = self.held_f_hat;
+        if self.switches_observer() {
+            if let Some(left) = self.last_mode {
+                held_f_hat[mode_index(left)] = Some(observer.f_hat);
+            }
+            observer.f_hat = self.estimate();
+        }
+        if self.last_mode.is_none() && self.measured_start() {
+            observer.x_hat = self.e_dot;
+        }
         let nominal = self.nominal();
         let inputs = ObserverInputs {
             e_dot: self.e_dot,
@@ -234,7 +392,7 @@ impl Model for SmcDoController {
             k1: self.k1,
             k2: self.k2,
         };
-        let Some((f_hat, x_hat)) = self.observer.propagated(gains, &inputs, step) else {
+        let Some((f_hat, x_hat)) = observer.propagated(gains, &inputs, step) else {
             return Err(format!(
                 "the observer cannot be propagated over {step}: k1 = {}, k2 = {} times the \
                  step overflows the exact propagation (limit {MAX_SCALED_ENTRY:e})",
@@ -248,8 +406,20 @@ impl Model for SmcDoController {
                 self.u, self.e_dot
             ));
         }
-        self.observer.f_hat = f_hat;
-        self.observer.x_hat = x_hat;
+        let twisting = self.reaching().integrated(self.twisting, self.s, step);
+        if !twisting.is_finite() {
+            return Err(format!(
+                "the super-twisting integral became {twisting} with st_beta = {}",
+                self.st_beta
+            ));
+        }
+        observer.f_hat = f_hat;
+        observer.x_hat = x_hat;
+        self.observer = observer;
+        self.held_f_hat = held_f_hat;
+        self.last_mode = Some(self.sigma);
+        self.twisting = twisting;
+        self.last_applied = Some((time, self.u));
         Ok(())
     }
 }

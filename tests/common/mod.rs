@@ -247,6 +247,7 @@ impl Model {
                     ("a2", f64::INFINITY),
                     ("theta_start", f64::NAN),
                 ],
+                invalid_combinations: &[],
             },
             "SmcDoController" => &Facts {
                 overflow: ("omega", 1e308),
@@ -259,7 +260,15 @@ impl Model {
                     ("a1", 0.0),
                     ("a2", f64::NEG_INFINITY),
                     ("r_frequency", f64::NAN),
+                    ("phi", 0.0),
+                    ("phi", f64::NAN),
+                    ("q", -1.0),
+                    ("st_alpha", -0.5),
+                    ("st_beta", f64::INFINITY),
+                    ("du_max", 0.0),
+                    ("u_max", f64::NAN),
                 ],
+                invalid_combinations: &[&[("u_min", 1.0), ("u_max", 0.5)]],
             },
             "ClosedLoop" => &Facts {
                 // a tunable gain so large that the second internal step computes an infinite torque
@@ -271,7 +280,9 @@ impl Model {
                     ("plant.b1", -0.5),
                     ("controller.c", 0.0),
                     ("controller.k2", -250.0),
+                    ("controller.phi", -0.1),
                 ],
+                invalid_combinations: &[&[("controller.u_min", 2.0), ("controller.u_max", -2.0)]],
             },
             other => panic!("no facts for {other}"),
         }
@@ -292,6 +303,8 @@ pub struct Facts {
     pub overflow: (&'static str, f64),
     /// Parameter values that initialization refuses, with a message naming them.
     pub invalid_parameters: &'static [(&'static str, f64)],
+    /// Values refused only together, the message naming the first.
+    pub invalid_combinations: &'static [&'static [(&'static str, f64)]],
 }
 
 /// Owns the logger's storage and the callback struct; both outlive every instance.

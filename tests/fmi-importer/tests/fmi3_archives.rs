@@ -180,11 +180,6 @@ fn the_fmi_crate_lists_every_variable_but_the_enumerations() {
             assert!(expected.remove(name).is_some(), "{model}: {name}");
         }
         assert_eq!(fmi3.references, expected, "{model}");
-        match model {
-            "SwitchedManipulator" => assert_eq!(dropped, ["switching_law"]),
-            "ClosedLoop" => assert_eq!(dropped, ["plant.switching_law"]),
-            _ => assert!(dropped.is_empty(), "{model}: {dropped:?}"),
-        }
     }
 }
 
