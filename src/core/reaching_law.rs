@@ -35,14 +35,18 @@ impl ReachingLaw {
         }
     }
 
-    /// The integral `v` after a step of `h` from `v` with `s` held: it moves under
-    /// super-twisting only.
-    pub fn integrated(&self, v: f64, s: f64, h: f64) -> f64 {
+    /// The gain `beta` the integral `v` moves with: super-twisting's; the others have none.
+    pub fn integral_gain(&self) -> Option<f64> {
         match *self {
-            ReachingLaw::SuperTwisting { beta, .. } => v + h * beta * sgn(s),
-            _ => v,
+            ReachingLaw::SuperTwisting { beta, .. } => Some(beta),
+            _ => None,
         }
     }
+}
+
+/// The super-twisting integral after a step of `h` from `v`, with `s` held.
+pub fn integrated(v: f64, beta: f64, s: f64, h: f64) -> f64 {
+    v + h * beta * sgn(s)
 }
 
 #[cfg(test)]
@@ -67,7 +71,8 @@ mod tests {
             beta: 1.1,
         };
         assert_eq!(twisting.term(-0.25, 0.1), -1.5 * 0.5 + 0.1);
-        assert_eq!(twisting.integrated(0.1, -0.25, 1e-3), 0.1 - 1.1e-3);
-        assert_eq!(ReachingLaw::Sign { k_f }.integrated(0.1, -0.25, 1e-3), 0.1);
+        assert_eq!(twisting.integral_gain(), Some(1.1));
+        assert_eq!(integrated(0.1, 1.1, -0.25, 1e-3), 0.1 - 1.1e-3);
+        assert_eq!(ReachingLaw::Sign { k_f }.integral_gain(), None);
     }
 }

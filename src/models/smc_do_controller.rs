@@ -14,7 +14,7 @@
 use super::require;
 use crate::core::actuator::ActuatorLimits;
 use crate::core::observer::{DisturbanceObserver, ObserverGains, ObserverInputs, MAX_SCALED_ENTRY};
-use crate::core::reaching_law::ReachingLaw;
+use crate::core::reaching_law::{integrated, ReachingLaw};
 use crate::core::reference::{ReferenceSample, SineReference};
 use crate::core::sliding_mode::{NominalMode, SlidingModeLaw};
 use crate::core::switching::Mode;
@@ -76,6 +76,10 @@ pub struct SmcDoController {
     last_mode: Option<i32>,
     /// The super-twisting integral `v`.
     twisting: f64,
+    /// `st_beta` while the law in force is super-twisting: what the step integrates `v`
+    /// with. Set with the outputs, which a step always follows.
+    #[serde(skip)]
+    twisting_rate: Option<f64>,
     /// The time and the applied torque of the last step, for the rate limit.
     last_applied: Option<(f64, f64)>,
     /// The reference the outputs were computed from; the step propagates with it. Derived,
@@ -124,13 +128,11 @@ impl SmcDoController {
     }
 
     fn per_mode(&self) -> bool {
-        variables::ObserverMode::from_value(self.observer_mode)
-            == Some(variables::ObserverMode::PerMode)
+        self.observer_mode == variables::ObserverMode::PerMode as i32
     }
 
     fn measured_start(&self) -> bool {
-        variables::ObserverInit::from_value(self.observer_init)
-            == Some(variables::ObserverInit::Measured)
+        self.observer_init == variables::ObserverInit::Measured as i32
     }
 
     /// Whether a step in mode `sigma` enters another mode's observer.
@@ -335,9 +337,11 @@ impl Model for SmcDoController {
     }
 
     fn update_outputs(&mut self, time: f64) {
+        let reaching = self.reaching();
+        self.twisting_rate = reaching.integral_gain();
         let law = SlidingModeLaw {
             c: self.c,
-            reaching: self.reaching(),
+            reaching,
         };
         let estimate = self.estimate();
         let f_hat_used = if self.use_observer { estimate } else { 0.0 };
@@ -368,17 +372,38 @@ impl Model for SmcDoController {
         step: f64,
         _events: &mut dyn FnMut(fmt::Arguments),
     ) -> Result<(), String> {
-        let mut observer = self.observer.clone();
+        // the step starts from the running observer, or from the handover at a switch, or
+        // from the measured e' at a measured start; on error the observer is put back
+        let before = (self.observer.f_hat, self.observer.x_hat);
         let mut held_f_hat = self.held_f_hat;
         if self.switches_observer() {
             if let Some(left) = self.last_mode {
-                held_f_hat[mode_index(left)] = Some(observer.f_hat);
+                held_f_hat[mode_index(left)] = Some(before.0);
             }
-            observer.f_hat = self.estimate();
+            self.observer.f_hat = self.estimate();
         }
         if self.last_mode.is_none() && self.measured_start() {
-            observer.x_hat = self.e_dot;
+            self.observer.x_hat = self.e_dot;
         }
+        let result = self.propagate(step);
+        if result.is_err() {
+            (self.observer.f_hat, self.observer.x_hat) = before;
+        }
+        let (f_hat, x_hat, twisting) = result?;
+        self.observer.f_hat = f_hat;
+        self.observer.x_hat = x_hat;
+        self.held_f_hat = held_f_hat;
+        self.last_mode = Some(self.sigma);
+        self.twisting = twisting;
+        self.last_applied = Some((time, self.u));
+        Ok(())
+    }
+}
+
+impl SmcDoController {
+    /// The observer's estimates and the super-twisting integral after `step`, from the
+    /// observer's current state, with the applied `u` and the inputs held.
+    fn propagate(&mut self, step: f64) -> Result<(f64, f64, f64), String> {
         let nominal = self.nominal();
         let inputs = ObserverInputs {
             e_dot: self.e_dot,
@@ -392,7 +417,7 @@ impl Model for SmcDoController {
             k1: self.k1,
             k2: self.k2,
         };
-        let Some((f_hat, x_hat)) = observer.propagated(gains, &inputs, step) else {
+        let Some((f_hat, x_hat)) = self.observer.propagated(gains, &inputs, step) else {
             return Err(format!(
                 "the observer cannot be propagated over {step}: k1 = {}, k2 = {} times the \
                  step overflows the exact propagation (limit {MAX_SCALED_ENTRY:e})",
@@ -406,20 +431,15 @@ impl Model for SmcDoController {
                 self.u, self.e_dot
             ));
         }
-        let twisting = self.reaching().integrated(self.twisting, self.s, step);
+        let twisting = self
+            .twisting_rate
+            .map_or(self.twisting, |beta| integrated(self.twisting, beta, self.s, step));
         if !twisting.is_finite() {
             return Err(format!(
                 "the super-twisting integral became {twisting} with st_beta = {}",
                 self.st_beta
             ));
         }
-        observer.f_hat = f_hat;
-        observer.x_hat = x_hat;
-        self.observer = observer;
-        self.held_f_hat = held_f_hat;
-        self.last_mode = Some(self.sigma);
-        self.twisting = twisting;
-        self.last_applied = Some((time, self.u));
-        Ok(())
+        Ok((f_hat, x_hat, twisting))
     }
 }
