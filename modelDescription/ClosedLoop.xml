@@ -3,7 +3,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="ClosedLoop"
-  guid="{a4a0c9f9-2da4-cdde-c7a0-96913494cf74}"
+  guid="{066b0277-100a-b91a-eb5d-ae3546acfe8f}"
   description="SwitchedManipulator and SmcDoController in one FMU, coupled Gauss-Seidel at every internal step: the paper's closed loop (defaults: with observer, periodic switching tau_D = 2 s)"
   author="smc-fmu contributors"
   version="0.1.0"
@@ -35,6 +35,7 @@
     <Unit name="1/s2"><BaseUnit s="-2"/></Unit>
     <Unit name="N.m/s"><BaseUnit kg="1" m="2" s="-3"/></Unit>
     <Unit name="rad/s3"><BaseUnit rad="1" s="-3"/></Unit>
+    <Unit name="rad^0.5/s^1.5"/>
   </UnitDefinitions>
 
   <TypeDefinitions>
@@ -289,7 +290,7 @@
     </ScalarVariable>
     <!-- index 53 -->
     <ScalarVariable name="controller.st_alpha" valueReference="52" causality="parameter" variability="tunable" initial="exact" description="Super-twisting gain alpha of alpha sqrt(|s|) sgn(s) (&gt;= 0)">
-      <Real start="1.5"/>
+      <Real unit="rad^0.5/s^1.5" start="1.5"/>
     </ScalarVariable>
     <!-- index 54 -->
     <ScalarVariable name="controller.st_beta" valueReference="53" causality="parameter" variability="tunable" initial="exact" description="Super-twisting gain beta of v' = beta sgn(s) (&gt;= 0)">

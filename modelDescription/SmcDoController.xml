@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="SmcDoController"
-  guid="{b4409b91-96ca-c816-3a6f-c28aaed6adc3}"
+  guid="{c387b58e-9d40-9621-3a31-a56d8e537a9c}"
   description="Sliding-mode switching controller u = (c e' + r'' + b_i theta' + f_hat + k_f sgn(s)) / a_i, s = c e + e', with a disturbance observer that estimates the lumped disturbance f"
   author="smc-fmu contributors"
   version="0.1.0"
@@ -34,6 +34,8 @@
     <Unit name="rad/(N.m.s2)"><BaseUnit rad="1" kg="-1" m="-2"/></Unit>
     <Unit name="N.m/s"><BaseUnit kg="1" m="2" s="-3"/></Unit>
     <Unit name="rad/s3"><BaseUnit rad="1" s="-3"/></Unit>
+    <!-- alpha sqrt(|s|) is in rad/s2 with s in rad/s: a half power, which BaseUnit cannot state -->
+    <Unit name="rad^0.5/s^1.5"/>
   </UnitDefinitions>
 
   <TypeDefinitions>
@@ -197,7 +199,7 @@
     </ScalarVariable>
     <!-- index 32 -->
     <ScalarVariable name="st_alpha" valueReference="31" causality="parameter" variability="tunable" initial="exact" description="Super-twisting gain alpha of alpha sqrt(|s|) sgn(s) (>= 0)">
-      <Real start="1.5"/>
+      <Real unit="rad^0.5/s^1.5" start="1.5"/>
     </ScalarVariable>
     <!-- index 33 -->
     <ScalarVariable name="st_beta" valueReference="32" causality="parameter" variability="tunable" initial="exact" description="Super-twisting gain beta of v' = beta sgn(s) (>= 0)">

@@ -54,8 +54,10 @@ def test_description_declares_the_paper_scenario_and_what_the_binary_can_do(any_
 def test_controller_output_u_depends_exactly_on_the_measurements_and_reference_inputs():
     md = read_model_description(str(archive("SmcDoController")))
     outputs = {u.variable.name: {d.name for d in u.dependencies} for u in md.outputs}
-    assert outputs["u"] == {"theta", "omega", "sigma", "r", "r_dot", "r_ddot"}
-    assert outputs["f_hat"] == set() and outputs["x_hat"] == set()
+    measured = {"theta", "omega", "sigma", "r", "r_dot", "r_ddot"}
+    assert outputs["u"] == outputs["u_demand"] == outputs["u_saturated"] == measured
+    # per-mode observers: the estimate the law uses is the active mode's
+    assert outputs["f_hat"] == {"sigma"} and outputs["x_hat"] == set()
 
 
 def test_binary_exports_the_functions_of_both_standards_and_nothing_else(any_archive, tmp_path):

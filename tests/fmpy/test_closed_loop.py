@@ -94,8 +94,9 @@ def simulate_container_from_the_command_line(tmp_path, *start_values):
 
     output = tmp_path / "closed_loop.csv"
     fmpy = Path(sys.executable).parent / "fmpy"
-    command = [str(fmpy), "simulate", str(CONTAINER),
-               "--output-interval", "0.001", "--output-file", str(output)]
+    # fmpy writes a Boolean output as False/True, which its own read_csv cannot read back
+    command = [str(fmpy), "simulate", str(CONTAINER), "--output-interval", "0.001",
+               "--output-variables", "plant.theta", "plant.sigma", "--output-file", str(output)]
     if start_values:
         command += ["--start-values", *start_values]
     subprocess.run(command, check=True, capture_output=True)

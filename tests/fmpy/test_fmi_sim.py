@@ -86,7 +86,8 @@ def fmpy_with_fmi_sims_calls(model: str, start_values: dict, inputs: dict) -> di
 
     def read_outputs() -> list[float]:
         return [
-            (slave.getReal if v.type == "Real" else slave.getInteger)([v.valueReference])[0] for v in outputs
+            {"Real": slave.getReal, "Boolean": slave.getBoolean}.get(v.type, slave.getInteger)([v.valueReference])[0]
+            for v in outputs
         ]
 
     slave.instantiate()
@@ -164,6 +165,12 @@ def test_fmi_sim_runs_the_closed_loop_fmu_as_the_gauss_seidel_master(tmp_path):
     assert len(run.columns["plant.theta"]) == STEPS + 1
     assert np.max(np.abs(run.columns["plant.theta"] - expected["theta"])) < 1e-9
     # every other output too: plant.omega is the master's omega, controller.u its u, ...
+    # (with no limit set, u_demand is u and u_saturated false)
+    unlimited = {"u_demand": "u"}
     for name, column in run.columns.items():
         signal = name.split(".")[-1]
-        assert np.max(np.abs(column - expected[signal])) < 1e-9, name
+        if signal == "u_saturated":
+            assert not column.any(), name
+            continue
+        reference = expected[unlimited.get(signal, signal)]
+        assert np.max(np.abs(column - reference)) < 1e-9, name

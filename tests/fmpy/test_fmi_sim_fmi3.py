@@ -129,7 +129,8 @@ def fmi2_with_fmi_sims_fmi3_calls(model: str, start_values: dict, inputs: dict) 
 
     def read_outputs() -> list[float]:
         return [
-            (slave.getReal if v.type == "Real" else slave.getInteger)([v.valueReference])[0] for v in outputs
+            {"Real": slave.getReal, "Boolean": slave.getBoolean}.get(v.type, slave.getInteger)([v.valueReference])[0]
+            for v in outputs
         ]
 
     slave.instantiate()
