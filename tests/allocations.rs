@@ -100,10 +100,15 @@ fn the_closed_loop_allocates_nothing_per_step_across_switches() {
 }
 
 #[test]
-fn the_closed_loop_through_fmi3_allocates_nothing_per_step() {
+fn the_closed_loop_through_fmi3_with_the_controller_options_allocates_nothing_per_step() {
     let host = Host::new();
     let plant = host.instantiate_in(Standard::Fmi3, &Model::plant(), "plant");
     let controller = host.instantiate_in(Standard::Fmi3, &Model::controller(), "controller");
+    // with the controller's options on: their state is allocation-free too
+    assert_eq!(controller.set_integer("reaching_law", 5), OK);
+    assert_eq!(controller.set_integer("observer_mode", 2), OK);
+    assert_eq!(controller.set_real("u_max", 2.0), OK);
+    assert_eq!(controller.set_real("du_max", 50.0), OK);
     plant.initialize(0.0, Some(20.0));
     controller.initialize(0.0, Some(20.0));
     let measured = [plant.vr("theta"), plant.vr("omega")];

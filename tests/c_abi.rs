@@ -264,6 +264,22 @@ fn drive_closed_loop(closed_loop: &Instance, t0: f64, steps: usize, h: f64) -> V
 }
 
 #[test]
+fn the_controller_options_state_round_trips_bit_identically_across_switches() {
+    // the super-twisting integral, the rate limit's memory and the per-mode estimates held
+    // across the plant's random switches are state too
+    let options = |closed_loop: &Instance| {
+        assert_eq!(closed_loop.set_integer("plant.switching_law", 2), OK);
+        assert_eq!(closed_loop.set_integer("controller.reaching_law", 5), OK);
+        assert_eq!(closed_loop.set_integer("controller.observer_mode", 2), OK);
+        assert_eq!(closed_loop.set_integer("controller.observer_init", 2), OK);
+        assert_eq!(closed_loop.set_real("controller.du_max", 40.0), OK);
+        assert_eq!(closed_loop.set_real("controller.u_max", 2.2), OK);
+    };
+    let drive = |closed_loop: &Instance, t0, steps| drive_closed_loop(closed_loop, t0, steps, 5e-3);
+    assert_state_continues_bit_for_bit(&Model::closed_loop(), options, drive, (300, 1.5, 800));
+}
+
+#[test]
 fn closed_loop_state_round_trip_continues_bit_identically_across_switches() {
     let random_law = |closed_loop: &Instance| {
         assert_eq!(closed_loop.set_integer("plant.switching_law", 2), OK);
