@@ -3,7 +3,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="ClosedLoop"
-  guid="{066b0277-100a-b91a-eb5d-ae3546acfe8f}"
+  guid="{854cf67f-5b7c-8c70-8bb6-9005e1a2043d}"
   description="SwitchedManipulator and SmcDoController in one FMU, coupled Gauss-Seidel at every internal step: the paper's closed loop (defaults: with observer, periodic switching tau_D = 2 s)"
   author="smc-fmu contributors"
   version="0.1.0"
@@ -293,7 +293,7 @@
       <Real unit="rad^0.5/s^1.5" start="1.5"/>
     </ScalarVariable>
     <!-- index 54 -->
-    <ScalarVariable name="controller.st_beta" valueReference="53" causality="parameter" variability="tunable" initial="exact" description="Super-twisting gain beta of v' = beta sgn(s) (&gt;= 0)">
+    <ScalarVariable name="controller.st_beta" valueReference="53" causality="parameter" variability="tunable" initial="exact" description="Super-twisting gain beta of v' = beta sgn(s) (&gt;= 0), integrated over each step as v_(k+1) = v_k + h beta sgn(s_k); for |df/dt| &lt;= L the usual sufficient condition is beta &gt; L and st_alpha &gt; 1.5 sqrt(L), not enforced">
       <Real unit="rad/s3" start="1.1"/>
     </ScalarVariable>
     <!-- index 55 -->

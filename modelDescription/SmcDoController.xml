@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="SmcDoController"
-  guid="{c387b58e-9d40-9621-3a31-a56d8e537a9c}"
+  guid="{6fd08ee4-d254-9b12-b94f-1b550b1d1011}"
   description="Sliding-mode switching controller u = (c e' + r'' + b_i theta' + f_hat + k_f sgn(s)) / a_i, s = c e + e', with a disturbance observer that estimates the lumped disturbance f"
   author="smc-fmu contributors"
   version="0.1.0"
@@ -202,7 +202,7 @@
       <Real unit="rad^0.5/s^1.5" start="1.5"/>
     </ScalarVariable>
     <!-- index 33 -->
-    <ScalarVariable name="st_beta" valueReference="32" causality="parameter" variability="tunable" initial="exact" description="Super-twisting gain beta of v' = beta sgn(s) (>= 0)">
+    <ScalarVariable name="st_beta" valueReference="32" causality="parameter" variability="tunable" initial="exact" description="Super-twisting gain beta of v' = beta sgn(s) (>= 0), integrated over each step as v_(k+1) = v_k + h beta sgn(s_k); for |df/dt| &lt;= L the usual sufficient condition is beta &gt; L and st_alpha &gt; 1.5 sqrt(L), not enforced">
       <Real unit="rad/s3" start="1.1"/>
     </ScalarVariable>
     <!-- index 34 -->
