@@ -3,7 +3,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="ClosedLoop"
-  guid="{854cf67f-5b7c-8c70-8bb6-9005e1a2043d}"
+  guid="{552d7d09-ecc4-30d8-dc3d-7402fdff621e}"
   description="SwitchedManipulator and SmcDoController in one FMU, coupled Gauss-Seidel at every internal step: the paper's closed loop (defaults: with observer, periodic switching tau_D = 2 s)"
   author="smc-fmu contributors"
   version="0.1.0"
@@ -109,11 +109,11 @@
       <Real unit="rad/s2"/>
     </ScalarVariable>
     <!-- index 8 -->
-    <ScalarVariable name="plant.a1" valueReference="7" causality="parameter" variability="fixed" initial="exact" description="Input gain a = 1/I of mode 1">
+    <ScalarVariable name="plant.a1" valueReference="7" causality="parameter" variability="fixed" initial="exact" description="Input gain a = 1/I of mode 1 (a &gt; 0)">
       <Real unit="rad/(N.m.s2)" start="6"/>
     </ScalarVariable>
     <!-- index 9 -->
-    <ScalarVariable name="plant.a2" valueReference="8" causality="parameter" variability="fixed" initial="exact" description="Input gain a = 1/I of mode 2">
+    <ScalarVariable name="plant.a2" valueReference="8" causality="parameter" variability="fixed" initial="exact" description="Input gain a = 1/I of mode 2 (a &gt; 0)">
       <Real unit="rad/(N.m.s2)" start="8"/>
     </ScalarVariable>
     <!-- index 10 -->

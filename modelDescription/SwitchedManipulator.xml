@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="SwitchedManipulator"
-  guid="{5dc759cc-14c5-01d5-c79f-ae1a18e00cc7}"
+  guid="{4b0e50b2-6de2-516c-f1ec-714a8313112e}"
   description="Single-link robot joint as a switched linear plant: theta'' = -b_i theta' + a_i u - f_i(t), mode i chosen by a switching signal sigma(t)"
   author="smc-fmu contributors"
   version="0.1.0"
@@ -83,11 +83,11 @@
       <Real unit="rad/s2"/>
     </ScalarVariable>
     <!-- index 8 -->
-    <ScalarVariable name="a1" valueReference="7" causality="parameter" variability="fixed" initial="exact" description="Input gain a = 1/I of mode 1">
+    <ScalarVariable name="a1" valueReference="7" causality="parameter" variability="fixed" initial="exact" description="Input gain a = 1/I of mode 1 (a > 0)">
       <Real unit="rad/(N.m.s2)" start="6"/>
     </ScalarVariable>
     <!-- index 9 -->
-    <ScalarVariable name="a2" valueReference="8" causality="parameter" variability="fixed" initial="exact" description="Input gain a = 1/I of mode 2">
+    <ScalarVariable name="a2" valueReference="8" causality="parameter" variability="fixed" initial="exact" description="Input gain a = 1/I of mode 2 (a > 0)">
       <Real unit="rad/(N.m.s2)" start="8"/>
     </ScalarVariable>
     <!-- index 10 -->

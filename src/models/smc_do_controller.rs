@@ -317,13 +317,13 @@ impl Model for SmcDoController {
             .all(f64::is_finite);
         if !finite {
             return Err(format!(
-                "the controller state (observer f_hat {}, x_hat {}, held {:?}, v {}, last \
-                 applied {:?}) is not finite",
-                observer.f_hat, observer.x_hat, self.held_f_hat, self.twisting, self.last_applied
+                "the controller state is not finite: observer f_hat = {}, x_hat = {}, \
+                 super-twisting v = {}, or a held estimate or the last applied torque",
+                observer.f_hat, observer.x_hat, self.twisting
             ));
         }
-        if self.last_mode.is_some_and(|mode| !(1..=2).contains(&mode)) {
-            return Err(format!("the last mode {:?} is not 1 or 2", self.last_mode));
+        if let Some(mode) = self.last_mode.filter(|mode| !(1..=2).contains(mode)) {
+            return Err(format!("the last mode {mode} is not 1 or 2"));
         }
         Ok(())
     }

@@ -133,6 +133,9 @@ impl Model for SwitchedManipulator {
     }
 
     fn check_parameters(&self) -> Result<(), String> {
+        // a = 1/I: the input gain of a joint is positive
+        require("a1", self.a1, self.a1 > 0.0, "the input gain must be > 0")?;
+        require("a2", self.a2, self.a2 > 0.0, "the input gain must be > 0")?;
         require(
             "tau_D",
             self.tau_d,
@@ -149,13 +152,17 @@ impl Model for SwitchedManipulator {
 
     fn check_states(&self) -> Result<(), String> {
         if !self.joint.is_finite() {
-            return Err(format!("the joint state {:?} is not finite", self.joint));
+            return Err(format!(
+                "the joint state (theta = {}, omega = {}) is not finite",
+                self.joint.theta, self.joint.omega
+            ));
         }
         if !self.signal.is_consistent() {
-            return Err(format!(
-                "the switching signal {:?} is inconsistent",
-                self.signal
-            ));
+            return Err(
+                "the switching signal is inconsistent: its mode, next switching instant or \
+                 dwell budget is out of range"
+                    .to_owned(),
+            );
         }
         Ok(())
     }
@@ -224,8 +231,8 @@ impl Model for SwitchedManipulator {
         }
         if !joint.is_finite() {
             return Err(format!(
-                "the joint state became non-finite ({joint:?}) with u = {}",
-                self.u
+                "the joint state became non-finite (theta = {}, omega = {}) with u = {}",
+                joint.theta, joint.omega, self.u
             ));
         }
         self.joint = joint;

@@ -244,6 +244,8 @@ impl Model {
                     ("tau_D", f64::NAN),
                     ("tau_a", -1.0),
                     ("b1", -0.5),
+                    ("a1", 0.0),
+                    ("a1", -2.0),
                     ("a2", f64::INFINITY),
                     ("theta_start", f64::NAN),
                 ],

@@ -77,8 +77,8 @@ pub unsafe fn fmi2Instantiate<I: Exports>(
             refusal,
             || {
                 format!(
-                    "fmuResourceLocation = {:?}",
-                    super::pointers::text(fmu_resource_location)
+                    "fmuResourceLocation = {}",
+                    super::pointers::quoted(fmu_resource_location)
                 )
             },
         )

@@ -55,7 +55,7 @@ pub unsafe fn fmi3InstantiateCoSimulation<I: Exports>(
             instantiation_token,
             logging_on,
             refusal,
-            || format!("resourcePath = {:?}", super::pointers::text(resource_path)),
+            || format!("resourcePath = {}", super::pointers::quoted(resource_path)),
         )
     }
 }

@@ -87,3 +87,15 @@ pub(super) unsafe fn text<'a>(ptr: *const c_char) -> Option<&'a str> {
         unsafe { CStr::from_ptr(ptr) }.to_str().ok()
     }
 }
+
+/// A string argument for a trace: quoted, or NULL.
+///
+/// SAFETY: `ptr` is NULL or a NUL-terminated string.
+pub(super) unsafe fn quoted(ptr: *const c_char) -> String {
+    // SAFETY: as the caller promises.
+    match unsafe { text(ptr) } {
+        Some(text) => format!("{text:?}"),
+        None if ptr.is_null() => "NULL".to_owned(),
+        None => "(not UTF-8)".to_owned(),
+    }
+}

@@ -360,10 +360,16 @@ impl<M: Model, S: Standard> Instance for ModelInstance<M, S> {
             self.phase = Phase::InitializationMode;
             return Err(status);
         }
-        self.event(format_args!(
-            "initialized at t = {} (stop time {:?})",
-            self.time, self.stop_time
-        ));
+        match self.stop_time {
+            Some(stop) => self.event(format_args!(
+                "initialized at t = {}, stop time {stop}",
+                self.time
+            )),
+            None => self.event(format_args!(
+                "initialized at t = {}, no stop time",
+                self.time
+            )),
+        }
         Ok(())
     }
 
