@@ -1,0 +1,70 @@
+"""The runner's command line refuses bad input with exit status 2 and one line that names the
+argument, and takes typed values: Booleans and Enumerations as a user writes them."""
+
+import json
+import subprocess
+import sys
+
+import pytest
+
+from conftest import ROOT
+
+SCENARIO = "paper-with-observer"
+
+
+def runner(*arguments, results=None):
+    command = [sys.executable, "-m", "smc_cosim", "--scenario", SCENARIO, *arguments]
+    if results is not None:
+        command += ["--results", str(results)]
+    return subprocess.run(command, cwd=ROOT, capture_output=True, text=True, timeout=120)
+
+
+@pytest.mark.parametrize(
+    "arguments, named",
+    [
+        (["--set", "controller.use_observer=maybe"], "--set controller.use_observer"),
+        (["--set", "controller.c=abc"], "--set controller.c"),
+        (["--set", "controller.c=nan"], "--set controller.c"),
+        (["--set", "controller.cc=1"], "controller.c"),
+        (["--set", "plant.switching_law=sometimes"], "--set plant.switching_law"),
+        (["--set", "plant.switching_law=7"], "--set plant.switching_law"),
+        (["--set", "plant.mode_in=3"], "--set plant.mode_in"),
+        (["--set", "plant.theta=1"], "--set plant.theta"),
+        (["--set", "observer.c=1"], "--set"),
+        (["--step", "0"], "--step"),
+        (["--step", "-1"], "--step"),
+        (["--step", "nan"], "--step"),
+        (["--stop", "0"], "--stop"),
+        (["--stop", "inf"], "--stop"),
+        (["--step", "0.003"], "--step"),
+    ],
+)
+def test_a_bad_argument_exits_with_2_and_one_line_naming_it(arguments, named, tmp_path):
+    run = runner(*arguments, results=tmp_path)
+    assert run.returncode == 2, run.stderr
+    lines = run.stderr.strip().splitlines()
+    assert len(lines) == 1 and named in lines[0], run.stderr
+    assert "Traceback" not in run.stderr
+    assert not any(tmp_path.iterdir()), "nothing is written for a refused command"
+
+
+def test_an_unknown_name_gets_the_close_ones(tmp_path):
+    run = runner("--set", "plant.tua_D=3", results=tmp_path)
+    assert run.returncode == 2
+    assert "close names: plant.tau_D" in run.stderr
+
+
+@pytest.mark.parametrize("text, expected", [("False", False), ("0", False), ("TRUE", True), ("1", True)])
+def test_booleans_take_what_a_user_writes(text, expected, tmp_path):
+    run = runner("--set", f"controller.use_observer={text}", "--stop", "0.01", results=tmp_path)
+    assert run.returncode == 0, run.stderr
+    recorded = json.loads((tmp_path / SCENARIO / "scenario.json").read_text())
+    assert recorded["controller"]["use_observer"] is expected
+
+
+@pytest.mark.parametrize("text", ["random", "2"])
+def test_enumerations_take_an_item_name_or_number(text, tmp_path):
+    run = runner("--set", f"plant.switching_law={text}", "--stop", "2", results=tmp_path)
+    assert run.returncode == 0, run.stderr
+    metrics = json.loads((tmp_path / SCENARIO / "metrics.json").read_text())
+    assert metrics["steps"] == 2000
