@@ -16,6 +16,8 @@ the SSP's connections, and the master can reproduce it for comparisons.
 
 from __future__ import annotations
 
+import shutil
+
 import time as clock
 from ctypes import byref, c_double, c_int, c_int32, c_size_t, c_void_p
 from dataclasses import dataclass, field
@@ -201,10 +203,13 @@ class Slave:
 
     def free(self, terminate: bool = True) -> None:
         """Terminates only an initialized instance, so that a refused set-up is the error
-        the caller sees; freeing an instance is allowed in every state."""
+        the caller sees; freeing an instance is allowed in every state. The extracted
+        archive goes with it."""
         if terminate and self.initialized:
             self.fmu.terminate()
         self.fmu.freeInstance()
+        self.fmu.freeLibrary()
+        shutil.rmtree(self.directory, ignore_errors=True)
 
 
 @dataclass

@@ -189,3 +189,13 @@ def test_the_runner_writes_metrics_figures_and_the_summary(tmp_path):
     for figure in ("switching_signal", "tracking", "tracking_error", "control_input", "disturbance_estimate"):
         assert (written / f"{figure}.png").stat().st_size > 1000
     assert "| mode-1-with-observer |" in (tmp_path / "comparison" / "summary.md").read_text()
+
+
+def test_a_run_leaves_no_extracted_archive_behind():
+    from pathlib import Path
+
+    slave = master.Slave(master.PLANT_FMU, "plant")
+    directory = Path(slave.directory)
+    assert directory.is_dir()
+    slave.free(terminate=False)
+    assert not directory.exists()
