@@ -62,10 +62,12 @@ def case(request, tmp_path_factory) -> Case:
     return Case(model, start_values, inputs, run)
 
 
-def fmpy_with_fmi_sims_calls(model: str, start_values: dict, inputs: dict) -> dict[str, np.ndarray]:
+def fmpy_with_fmi_sims_calls(model: str, start_values: dict, inputs: dict,
+                             step_of=lambda k: H) -> dict[str, np.ndarray]:
     """The archive in fmpy's FMU2Slave, called as fmi-sim 0.7 calls it: start values and
-    inputs before fmi2SetupExperiment, the inputs again before each fmi2DoStep(k h, h), the
-    outputs read at the start and after each step."""
+    inputs before fmi2SetupExperiment, the inputs again before each fmi2DoStep(k h,
+    step_of(k)), the outputs read at the start and after each step. Its FMI 2.0 loop steps by
+    h; test_fmi_sim_fmi3.py passes the steps of its FMI 3.0 loop."""
     path = str(archive(model))
     description = read_model_description(path)
     variables = {v.name: v for v in description.modelVariables}
@@ -100,7 +102,7 @@ def fmpy_with_fmi_sims_calls(model: str, start_values: dict, inputs: dict) -> di
         rows = [read_outputs()]
         for k in range(STEPS):
             set_values(inputs)
-            slave.doStep(currentCommunicationPoint=k * H, communicationStepSize=H)
+            slave.doStep(currentCommunicationPoint=k * H, communicationStepSize=step_of(k))
             rows.append(read_outputs())
         slave.terminate()
     finally:

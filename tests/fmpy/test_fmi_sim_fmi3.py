@@ -19,18 +19,16 @@ fmi-sim's FMI 3.0 loop steps, and that one agrees bit for bit; fmi-sim's own FMI
 from __future__ import annotations
 
 import os
-import shutil
 import subprocess
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 import pytest
-from fmpy import extract, read_model_description
-from fmpy.fmi2 import FMU2Slave
 
 import fmi_sim
 from conftest import DIST, archive
+from test_fmi_sim import fmpy_with_fmi_sims_calls
 
 STOP = 20.0
 H = 1e-3
@@ -107,50 +105,8 @@ def case(request, tmp_path_factory) -> Case:
 
 def fmi2_with_fmi_sims_fmi3_calls(model: str, start_values: dict, inputs: dict) -> dict[str, np.ndarray]:
     """The FMI 2.0 archive in fmpy's FMU2Slave, called as fmi-sim 0.7 calls an FMI 3.0 one:
-    start values and inputs before initialization, the inputs again before each
-    fmi2DoStep(k h, (k + 1) h - k h), the outputs read at the start and after each step."""
-    path = str(archive(model))
-    description = read_model_description(path)
-    variables = {v.name: v for v in description.modelVariables}
-    outputs = [v for v in description.modelVariables if v.causality == "output"]
-    unzipped = extract(path)
-    slave = FMU2Slave(
-        guid=description.guid,
-        unzipDirectory=unzipped,
-        modelIdentifier=description.coSimulation.modelIdentifier,
-        instanceName="fmpy",
-    )
-
-    def set_values(values: dict) -> None:
-        for name, value in values.items():
-            variable = variables[name]
-            setter = {"Real": slave.setReal, "Boolean": slave.setBoolean}.get(variable.type, slave.setInteger)
-            setter([variable.valueReference], [value])
-
-    def read_outputs() -> list[float]:
-        return [
-            {"Real": slave.getReal, "Boolean": slave.getBoolean}.get(v.type, slave.getInteger)([v.valueReference])[0]
-            for v in outputs
-        ]
-
-    slave.instantiate()
-    try:
-        set_values(start_values)
-        set_values(inputs)
-        slave.setupExperiment(startTime=0.0, stopTime=STOP)
-        slave.enterInitializationMode()
-        slave.exitInitializationMode()
-        rows = [read_outputs()]
-        for k in range(STEPS):
-            set_values(inputs)
-            slave.doStep(currentCommunicationPoint=k * H, communicationStepSize=(k + 1) * H - k * H)
-            rows.append(read_outputs())
-        slave.terminate()
-    finally:
-        slave.freeInstance()  # unloads the library too
-        shutil.rmtree(unzipped, ignore_errors=True)
-    values = np.array(rows, dtype=float)
-    return {"time": np.arange(STEPS + 1) * H, **{v.name: values[:, i] for i, v in enumerate(outputs)}}
+    as test_fmi_sim.py calls it, but stepping by (k + 1) h - k h."""
+    return fmpy_with_fmi_sims_calls(model, start_values, inputs, step_of=lambda k: (k + 1) * H - k * H)
 
 
 def test_fmi_sim_prints_no_warning_or_error(case):
