@@ -52,7 +52,7 @@ def main():
             whole, peer_result = timed(lambda: paper(PEER))
             theirs["whole"].append(whole)
             theirs["loop"].append(peer_result.wall_seconds)
-            agreement = max(abs(a - b) for a, b in zip(result["theta"], peer_result["theta"]))
+            agreement = max(abs(a - b) for a, b in zip(result["theta"], peer_result["theta"], strict=True))
             assert agreement < 1e-9, f"the peer computes another run: theta differs by {agreement}"
     loop, whole = statistics.median(ours["loop"]), statistics.median(ours["whole"])
 

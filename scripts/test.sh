@@ -16,6 +16,8 @@ step "cargo fmt --check"
 cargo fmt --all -- --check
 step "cargo clippy"
 cargo clippy --workspace --all-targets --quiet -- -D warnings
+step "ruff check (the Python side, configured in pyproject.toml)"
+ruff check --quiet .
 
 package_fmus
 step "Closed-loop SSP (dist/ClosedLoop.ssp)"

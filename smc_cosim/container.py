@@ -32,7 +32,6 @@ from . import master
 from .topology import COMPONENTS, CONNECTIONS
 from .topology import FIXED_STEP as STEP
 
-
 OUTPUTS = (
     ("plant", "theta"),
     ("plant", "omega"),

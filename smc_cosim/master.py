@@ -17,13 +17,12 @@ the SSP's connections, and the master can reproduce it for comparisons.
 from __future__ import annotations
 
 import shutil
-
 import time as clock
-from ctypes import byref, c_double, c_int, c_int32, c_size_t, c_void_p
+from collections.abc import Callable
+from ctypes import byref, c_double, c_int, c_size_t, c_void_p
 from dataclasses import dataclass, field
 from functools import partial
 from pathlib import Path
-from typing import Callable
 
 import numpy as np
 from fmpy import extract, read_model_description
@@ -31,23 +30,13 @@ from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import FMU2Slave, fmi2True, fmi2ValueReference, fmi2Warning
 from fmpy.fmi3 import FMU3Slave, fmi3Boolean, fmi3Float64, fmi3True, fmi3Warning
 
-ROOT = Path(__file__).resolve().parents[1]
-DIST = ROOT / "dist"
-FMI_VERSIONS = (2, 3)
+from .locations import DIST, FMI_VERSIONS, ROOT, archive
+from .topology import COMPONENTS, CONNECTIONS
 
+__all__ = ["DIST", "FMI_VERSIONS", "ROOT", "archive", "run", "Result", "Slave"]
 
-def archive(model: str, fmi: int = 2) -> Path:
-    """Where the packager writes `model`'s archive for FMI `fmi`.0."""
-    if fmi not in FMI_VERSIONS:
-        raise ValueError(f"FMI {fmi}: choose one of {', '.join(map(str, FMI_VERSIONS))}")
-    return (DIST if fmi == 2 else DIST / f"fmi{fmi}") / f"{model}.fmu"
-
-
-PLANT_FMU = archive("SwitchedManipulator")
-CONTROLLER_FMU = archive("SmcDoController")
-
-# what each communication point records, in this order
-SIGNALS = ("time", "theta", "omega", "sigma", "f", "r", "u", "e", "e_dot", "s", "f_hat", "x_hat")
+PLANT_FMU = archive(COMPONENTS["plant"])
+CONTROLLER_FMU = archive(COMPONENTS["controller"])
 COUPLINGS = ("gauss-seidel", "jacobi")
 
 # the loop checks statuses against one threshold for both standards
@@ -61,12 +50,13 @@ class Fmi2:
     version = 2
     slave_class = FMU2Slave
     prefix = "fmi2"
-    # declared type -> (the name fmpy's accessors and the C functions carry, the Python type)
+    # declared type -> (the name fmpy's accessors and the C functions carry, the Python type,
+    # the C type as numpy's, for the loop's buffers)
     accessors = {
-        "Real": ("Real", float),
-        "Integer": ("Integer", int),
-        "Enumeration": ("Integer", int),
-        "Boolean": ("Boolean", bool),
+        "Real": ("Real", float, np.float64),
+        "Integer": ("Integer", int, np.int32),
+        "Enumeration": ("Integer", int, np.int32),
+        "Boolean": ("Boolean", bool, np.int32),
     }
     # fmi2GetReal(c, vr, nvr, value) passes no count of values
     counts_values = False
@@ -82,7 +72,16 @@ class Fmi2:
     def stepper(slave: Slave, step: float) -> Callable[[c_double], int]:
         function = _c_function(slave, "fmi2DoStep")
         h, no_prior_state = c_double(step), c_int(fmi2True)
-        return lambda t: function(t, h, no_prior_state)
+        return lambda t: function(c_double(t), h, no_prior_state)
+
+    @staticmethod
+    def plain_stepper(slave: Slave, step: float) -> Callable[[float], int]:
+        def do_step(t: float) -> int:
+            # fmpy raises on a failed step itself
+            slave.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=step)
+            return 0
+
+        return do_step
 
 
 class Fmi3:
@@ -93,10 +92,10 @@ class Fmi3:
     slave_class = FMU3Slave
     prefix = "fmi3"
     accessors = {
-        "Float64": ("Float64", float),
-        "Int32": ("Int32", int),
-        "Enumeration": ("Int64", int),
-        "Boolean": ("Boolean", bool),
+        "Float64": ("Float64", float, np.float64),
+        "Int32": ("Int32", int, np.int32),
+        "Enumeration": ("Int64", int, np.int64),
+        "Boolean": ("Boolean", bool, np.bool_),
     }
     # fmi3GetFloat64(instance, vr, nvr, values, nValues): arrays make the two counts differ
     counts_values = True
@@ -121,12 +120,23 @@ class Fmi3:
             byref(last_successful_time),
         )
 
-        def do_step(t: c_double) -> int:
-            status = function(t, *arguments)
+        def do_step(t: float) -> int:
+            status = function(c_double(t), *arguments)
             # a step that succeeds can still ask to end the run; a failed one is reported as such
             if status <= WARNING and terminate_simulation.value:
-                raise RuntimeError(f"{slave.name} asked to end the simulation in the step from t = {t.value}")
+                raise RuntimeError(f"{slave.name} asked to end the simulation in the step from t = {t}")
             return status
+
+        return do_step
+
+    @staticmethod
+    def plain_stepper(slave: Slave, step: float) -> Callable[[float], int]:
+        def do_step(t: float) -> int:
+            # fmpy raises on a failed step itself
+            _, terminate_simulation, _, _ = slave.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=step)
+            if terminate_simulation:
+                raise RuntimeError(f"{slave.name} asked to end the simulation in the step from t = {t}")
+            return 0
 
         return do_step
 
@@ -142,6 +152,7 @@ class Slave:
         if not path.is_file():
             raise FileNotFoundError(f"{path} is missing: run `cargo run --release -p fmu-package`")
         self.name = instance_name
+        self.path = path
         self.description = read_model_description(str(path))
         self.standard = STANDARDS.get(self.description.fmiMajorVersion)
         if self.standard is None:
@@ -165,6 +176,9 @@ class Slave:
         self.standard.initialize(self.fmu, start, stop, set_values)
         self.initialized = True
 
+    def names(self, causality: str) -> list[str]:
+        return [v.name for v in self.description.modelVariables if v.causality == causality]
+
     def vr(self, name: str) -> int:
         return self.variable(name).valueReference
 
@@ -175,8 +189,9 @@ class Slave:
             raise KeyError(f"{self.description.modelName} has no variable {name!r}; it has {known}")
         return variable
 
-    def accessor(self, name: str) -> tuple[str, type]:
-        """The suffix of the getter and setter of `name`, and the Python type of its values."""
+    def accessor(self, name: str) -> tuple[str, type, type]:
+        """The suffix of the getter and setter of `name`, the Python type of its values and
+        their C type, as numpy's."""
         kind = self.variable(name).type
         if kind not in self.standard.accessors:
             raise TypeError(f"{name} has type {kind}")
@@ -187,8 +202,17 @@ class Slave:
         return f"{self.standard.prefix}{verb}{self.accessor(name)[0]}"
 
     def get(self, name: str):
-        suffix, convert = self.accessor(name)
+        suffix, convert, _ = self.accessor(name)
         return convert(getattr(self.fmu, "get" + suffix)([self.vr(name)])[0])
+
+    def get_readable(self, name: str):
+        """The value of `name`, an Enumeration's as its item's name."""
+        value = self.get(name)
+        variable = self.variable(name)
+        if variable.type == "Enumeration":
+            items = {int(item.value): item.name for item in variable.declaredType.items}
+            return items.get(value, value)
+        return value
 
     def set(self, name: str, value) -> None:
         """Sets a variable by name; enumerations also take their item names."""
@@ -198,7 +222,7 @@ class Slave:
             if value not in items:
                 raise ValueError(f"{name} = {value!r}: the items are {', '.join(items)}")
             value = items[value]
-        suffix, convert = self.accessor(name)
+        suffix, convert, _ = self.accessor(name)
         getattr(self.fmu, "set" + suffix)([variable.valueReference], [convert(value)])
 
     def free(self, terminate: bool = True) -> None:
@@ -214,7 +238,9 @@ class Slave:
 
 @dataclass
 class Result:
-    """The recorded signals, one array each, sampled at the communication points."""
+    """The recorded signals, one array each, sampled at the communication points: `time`,
+    every output of every component under its own name (or `component.name` where two
+    components share one), and `r` = theta + e."""
 
     signals: dict[str, np.ndarray]
     steps: int
@@ -235,78 +261,204 @@ def run(
     coupling: str = "gauss-seidel",
     controller_fmu: Path | None = None,
     fmi: int = 2,
+    plant_fmu: Path | None = None,
+    fast: bool = True,
 ) -> Result:
-    """Runs the closed loop on the FMI `fmi`.0 archives and records every communication point
-    from start to stop; any controller archive with the same variable names, in either
-    standard, can stand in for SmcDoController."""
+    """Runs the closed loop of smc_cosim.topology on the FMI `fmi`.0 archives (or on the
+    archives given, in either standard) and records every output at every communication
+    point from start to stop. Any archives whose variables the topology's connections name
+    can stand in for the plant and the controller.
+
+    `fast` calls the loaded C functions with arguments converted once (see `_Exchange`);
+    otherwise every call goes through fmpy's own accessors, which gives the same numbers bit
+    for bit at several times the master's cost per step."""
     if coupling not in COUPLINGS:
         raise ValueError(f"coupling {coupling!r}: choose one of {', '.join(COUPLINGS)}")
-    plant_fmu = archive("SwitchedManipulator", fmi)
-    controller_fmu = controller_fmu or archive("SmcDoController", fmi)
-    plant_values = plant_values or {}
-    controller_values = controller_values or {}
+    archives = {
+        "plant": plant_fmu or archive(COMPONENTS["plant"], fmi),
+        "controller": controller_fmu or archive(COMPONENTS["controller"], fmi),
+    }
+    values = {"plant": plant_values or {}, "controller": controller_values or {}}
     steps = int(round((stop - start) / step))
     if steps <= 0 or abs(start + steps * step - stop) > 1e-9 * max(1.0, abs(stop)):
         raise ValueError(f"the run from {start} to {stop} is not a whole number of steps of {step}")
-    plant = Slave(plant_fmu, "plant")
-    controller = Slave(controller_fmu, "controller")
+    slaves: dict[str, Slave] = {}
     try:
-        plant.initialize(start, stop, plant_values)
-        controller.initialize(start, stop, controller_values)
-        # the gains in force, whether set here or left at the FMU's start values
-        effective = {name: controller.get(name) for name in ("c", "k_f", "use_observer")}
+        for name in COMPONENTS:
+            slaves[name] = Slave(archives[name], name)
+        for name, slave in slaves.items():
+            slave.initialize(start, stop, values[name])
+        # every parameter in force, whether set here or left at the archive's start value
+        effective = {
+            name: {p: slave.get_readable(p) for p in slave.names("parameter")} for name, slave in slaves.items()
+        }
+        exchange = _Exchange(slaves, fast)
         began = clock.perf_counter()
-        record = _loop(plant, controller, start, step, steps, coupling == "jacobi")
+        recorded = exchange.loop(start, step, steps, coupling == "jacobi")
         wall = clock.perf_counter() - began
     except BaseException:
         # an instance whose call failed is in state Error, where terminating is illegal:
-        # free both without it, so that the failure is the error the caller sees
-        plant.free(terminate=False)
-        controller.free(terminate=False)
+        # free every one without it, so that the failure is the error the caller sees
+        for slave in slaves.values():
+            slave.free(terminate=False)
         raise
-    plant.free()
-    controller.free()
+    for slave in slaves.values():
+        slave.free()
+    signals = {"time": start + np.arange(steps + 1) * step, **recorded}
+    if "r" not in signals and {"theta", "e"} <= signals.keys():
+        signals["r"] = signals["theta"] + signals["e"]
     settings = {
-        "plant": plant_values,
-        "controller": controller_values,
+        "plant": values["plant"],
+        "controller": values["controller"],
         "step": step,
         "stop": stop,
         "coupling": coupling,
-        "fmi_version": plant.description.fmiVersion,
-        "controller_gains": effective,
+        "fmi_version": slaves["plant"].description.fmiVersion,
+        "archives": {name: str(path) for name, path in archives.items()},
+        "effective": effective,
     }
-    return Result(dict(zip(SIGNALS, record.T)), steps, stop, wall, settings)
+    return Result(signals, steps, stop, wall, settings)
 
 
-# the values that cross the connections each step, in one buffer that the FMUs read and write
-# in place: a getter writes a run of it, the setter downstream reads the start of that run
-EXCHANGED = ("theta", "omega", "f", "u", "e", "e_dot", "s", "f_hat", "x_hat")
+@dataclass
+class _Outputs:
+    """The outputs of one type of one slave: one getter call writes them all into `values`."""
+
+    slave: Slave
+    names: list[str]
+    values: np.ndarray
+
+    def index(self, name: str) -> int:
+        return self.names.index(name)
 
 
 class _Exchange:
-    """The loop's FMI calls with their arguments converted to C values once.
+    """The loop's FMI calls, built once from the topology, in one of two forms.
 
-    fmpy's getReal and friends allocate two ctypes arrays and a list per call, and the
-    prototypes behind them convert every argument again; at 8 calls per step that was most of
-    the master's own cost. Here each call is a ``functools.partial`` of the same C function of
-    the same loaded library, taken as a function object of its own (``dll[name]`` is a new
-    one, so fmpy's keep their prototypes), with arguments that are already C values: a
-    component pointer, value references, a size and a pointer into the exchange buffer."""
+    The fast form calls the C functions directly. fmpy's getReal and friends allocate two
+    ctypes arrays and a list per call, and the prototypes behind them convert every argument
+    again; at 6 calls per step that was most of the master's own cost. Here each call is a
+    ``functools.partial`` of the same C function of the same loaded library, taken as a
+    function object of its own (``dll[name]`` is a new one, so fmpy's keep their
+    prototypes), with arguments that are already C values: a component pointer, value
+    references, a size and a pointer into a buffer. Each getter writes one slave's outputs of
+    one type into a buffer of their own; each setter reads the run of a buffer that its
+    connections' outputs occupy.
 
-    def __init__(self):
-        self.reals = np.zeros(len(EXCHANGED))
-        # fmi2Integer and fmi3Int32 alike
-        self.mode = (c_int32 * 1)()
+    The plain form makes the same calls through fmpy's accessors, with lists."""
 
-    def real(self, slave: Slave, verb: str, variables: tuple[str, ...]):
-        """Gets or sets `variables`, which sit in this order in the buffer."""
-        first = EXCHANGED.index(variables[0])
-        assert EXCHANGED[first:first + len(variables)] == variables
-        pointer = c_void_p(self.reals.ctypes.data + first * self.reals.itemsize)
-        return _call(slave, verb, variables, pointer)
+    def __init__(self, slaves: dict[str, Slave], fast: bool):
+        self.slaves = slaves
+        self.fast = fast
+        self.outputs: dict[tuple[str, str], _Outputs] = {}
+        for component, slave in slaves.items():
+            by_type: dict[str, list[str]] = {}
+            for name in slave.names("output"):
+                by_type.setdefault(slave.accessor(name)[0], []).append(name)
+            for suffix, names in by_type.items():
+                dtype = slave.accessor(names[0])[2]
+                self.outputs[component, suffix] = _Outputs(slave, names, np.zeros(len(names), dtype=dtype))
 
-    def sigma(self, slave: Slave, verb: str):
-        return _call(slave, verb, ("sigma",), self.mode)
+    def getter(self, outputs: _Outputs) -> tuple[str, Callable[[], int]]:
+        slave = outputs.slave
+        if self.fast:
+            return _c_call(slave, "Get", outputs.names, c_void_p(outputs.values.ctypes.data))
+        get = getattr(slave.fmu, "get" + slave.accessor(outputs.names[0])[0])
+        references = [slave.vr(name) for name in outputs.names]
+
+        def call() -> int:
+            outputs.values[:] = get(references)
+            return 0
+
+        return f"{slave.standard.prefix}Get{slave.accessor(outputs.names[0])[0]}", call
+
+    def setter(self, source: _Outputs, first: int, target: Slave, inputs: list[str]) -> tuple[str, Callable[[], int]]:
+        """Sets `inputs` of `target` from source.values[first:first + len(inputs)]."""
+        values = source.values
+        if self.fast:
+            pointer = c_void_p(values.ctypes.data + first * values.itemsize)
+            return _c_call(target, "Set", inputs, pointer)
+        suffix, convert, _ = target.accessor(inputs[0])
+        set_ = getattr(target.fmu, "set" + suffix)
+        references = [target.vr(name) for name in inputs]
+        last = first + len(inputs)
+
+        def call() -> int:
+            set_(references, [convert(value) for value in values[first:last]])
+            return 0
+
+        return f"{target.standard.prefix}Set{suffix}", call
+
+    def setters(self, connections) -> list[tuple[str, Callable[[], int]]]:
+        """One setter per run of connections from consecutive outputs of one buffer to
+        inputs of one type of one slave."""
+        runs: list[tuple[_Outputs, int, Slave, list[str]]] = []
+        for source, output, target, input_ in connections:
+            slave, target_slave = self.slaves[source], self.slaves[target]
+            suffix = slave.accessor(output)[0]
+            if target_slave.accessor(input_)[0] != suffix:
+                raise TypeError(f"{source}.{output} ({suffix}) cannot feed {target}.{input_} "
+                                f"({target_slave.accessor(input_)[0]})")
+            buffer = self.outputs[source, suffix]
+            index = buffer.index(output)
+            if runs and runs[-1][0] is buffer and runs[-1][2] is target_slave \
+                    and runs[-1][1] + len(runs[-1][3]) == index:
+                runs[-1][3].append(input_)
+            else:
+                runs.append((buffer, index, target_slave, [input_]))
+        return [self.setter(*run) for run in runs]
+
+    def calls(self, jacobi: bool) -> list[tuple[str, Callable[[], int]]]:
+        """Gauss-Seidel: in the topology's order, each slave gets the inputs that slaves
+        before it feed, then gives its outputs; the inputs fed from later slaves (u) are set
+        last, before the steps. Jacobi: every output, then every input."""
+        order = list(COMPONENTS)
+        getters = {c: [self.getter(o) for (s, _), o in self.outputs.items() if s == c] for c in order}
+        if jacobi:
+            return [g for c in order for g in getters[c]] + self.setters(CONNECTIONS)
+        calls = []
+        for c in order:
+            calls += self.setters([k for k in CONNECTIONS if k[2] == c and order.index(k[0]) < order.index(c)])
+            calls += getters[c]
+        return calls + self.setters([k for k in CONNECTIONS if order.index(k[0]) >= order.index(k[2])])
+
+    def loop(self, start: float, step: float, steps: int, jacobi: bool) -> dict[str, np.ndarray]:
+        calls = self.calls(jacobi)
+        stepper = "stepper" if self.fast else "plain_stepper"
+        do_steps = [
+            (f"{slave.standard.prefix}DoStep", getattr(slave.standard, stepper)(slave, step))
+            for slave in self.slaves.values()
+        ]
+        buffers = list(self.outputs.values())
+        records = [np.empty((steps + 1, len(b.names)), dtype=b.values.dtype) for b in buffers]
+        for k in range(steps + 1):
+            for name, call in calls:
+                status = call()
+                if status > WARNING:
+                    raise FMICallException(function=name, status=status)
+            for buffer, record in zip(buffers, records, strict=True):
+                record[k] = buffer.values
+            if k < steps:
+                t = start + k * step
+                for name, do_step in do_steps:
+                    status = do_step(t)
+                    if status > WARNING:
+                        raise FMICallException(function=name, status=status)
+        return self.signals(buffers, records)
+
+    def signals(self, buffers: list[_Outputs], records: list[np.ndarray]) -> dict[str, np.ndarray]:
+        """Each output's record under its own name, or `component.name` where two components
+        share it; integers and Booleans as floats, as a time series holds them."""
+        owners: dict[str, list[str]] = {}
+        for (component, _), buffer in self.outputs.items():
+            for name in buffer.names:
+                owners.setdefault(name, []).append(component)
+        signals = {}
+        for ((component, _), buffer), record in zip(self.outputs.items(), records, strict=True):
+            for name, column in zip(buffer.names, record.T, strict=True):
+                key = name if len(owners[name]) == 1 else f"{component}.{name}"
+                signals[key] = column.astype(float)
+        return signals
 
 
 def _c_function(slave: Slave, name: str):
@@ -316,52 +468,10 @@ def _c_function(slave: Slave, name: str):
     return partial(function, c_void_p(slave.fmu.component))
 
 
-def _call(slave: Slave, verb: str, variables: tuple[str, ...], values):
+def _c_call(slave: Slave, verb: str, variables: list[str], values) -> tuple[str, Callable[[], int]]:
     name = slave.c_function_name(verb, variables[0])
     assert all(slave.c_function_name(verb, v) == name for v in variables), variables
     references = (fmi2ValueReference * len(variables))(*(slave.vr(v) for v in variables))
     count = c_size_t(len(variables))
     arguments = (references, count, values, count) if slave.standard.counts_values else (references, count, values)
     return name, partial(_c_function(slave, name), *arguments)
-
-
-def _loop(plant: Slave, controller: Slave, start: float, step: float, steps: int, jacobi: bool) -> np.ndarray:
-    exchange = _Exchange()
-    get_measured = exchange.real(plant, "Get", ("theta", "omega", "f"))
-    get_mode = exchange.sigma(plant, "Get")
-    set_measured = exchange.real(controller, "Set", ("theta", "omega"))
-    set_mode = exchange.sigma(controller, "Set")
-    get_control = exchange.real(controller, "Get", ("u", "e", "e_dot", "s", "f_hat", "x_hat"))
-    set_control = exchange.real(plant, "Set", ("u",))
-    if jacobi:
-        calls = (get_measured, get_mode, get_control, set_measured, set_mode, set_control)
-    else:
-        calls = (get_measured, get_mode, set_measured, set_mode, get_control, set_control)
-    do_steps = [
-        (f"{slave.standard.prefix}DoStep", slave.standard.stepper(slave, step)) for slave in (plant, controller)
-    ]
-
-    record = np.empty((steps + 1, len(EXCHANGED)))
-    modes = np.empty(steps + 1, dtype=np.int32)
-    exchanged, mode = exchange.reals, exchange.mode
-    for k in range(steps + 1):
-        for name, call in calls:
-            status = call()
-            if status > WARNING:
-                raise FMICallException(function=name, status=status)
-        record[k] = exchanged
-        modes[k] = mode[0]
-        if k < steps:
-            t = c_double(start + k * step)
-            for name, do_step in do_steps:
-                status = do_step(t)
-                if status > WARNING:
-                    raise FMICallException(function=name, status=status)
-    column = dict(zip(EXCHANGED, record.T))
-    signals = {
-        "time": start + np.arange(steps + 1) * step,
-        "sigma": modes.astype(float),
-        "r": column["theta"] + column["e"],
-        **column,
-    }
-    return np.column_stack([signals[name] for name in SIGNALS])

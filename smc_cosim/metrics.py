@@ -1,4 +1,5 @@
-"""The per-scenario metrics written to results/<scenario>/metrics.json."""
+"""The per-scenario metrics written to results/<scenario>/metrics.json: every number the
+comparison's summary shows."""
 
 from __future__ import annotations
 
@@ -9,9 +10,13 @@ from .master import Result
 METRIC_KEYS = (
     "rms_e_after_2s",
     "max_abs_e_after_2s",
+    "max_abs_e_after_10s",
     "u_total_variation_per_s",
     "max_abs_u",
     "rms_f_error_after_2s",
+    "sliding_condition_failing_after_2s",
+    "max_unmatched_disturbance_after_2s",
+    "switches",
     "steps",
     "wall_seconds",
 )
@@ -27,33 +32,30 @@ def _max_abs(values: np.ndarray) -> float | None:
 
 
 def metrics(result: Result) -> dict:
+    """Tracking, control effort and the observer's error, and what explains them: the steady
+    error, and how often the sliding condition of eq. (12), k_f > |f - f_hat| (f_hat taken as
+    0 when the law does not use it), fails. The last two need a controller with `k_f` and
+    `use_observer`; with another they are None."""
     t, e, u = result["time"], result["e"], result["u"]
     late = t >= 2.0
-    f_error = result["f"] - result["f_hat"]
+    controller = result.settings.get("effective", {}).get("controller", {})
+    sliding_failing = unmatched_max = None
+    if {"k_f", "use_observer"} <= controller.keys():
+        f_hat_used = result["f_hat"] if controller["use_observer"] else 0.0
+        unmatched = np.abs(result["f"] - f_hat_used)[late]
+        if unmatched.size:
+            sliding_failing = float(np.mean(unmatched >= controller["k_f"]))
+            unmatched_max = float(np.max(unmatched))
     return {
         "rms_e_after_2s": _rms(e[late]),
         "max_abs_e_after_2s": _max_abs(e[late]),
+        "max_abs_e_after_10s": _max_abs(e[t >= 10.0]),
         "u_total_variation_per_s": float(np.sum(np.abs(np.diff(u))) / result.stop),
         "max_abs_u": _max_abs(u),
-        "rms_f_error_after_2s": _rms(f_error[late]),
+        "rms_f_error_after_2s": _rms((result["f"] - result["f_hat"])[late]),
+        "sliding_condition_failing_after_2s": sliding_failing,
+        "max_unmatched_disturbance_after_2s": unmatched_max,
+        "switches": int(np.count_nonzero(np.diff(result["sigma"]))),
         "steps": int(result.steps),
         "wall_seconds": float(result.wall_seconds),
-    }
-
-
-def diagnostics(result: Result) -> dict:
-    """What explains the metrics: the steady error, and how often the sliding condition of
-    eq. (12), k_f > |f - f_hat| (f_hat taken as 0 when the law does not use it), fails."""
-    t = result["time"]
-    gains = result.settings["controller_gains"]
-    f_hat_used = result["f_hat"] if gains["use_observer"] else 0.0
-    unmatched = np.abs(result["f"] - f_hat_used)
-    late = t >= 2.0
-    return {
-        "max_abs_e_after_10s": _max_abs(result["e"][t >= 10.0]),
-        "sliding_condition_failing_after_2s": (
-            float(np.mean(unmatched[late] >= gains["k_f"])) if late.any() else None
-        ),
-        "max_unmatched_disturbance_after_2s": _max_abs(unmatched[late]),
-        "switches": int(np.count_nonzero(np.diff(result["sigma"]))),
     }

@@ -29,7 +29,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .master import ROOT
+from .locations import DIST, ROOT
 from .ssp import COMPONENTS, SSP, STEP
 from .topology import CONNECTIONS
 
@@ -166,7 +166,7 @@ def run_ssp(path: Path = SSP, stop: float = 20.0, folder: Path = OMSIMULATOR) ->
 
 def _archives(fmi: int) -> Path:
     """Where the archives of FMI `fmi` are: dist/, or dist/fmi3/ under the same names."""
-    return ROOT / "dist" if fmi == 2 else ROOT / "dist" / "fmi3"
+    return DIST if fmi == 2 else DIST / "fmi3"
 
 
 def run_lua(step: float = STEP, stop: float = 20.0, folder: Path = OMSIMULATOR) -> Run:

@@ -6,9 +6,9 @@ import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from .master import ROOT
+from .locations import SCENARIO_FILE
 
-SCENARIO_FILE = ROOT / "scenarios" / "paper.toml"
+__all__ = ["SCENARIO_FILE", "Scenario", "load"]
 
 
 @dataclass
@@ -20,6 +20,8 @@ class Scenario:
     stop: float = 20.0
     plant: dict = field(default_factory=dict)
     controller: dict = field(default_factory=dict)
+    # figure file stem (as smc_cosim.figures writes them) -> the paper's figure number
+    paper_figures: dict = field(default_factory=dict)
 
 
 def load(path: Path = SCENARIO_FILE) -> dict[str, Scenario]:
@@ -27,7 +29,7 @@ def load(path: Path = SCENARIO_FILE) -> dict[str, Scenario]:
         table = tomllib.load(f)
     scenarios = {}
     for name, entry in table.items():
-        unknown = set(entry) - {"version", "description", "step", "stop", "plant", "controller"}
+        unknown = set(entry) - {"version", "description", "step", "stop", "plant", "controller", "paper_figures"}
         if unknown:
             raise ValueError(f"{path}: scenario {name} has unknown keys {sorted(unknown)}")
         scenarios[name] = Scenario(name=name, **entry)

@@ -24,14 +24,14 @@ from unittest import mock
 import numpy as np
 from fmpy import read_model_description
 
-from .master import ROOT
 from . import topology
+from .locations import DIST, ROOT, archive
 
-SSP = ROOT / "dist" / "ClosedLoop.ssp"
+SSP = DIST / "ClosedLoop.ssp"
 # the communication step of the SSD's fixed-step master (OMSimulator's annotation)
 STEP = topology.FIXED_STEP
 CONNECTIONS = topology.CONNECTIONS
-COMPONENTS = {name: ROOT / "dist" / f"{model}.fmu" for name, model in topology.COMPONENTS.items()}
+COMPONENTS = {name: archive(model) for name, model in topology.COMPONENTS.items()}
 CONNECTOR_TYPES = {"theta": "Real", "omega": "Real", "u": "Real", "sigma": "Integer"}
 # the name of every component's parameter set, the name an ecos user passes to init()
 PARAMETER_SET = "initialValues"

@@ -5,10 +5,8 @@ composes from it), the fmpy master's checks and the SSP."""
 from __future__ import annotations
 
 import tomllib
-from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[1]
-TOPOLOGY = ROOT / "modelDescription" / "ClosedLoop.toml"
+from .locations import TOPOLOGY
 
 with TOPOLOGY.open("rb") as _file:
     _topology = tomllib.load(_file)

@@ -14,6 +14,7 @@ load commands are in the slice's byte order (little-endian for x86_64 and arm64)
 from __future__ import annotations
 
 import hashlib
+import itertools
 import struct
 from dataclasses import dataclass, field
 
@@ -147,7 +148,7 @@ def fat_slices(data: bytes) -> list[FatSlice]:
             raise MachOError(f"slice {piece.architecture} at {offset:#x} is not aligned to 2^{align}")
         slices.append(piece)
     ordered = sorted(slices, key=lambda s: s.offset)
-    for first, second in zip(ordered, ordered[1:]):
+    for first, second in itertools.pairwise(ordered):
         if first.offset + first.size > second.offset:
             raise MachOError(f"slices {first.architecture} and {second.architecture} overlap")
     return slices

@@ -4,11 +4,10 @@ the Linux binary's exported symbols (test_platforms.py checks every platform's b
 import subprocess
 import zipfile
 
-from fmpy import read_model_description
-from fmpy.validation import validate_fmu
-
 from conftest import PLATFORMS, ROOT, archive
 from exports import EXPORTED_FUNCTIONS
+from fmpy import read_model_description
+from fmpy.validation import validate_fmu
 
 
 def extracted_binary(model, tmp_path):

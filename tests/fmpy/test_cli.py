@@ -6,7 +6,6 @@ import subprocess
 import sys
 
 import pytest
-
 from conftest import ROOT
 
 SCENARIO = "paper-with-observer"
@@ -17,6 +16,12 @@ def runner(*arguments, results=None):
     if results is not None:
         command += ["--results", str(results)]
     return subprocess.run(command, cwd=ROOT, capture_output=True, text=True, timeout=120)
+
+
+def the_run(results):
+    """The one run folder a command wrote beside comparison/."""
+    (folder,) = [f for f in results.iterdir() if f.name != "comparison"]
+    return folder
 
 
 @pytest.mark.parametrize(
@@ -58,13 +63,16 @@ def test_an_unknown_name_gets_the_close_ones(tmp_path):
 def test_booleans_take_what_a_user_writes(text, expected, tmp_path):
     run = runner("--set", f"controller.use_observer={text}", "--stop", "0.01", results=tmp_path)
     assert run.returncode == 0, run.stderr
-    recorded = json.loads((tmp_path / SCENARIO / "scenario.json").read_text())
+    recorded = json.loads((the_run(tmp_path) / "scenario.json").read_text())
     assert recorded["controller"]["use_observer"] is expected
+    assert recorded["effective"]["controller"]["use_observer"] is expected
 
 
 @pytest.mark.parametrize("text", ["random", "2"])
 def test_enumerations_take_an_item_name_or_number(text, tmp_path):
     run = runner("--set", f"plant.switching_law={text}", "--stop", "2", results=tmp_path)
     assert run.returncode == 0, run.stderr
-    metrics = json.loads((tmp_path / SCENARIO / "metrics.json").read_text())
+    metrics = json.loads((the_run(tmp_path) / "metrics.json").read_text())
     assert metrics["steps"] == 2000
+    recorded = json.loads((the_run(tmp_path) / "scenario.json").read_text())
+    assert recorded["effective"]["plant"]["switching_law"] == "random"

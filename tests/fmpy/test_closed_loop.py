@@ -3,11 +3,11 @@ paper's claims and against an independent monolithic simulation (monolithic.py).
 
 import functools
 
+import monolithic
 import numpy as np
 import pytest
 from fmpy.fmi1 import FMICallException
 
-import monolithic
 from smc_cosim import master, scenarios
 from smc_cosim.metrics import METRIC_KEYS, metrics
 
@@ -172,23 +172,41 @@ def test_fmpys_own_container_of_the_two_archives_runs_the_masters_loop(tmp_path)
     assert np.max(np.abs(result["plant.theta"] - run("paper-with-observer")["theta"])) < 1e-9
 
 
-def test_the_runner_writes_metrics_figures_and_the_summary(tmp_path):
+def test_the_runner_writes_metrics_time_series_figures_and_a_summary_of_every_run(tmp_path):
     import json
     import subprocess
     import sys
 
-    subprocess.run(
-        [sys.executable, "-m", "smc_cosim", "--scenario", "mode-1-with-observer", "--stop", "1",
-         "--set", "controller.k_f=0.5", "--results", str(tmp_path)],
-        check=True, capture_output=True, cwd=master.ROOT,
-    )
-    written = tmp_path / "mode-1-with-observer"
-    assert tuple(json.loads((written / "metrics.json").read_text())) == METRIC_KEYS
+    from smc_cosim.cli import read_time_series
+
+    def runner(*arguments):
+        subprocess.run([sys.executable, "-m", "smc_cosim", "--results", str(tmp_path), *arguments],
+                       check=True, capture_output=True, cwd=master.ROOT)
+
+    runner("--scenario", "mode-1-with-observer", "--stop", "1", "--set", "controller.k_f=0.5")
+    # the overrides name the run, which leaves the scenario's own results alone
+    name = "mode-1-with-observer+controller.k_f=0.5+stop=1.0"
+    written = tmp_path / name
+    summary = json.loads((written / "metrics.json").read_text())
+    assert tuple(summary) == METRIC_KEYS
     settings = json.loads((written / "scenario.json").read_text())
-    assert settings["version"] == 1 and settings["controller_gains"]["k_f"] == 0.5
+    assert (settings["scenario"], settings["version"]) == ("mode-1-with-observer", 1)
+    assert settings["overrides"] == {"controller.k_f": 0.5, "stop": 1.0}
+    assert settings["effective"]["controller"]["k_f"] == 0.5
     for figure in ("switching_signal", "tracking", "tracking_error", "control_input", "disturbance_estimate"):
         assert (written / f"{figure}.png").stat().st_size > 1000
-    assert "| mode-1-with-observer |" in (tmp_path / "comparison" / "summary.md").read_text()
+    # the time series reads back to the run's own doubles, and holds every signal
+    scenario = SCENARIOS["mode-1-with-observer"]
+    again = master.run(scenario.plant, {**scenario.controller, "k_f": 0.5}, stop=1.0)
+    series = read_time_series(written / "timeseries.csv")
+    assert series.keys() == again.signals.keys()
+    for signal, values in again.signals.items():
+        assert np.array_equal(series[signal], values), signal
+    assert metrics(again) | {"wall_seconds": None} == summary | {"wall_seconds": None}
+    # a later run of another scenario keeps the first in the comparison
+    runner("--scenario", "mode-1-without-observer", "--stop", "1")
+    table = (tmp_path / "comparison" / "summary.md").read_text()
+    assert f"| {name} |" in table and "| mode-1-without-observer+stop=1.0 |" in table
 
 
 def test_a_run_leaves_no_extracted_archive_behind():

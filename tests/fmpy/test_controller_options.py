@@ -4,12 +4,13 @@ monolithic simulation (monolithic.py) written from the issue's semantics: the pa
 over 20 s at h = 1 ms with periodic switching, tau_D = 2 s."""
 
 import functools
+
+import monolithic
 import numpy as np
 import pytest
 from fmpy import read_model_description
 from fmpy.fmi1 import FMICallException
 
-import monolithic
 from smc_cosim import master
 
 STEP, STOP = 1e-3, 20.0
@@ -245,8 +246,10 @@ def test_the_measured_observer_start_removes_the_start_up_peak_of_f_hat():
     # without disturbance f_hat's true value is 0: started at x_hat = 0 against e'(0) = 1,
     # the observer reads the innovation as a disturbance of several rad/s2
     start_up = cosimulation(WITH_OBSERVER)["time"] <= 0.1
-    peak = {init: np.max(np.abs(cosimulation({**WITH_OBSERVER, "observer_init": init}, NO_DISTURBANCE)["f_hat"][start_up]))
-            for init in monolithic.OBSERVER_INITS}
+    peak = {
+        init: np.max(np.abs(cosimulation({**WITH_OBSERVER, "observer_init": init}, NO_DISTURBANCE)["f_hat"][start_up]))
+        for init in monolithic.OBSERVER_INITS
+    }
     assert peak["zero"] > 1.0
     assert peak["measured"] < peak["zero"] / 100
 

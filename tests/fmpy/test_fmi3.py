@@ -77,7 +77,8 @@ def test_the_loop_through_fmu3slave_gives_the_fmi2_loops_theta_bit_for_bit(name,
     assert (fmi2.settings["fmi_version"], fmi3.settings["fmi_version"]) == ("2.0", "3.0")
     assert fmi3.steps == 20_000 and fmi3.settings["step"] == 1e-3
     assert same_bits(fmi3["theta"], fmi2["theta"])
-    for signal in master.SIGNALS:
+    assert fmi3.signals.keys() == fmi2.signals.keys()
+    for signal in fmi2.signals:
         assert same_bits(fmi3[signal], fmi2[signal]), signal
     # the switching law reached the plant (through Int64 in FMI 3.0), and the loop tracks sin t
     assert switches(fmi3["sigma"]) == expected_switches
@@ -223,15 +224,19 @@ def test_the_runner_takes_fmi_3_and_checks_its_metrics_against_the_fmi2_runs(tmp
             capture_output=True, text=True, cwd=master.ROOT,
         )
 
-    from smc_cosim.__main__ import RESULTS, default_results
+    from smc_cosim.cli import RESULTS, default_results
 
     assert (default_results(2), default_results(3)) == (RESULTS, RESULTS / "fmi3")
     assert runner(2, tmp_path / "fmi2").returncode == 0
     same = runner(3, tmp_path / "fmi3", "--expect-metrics", str(tmp_path / "fmi2"))
     assert same.returncode == 0, same.stderr
-    settings = json.loads((tmp_path / "fmi3" / "paper-with-observer" / "scenario.json").read_text())
+    name = "paper-with-observer+stop=2.0"
+    settings = json.loads((tmp_path / "fmi3" / name / "scenario.json").read_text())
     assert settings["fmi_version"] == "3.0"
-    other = runner(3, tmp_path / "other", "--set", "controller.k_f=0.3",
-                   "--expect-metrics", str(tmp_path / "fmi2"))
+    # a metric that differs is named
+    written = tmp_path / "fmi2" / name / "metrics.json"
+    metrics = json.loads(written.read_text())
+    written.write_text(json.dumps({**metrics, "u_total_variation_per_s": 1.0}))
+    other = runner(3, tmp_path / "other", "--expect-metrics", str(tmp_path / "fmi2"))
     assert other.returncode != 0
-    assert "paper-with-observer: u_total_variation_per_s = " in other.stderr
+    assert f"{name}: u_total_variation_per_s = " in other.stderr

@@ -19,12 +19,11 @@ from pathlib import Path
 from xml.etree import ElementTree
 
 import fmpy
+import macho
 import pytest
+from conftest import ARCHIVES, DIST, PLATFORMS
 from fmpy import read_model_description
 from fmpy.validation import validate_fmu
-
-import macho
-from conftest import ARCHIVES, DIST, PLATFORMS
 
 OUT = Path(os.environ.get("FMU_PACKAGE_OUT", DIST))
 PACKAGED_PLATFORMS = os.environ.get("FMU_PACKAGE_PLATFORMS", " ".join(PLATFORMS)).split()
@@ -57,7 +56,7 @@ def derived_token(xml: str) -> str:
     blanked, count = re.subn(r'instantiationToken="[^"]*"', 'instantiationToken=""', xml, count=1)
     assert count == 1, "no instantiationToken attribute"
     digest = hashlib.sha256(blanked.encode()).hexdigest()[:32]
-    return "{%s-%s-%s-%s-%s}" % (digest[:8], digest[8:12], digest[12:16], digest[16:20], digest[20:])
+    return "{" + "-".join((digest[:8], digest[8:12], digest[12:16], digest[16:20], digest[20:])) + "}"
 
 
 class Page(HTMLParser):
@@ -156,7 +155,7 @@ def test_description_lists_the_fmi2_archives_variables_with_fmi3_types(any_archi
     assert [(v.name, v.valueReference) for v in fmi3.modelVariables] == [
         (v.name, v.valueReference) for v in fmi2.modelVariables
     ]
-    for old, new in zip(fmi2.modelVariables, fmi3.modelVariables):
+    for old, new in zip(fmi2.modelVariables, fmi3.modelVariables, strict=True):
         assert new.type == FMI2_TO_FMI3_TYPES[old.type], old.name
         assert (new.causality, new.variability, new.initial, new.start, unit(new)) == (
             old.causality, old.variability, old.initial, old.start, unit(old)), old.name

@@ -13,13 +13,13 @@ from __future__ import annotations
 import shutil
 from dataclasses import dataclass
 
+import fmi_sim
 import numpy as np
 import pytest
+from conftest import DIST, archive
 from fmpy import extract, read_model_description, simulate_fmu
 from fmpy.fmi2 import FMU2Slave
 
-import fmi_sim
-from conftest import DIST, archive
 from smc_cosim import master
 
 STOP = 20.0

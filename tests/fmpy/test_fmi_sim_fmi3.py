@@ -23,10 +23,9 @@ import subprocess
 from dataclasses import dataclass
 from pathlib import Path
 
+import fmi_sim
 import numpy as np
 import pytest
-
-import fmi_sim
 from conftest import DIST, archive
 from test_fmi_sim import fmpy_with_fmi_sims_calls
 

@@ -9,8 +9,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-
 from conftest import ARCHIVES, DIST, archive
+
 from smc_cosim import master, ssp
 
 

@@ -7,9 +7,8 @@ import subprocess
 import zipfile
 
 import pytest
-from fmpy import read_model_description
-
 from conftest import ARCHIVES, DIST, ROOT, archive
+from fmpy import read_model_description
 
 # standard: (host source, archive folder, binary folder, the description's token attribute)
 STANDARDS = {

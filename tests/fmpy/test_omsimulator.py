@@ -13,8 +13,8 @@ import zipfile
 
 import numpy as np
 import pytest
-
 from conftest import ROOT
+
 from smc_cosim import master, omsimulator, ssp
 
 # prebuilt beside the checkout (it installs from no registry); like every other importer

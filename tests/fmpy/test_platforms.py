@@ -21,14 +21,12 @@ import time
 import zipfile
 from pathlib import Path
 
+import macho
 import numpy as np
 import pytest
-from fmpy import read_model_description
-
-import macho
 from conftest import ARCHIVES, MODELS, PLATFORMS, ROOT, archive
 from exports import EXPORTED_FUNCTIONS
-
+from fmpy import read_model_description
 
 # glibc 2.17 (CentOS 7, the manylinux2014 baseline) is the oldest the .so must load on; before
 # 2.34 glibc split libdl, libpthread and librt from libc, so a build linked against 2.17

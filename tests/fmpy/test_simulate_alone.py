@@ -3,9 +3,8 @@ worked out here by hand."""
 
 import numpy as np
 import pytest
-from fmpy import simulate_fmu
-
 from conftest import archive
+from fmpy import simulate_fmu
 
 H = 1e-3
 
