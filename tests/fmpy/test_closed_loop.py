@@ -217,3 +217,15 @@ def test_a_run_leaves_no_extracted_archive_behind():
     assert directory.is_dir()
     slave.free(terminate=False)
     assert not directory.exists()
+
+
+@pytest.mark.parametrize("fmi", [2, 3])
+@pytest.mark.parametrize("coupling", master.COUPLINGS)
+def test_the_plain_fmpy_path_gives_the_fast_paths_numbers_bit_for_bit(fmi, coupling):
+    values = ({"switching_law": "random", "tau_a": 0.5, "seed": 3}, {"u_max": 1.0})
+    fast = master.run(*values, stop=4.0, coupling=coupling, fmi=fmi)
+    plain = master.run(*values, stop=4.0, coupling=coupling, fmi=fmi, fast=False)
+    assert plain.signals.keys() == fast.signals.keys()
+    for signal in fast.signals:
+        assert np.array_equal(plain[signal], fast[signal]), signal
+    assert np.count_nonzero(np.diff(fast["sigma"])) > 3 and fast["u_saturated"].any()

@@ -76,51 +76,15 @@ def assert_agrees(result, expected) -> dict:
     return differences
 
 
-@functools.cache
-def _limiter_outputs(controller: tuple, plant: tuple) -> dict:
-    """The master's Gauss-Seidel loop once more, through fmpy's accessors, recording the
-    controller's outputs the master does not record: u_demand and u_saturated."""
-    steps = int(round(STOP / STEP))
-    plant_fmu = master.Slave(master.PLANT_FMU, "plant")
-    controller_fmu = master.Slave(master.CONTROLLER_FMU, "controller")
-    try:
-        plant_fmu.initialize(0.0, STOP, {**PLANT, **dict(plant)})
-        controller_fmu.initialize(0.0, STOP, dict(controller))
-        measured = [plant_fmu.vr(name) for name in ("theta", "omega")]
-        mode = [plant_fmu.vr("sigma")]
-        inputs = [controller_fmu.vr(name) for name in ("theta", "omega")]
-        sigma = [controller_fmu.vr("sigma")]
-        torques = [controller_fmu.vr(name) for name in ("u", "u_demand")]
-        saturated = [controller_fmu.vr("u_saturated")]
-        torque = [plant_fmu.vr("u")]
-        record = {name: np.empty(steps + 1) for name in ("theta", "u", "u_demand")}
-        record["u_saturated"] = np.empty(steps + 1, dtype=bool)
-        for k in range(steps + 1):
-            theta_omega = plant_fmu.fmu.getReal(measured)
-            controller_fmu.fmu.setReal(inputs, theta_omega)
-            controller_fmu.fmu.setInteger(sigma, plant_fmu.fmu.getInteger(mode))
-            u, u_demand = controller_fmu.fmu.getReal(torques)
-            plant_fmu.fmu.setReal(torque, [u])
-            record["theta"][k], record["u"][k], record["u_demand"][k] = theta_omega[0], u, u_demand
-            record["u_saturated"][k] = controller_fmu.fmu.getBoolean(saturated)[0]
-            if k < steps:
-                plant_fmu.fmu.doStep(currentCommunicationPoint=k * STEP, communicationStepSize=STEP)
-                controller_fmu.fmu.doStep(currentCommunicationPoint=k * STEP, communicationStepSize=STEP)
-    except BaseException:
-        plant_fmu.free(terminate=False)
-        controller_fmu.free(terminate=False)
-        raise
-    plant_fmu.free()
-    controller_fmu.free()
-    return record
-
-
-def limiter_outputs(controller: dict, plant: dict | None = None) -> dict:
-    outputs = _limiter_outputs(items(controller), items(plant or {}))
-    # the same loop as the master's, bit for bit
-    assert np.array_equal(outputs["theta"], cosimulation(controller, plant)["theta"])
-    assert np.array_equal(outputs["u"], cosimulation(controller, plant)["u"])
-    return outputs
+def limiter_outputs(controller: dict, plant: dict | None = None) -> master.Result:
+    """The same run through fmpy's own accessors (the master's plain path), which must give
+    the fast path's numbers bit for bit."""
+    plain = master.run({**PLANT, **(plant or {})}, controller, step=STEP, stop=STOP, fast=False)
+    fast = cosimulation(controller, plant)
+    assert plain.signals.keys() == fast.signals.keys()
+    for signal in fast.signals:
+        assert np.array_equal(plain[signal], fast[signal]), signal
+    return plain
 
 
 def test_the_options_are_declared_as_the_issue_says():
@@ -201,7 +165,7 @@ def test_a_range_limit_of_2_nm_without_observer_agrees_and_saturates_for_seconds
     assert np.array_equal(outputs["u_saturated"], expected["u_saturated"])
     assert np.count_nonzero(outputs["u_saturated"]) * STEP > 5.0
     # where it saturates, u is at a bound
-    assert np.all(np.abs(outputs["u"][outputs["u_saturated"]]) == 2.0)
+    assert np.all(np.abs(outputs["u"][outputs["u_saturated"] == 1.0]) == 2.0)
 
 
 def test_a_rate_limit_that_binds_agrees_and_holds_the_rate():
