@@ -27,7 +27,15 @@ from pathlib import Path
 import numpy as np
 from fmpy import extract, read_model_description
 from fmpy.fmi1 import FMICallException
-from fmpy.fmi2 import FMU2Slave, fmi2True, fmi2ValueReference, fmi2Warning
+from fmpy.fmi2 import (
+    FMU2Slave,
+    defaultCallbacks,
+    fmi2CallbackFunctions,
+    fmi2CallbackLoggerTYPE,
+    fmi2True,
+    fmi2ValueReference,
+    fmi2Warning,
+)
 from fmpy.fmi3 import FMU3Slave, fmi3Boolean, fmi3Float64, fmi3True, fmi3Warning
 
 from .locations import DIST, FMI_VERSIONS, ROOT, archive
@@ -38,6 +46,9 @@ __all__ = ["DIST", "FMI_VERSIONS", "ROOT", "archive", "run", "Result", "Slave"]
 PLANT_FMU = archive(COMPONENTS["plant"])
 CONTROLLER_FMU = archive(COMPONENTS["controller"])
 COUPLINGS = ("gauss-seidel", "jacobi")
+
+# what a slave's log lines go to, if anything: (category, message)
+Logger = Callable[[str, str], None]
 
 # the loop checks statuses against one threshold for both standards
 assert fmi2Warning == fmi3Warning
@@ -60,6 +71,22 @@ class Fmi2:
     }
     # fmi2GetReal(c, vr, nvr, value) passes no count of values
     counts_values = False
+
+    @staticmethod
+    def instantiate(fmu: FMU2Slave, logger: Logger | None) -> None:
+        if logger is None:
+            fmu.instantiate()
+            return
+
+        def log(environment, instance, status, category, message):
+            logger(category.decode(), message.decode())
+
+        # fmpy's memory functions, the caller's logger; the structure keeps the callback alive
+        callbacks = fmi2CallbackFunctions()
+        callbacks.logger = fmi2CallbackLoggerTYPE(log)
+        callbacks.allocateMemory = defaultCallbacks.allocateMemory
+        callbacks.freeMemory = defaultCallbacks.freeMemory
+        fmu.instantiate(callbacks=callbacks, loggingOn=True)
 
     @staticmethod
     def initialize(fmu: FMU2Slave, start: float, stop: float, set_values: Callable[[], None]) -> None:
@@ -99,6 +126,17 @@ class Fmi3:
     }
     # fmi3GetFloat64(instance, vr, nvr, values, nValues): arrays make the two counts differ
     counts_values = True
+
+    @staticmethod
+    def instantiate(fmu: FMU3Slave, logger: Logger | None) -> None:
+        if logger is None:
+            fmu.instantiate()
+            return
+
+        def log(environment, status, category, message):
+            logger(category.decode(), message.decode())
+
+        fmu.instantiate(loggingOn=True, logMessage=log)
 
     @staticmethod
     def initialize(fmu: FMU3Slave, start: float, stop: float, set_values: Callable[[], None]) -> None:
@@ -148,7 +186,9 @@ class Slave:
     """One FMU instance with its variables addressable by name, in the standard its archive
     declares."""
 
-    def __init__(self, path: Path, instance_name: str):
+    def __init__(self, path: Path, instance_name: str, logger: Logger | None = None):
+        """`logger` receives the instance's log lines, with logging on for the categories that
+        are on by default; `fmu.setDebugLogging` chooses others."""
         if not path.is_file():
             raise FileNotFoundError(f"{path} is missing: run `cargo run --release -p fmu-package`")
         self.name = instance_name
@@ -165,7 +205,7 @@ class Slave:
             modelIdentifier=self.description.coSimulation.modelIdentifier,
             instanceName=instance_name,
         )
-        self.fmu.instantiate()
+        self.standard.instantiate(self.fmu, logger)
         self.initialized = False
 
     def initialize(self, start: float, stop: float, values: dict) -> None:

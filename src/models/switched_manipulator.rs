@@ -197,6 +197,8 @@ impl Model for SwitchedManipulator {
         step: f64,
         events: &mut dyn FnMut(fmt::Arguments),
     ) -> Result<(), String> {
+        // the step's end as a sum, for the switching instants only: the log shows the
+        // communication point and the step as the importer passed them
         let end = time + step;
         let tolerance = same_instant_tolerance(end, step);
         let mut signal = self.signal.clone();
@@ -212,7 +214,7 @@ impl Model for SwitchedManipulator {
             now = segment_end;
             signal.switch();
             events(format_args!(
-                "switched to mode {} at t = {at} (step from {time} to {end})",
+                "switched to mode {} at t = {at} (in the step from t = {time} by {step})",
                 signal.mode().number()
             ));
             switches += 1;

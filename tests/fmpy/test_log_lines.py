@@ -1,0 +1,45 @@
+"""Every scenario through the ClosedLoop archive of both standards, with every log category
+on: each line is a sentence a person can read, with no Rust debug dumps and no float longer
+than the shortest form that reads back (17 significant digits at most)."""
+
+import re
+
+import pytest
+
+from smc_cosim import master, scenarios
+
+SCENARIOS = scenarios.load()
+DUMPS = ("Some(", "None)", "{ ")
+# a decimal number, with its exponent if any
+NUMBER = re.compile(r"\d[\d.]*(?:[eE][-+]?\d+)?")
+STEP, STOP = 1e-3, 4.5
+
+
+def significant_digits(number: str) -> int:
+    mantissa = re.split("[eE]", number)[0]
+    return len(mantissa.replace(".", "").lstrip("0"))
+
+
+@pytest.mark.parametrize("fmi", master.FMI_VERSIONS)
+@pytest.mark.parametrize("name", list(SCENARIOS))
+def test_every_log_line_of_every_scenario_reads_as_a_sentence(name, fmi):
+    lines = []
+    loop = master.Slave(master.archive("ClosedLoop", fmi), "loop", logger=lambda *line: lines.append(line))
+    try:
+        loop.fmu.setDebugLogging(True, [category.name for category in loop.description.logCategories])
+        scenario = SCENARIOS[name]
+        loop.initialize(0.0, STOP, {f"{component}.{variable}": value
+                                    for component in ("plant", "controller")
+                                    for variable, value in getattr(scenario, component).items()})
+        for k in range(round(STOP / STEP)):
+            loop.fmu.doStep(k * STEP, STEP)
+    finally:
+        loop.free()
+    categories = {category for category, _ in lines}
+    assert {"logEvents", "logCalls"} <= categories, categories
+    switches = scenario.plant.get("switching_law") != "external"
+    assert any("switched to mode" in message for _, message in lines) == switches
+    for _, message in lines:
+        assert not any(dump in message for dump in DUMPS), message
+        longest = max((significant_digits(n) for n in NUMBER.findall(message)), default=0)
+        assert longest <= 17, message
