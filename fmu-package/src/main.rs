@@ -10,7 +10,8 @@
 //!   `binaries/<x86_64-linux|x86_64-windows>/<modelIdentifier>.<so|dll>` and
 //!   `binaries/<x86_64-darwin|aarch64-darwin>/<modelIdentifier>.dylib` (one architecture each);
 //!
-//! each with `documentation/index.html` generated from its own model description. The library
+//! each with `documentation/index.html` generated from its own model description and the
+//! model's hand-written account in `fmu-package/doc/` (see `documentation.rs`). The library
 //! exports the functions of both FMI versions, so that the two archives share one binary.
 //!
 //! `fmu-package compose` writes the description of each composition
@@ -127,7 +128,7 @@ fn run() -> Result<Vec<PathBuf>, String> {
             (&out, &fmi2_xml, &fmi2_binaries),
             (&fmi3_out, &fmi3_xml, &fmi3_binaries),
         ] {
-            let model = documentation::ModelPage::from_xml(xml).map_err(in_file)?;
+            let model = documentation::ModelPage::from_xml(xml, &root).map_err(in_file)?;
             let archive = directory.join(format!("{}.fmu", model.identifier));
             write_archive(&archive, xml, binaries, &model)?;
             archives.push(archive);

@@ -3,7 +3,7 @@
 Each carries the description that the packager derives from the committed FMI 2.0 one, the
 same library as the FMI 2.0 archive of the same name under the FMI 3.0 platform folders (one
 architecture each on macOS, the slices of the FMI 2.0 archive's universal binary), and a
-documentation page generated from that description alone.
+documentation page generated from that description and the model's hand-written part.
 
 FMU_PACKAGE_OUT names another directory that `fmu-package --out` wrote (default dist/), and
 FMU_PACKAGE_PLATFORMS the platforms it was given (default all three), so that the test runs
