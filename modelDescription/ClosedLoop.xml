@@ -3,7 +3,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="ClosedLoop"
-  guid="{552d7d09-ecc4-30d8-dc3d-7402fdff621e}"
+  guid="{00156bd4-4bc9-1ad8-928b-802a7235e2e0}"
   description="SwitchedManipulator and SmcDoController in one FMU, coupled Gauss-Seidel at every internal step: the paper's closed loop (defaults: with observer, periodic switching tau_D = 2 s)"
   author="smc-fmu contributors"
   version="0.1.0"
@@ -324,6 +324,22 @@
     <ScalarVariable name="controller.u_saturated" valueReference="60" causality="output" variability="discrete" initial="calculated" description="Whether a limit holds the applied u away from u_demand">
       <Boolean/>
     </ScalarVariable>
+    <!-- index 62 -->
+    <ScalarVariable name="controller.monitor_start" valueReference="61" causality="parameter" variability="fixed" initial="exact" description="Settle time of the tracking measures e_rms, e_abs_max and u_variation_per_s: they count the samples from this time on (monitor_start &gt;= 0)">
+      <Real unit="s" start="2.0"/>
+    </ScalarVariable>
+    <!-- index 63 -->
+    <ScalarVariable name="controller.e_rms" valueReference="62" causality="output" variability="continuous" initial="calculated" description="Rms of e over the controller's samples from monitor_start to now, this point included (0 before monitor_start)">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 64 -->
+    <ScalarVariable name="controller.e_abs_max" valueReference="63" causality="output" variability="continuous" initial="calculated" description="Largest |e| over the controller's samples from monitor_start to now, this point included (0 before monitor_start)">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 65 -->
+    <ScalarVariable name="controller.u_variation_per_s" valueReference="64" causality="output" variability="continuous" initial="calculated" description="Total variation of the applied u over consecutive samples from monitor_start to now, divided by the time since monitor_start: the chattering index (0 until then)">
+      <Real unit="N.m/s"/>
+    </ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>
@@ -340,6 +356,9 @@
       <Unknown index="34" dependencies=""/>
       <Unknown index="60" dependencies="3 26 27 28"/>
       <Unknown index="61" dependencies="3 26 27 28"/>
+      <Unknown index="63" dependencies="26"/>
+      <Unknown index="64" dependencies="26"/>
+      <Unknown index="65" dependencies="3 26 27 28"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="4" dependencies="17"/>
@@ -354,6 +373,9 @@
       <Unknown index="34" dependencies="45"/>
       <Unknown index="60" dependencies="3 17 18 19 20 25 26 27 28 35 36 39 40 41 42 43 44 46 47 48 49 50 51 52 53"/>
       <Unknown index="61" dependencies="3 17 18 19 20 25 26 27 28 35 36 39 40 41 42 43 44 46 47 48 49 50 51 52 53 55 56"/>
+      <Unknown index="63" dependencies="17 26 46 47 48 49 62"/>
+      <Unknown index="64" dependencies="17 26 46 47 48 49 62"/>
+      <Unknown index="65" dependencies=""/>
     </InitialUnknowns>
   </ModelStructure>
 

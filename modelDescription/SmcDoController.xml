@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="SmcDoController"
-  guid="{6fd08ee4-d254-9b12-b94f-1b550b1d1011}"
+  guid="{b5b54e40-243c-b17f-edc9-853b5ea69b33}"
   description="Sliding-mode switching controller u = (c e' + r'' + b_i theta' + f_hat + k_f sgn(s)) / a_i, s = c e + e', with a disturbance observer that estimates the lumped disturbance f"
   author="smc-fmu contributors"
   version="0.1.0"
@@ -233,6 +233,22 @@
     <ScalarVariable name="u_saturated" valueReference="39" causality="output" variability="discrete" initial="calculated" description="Whether a limit holds the applied u away from u_demand">
       <Boolean/>
     </ScalarVariable>
+    <!-- index 41 -->
+    <ScalarVariable name="monitor_start" valueReference="40" causality="parameter" variability="fixed" initial="exact" description="Settle time of the tracking measures e_rms, e_abs_max and u_variation_per_s: they count the samples from this time on (monitor_start >= 0)">
+      <Real unit="s" start="2.0"/>
+    </ScalarVariable>
+    <!-- index 42 -->
+    <ScalarVariable name="e_rms" valueReference="41" causality="output" variability="continuous" initial="calculated" description="Rms of e over the controller's samples from monitor_start to now, this point included (0 before monitor_start)">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 43 -->
+    <ScalarVariable name="e_abs_max" valueReference="42" causality="output" variability="continuous" initial="calculated" description="Largest |e| over the controller's samples from monitor_start to now, this point included (0 before monitor_start)">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 44 -->
+    <ScalarVariable name="u_variation_per_s" valueReference="43" causality="output" variability="continuous" initial="calculated" description="Total variation of the applied u over consecutive samples from monitor_start to now, divided by the time since monitor_start: the chattering index (0 until then)">
+      <Real unit="N.m/s"/>
+    </ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>
@@ -245,6 +261,9 @@
       <Unknown index="13" dependencies=""/>
       <Unknown index="39" dependencies="2 3 4 5 6 7"/>
       <Unknown index="40" dependencies="2 3 4 5 6 7"/>
+      <Unknown index="42" dependencies="2 5"/>
+      <Unknown index="43" dependencies="2 5"/>
+      <Unknown index="44" dependencies="2 3 4 5 6 7"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="8" dependencies="2 3 4 5 6 7 14 15 18 19 20 21 22 23 25 26 27 28 29 30 31 32 34 35"/>
@@ -255,6 +274,9 @@
       <Unknown index="13" dependencies="24"/>
       <Unknown index="39" dependencies="2 3 4 5 6 7 14 15 18 19 20 21 22 23 25 26 27 28 29 30 31 32"/>
       <Unknown index="40" dependencies="2 3 4 5 6 7 14 15 18 19 20 21 22 23 25 26 27 28 29 30 31 32 34 35"/>
+      <Unknown index="42" dependencies="2 5 25 26 27 28 41"/>
+      <Unknown index="43" dependencies="2 5 25 26 27 28 41"/>
+      <Unknown index="44" dependencies=""/>
     </InitialUnknowns>
   </ModelStructure>
 

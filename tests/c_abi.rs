@@ -571,9 +571,11 @@ fn output_moves(model: &Model, output: &str, input: &str, input_type: &str) -> b
     trials.iter().any(|&value| {
         let host = Host::new();
         let instance = host.instantiate(model, "probe");
-        // per-mode observers show f_hat's dependency on the active mode
+        // per-mode observers show f_hat's dependency on the active mode, and the tracking
+        // measures count from the start
         if model.identifier == "SmcDoController" {
             assert_eq!(instance.set_integer("observer_mode", 2), OK);
+            assert_eq!(instance.set_real("monitor_start", 0.0), OK);
             assert_eq!(instance.set_boolean("internal_reference", false), OK);
             for (name, start) in [("theta", 0.3), ("omega", -0.2), ("r", 0.5), ("r_dot", 0.1)] {
                 assert_eq!(instance.set_real(name, start), OK);
@@ -584,6 +586,7 @@ fn output_moves(model: &Model, output: &str, input: &str, input_type: &str) -> b
                 OK
             );
             assert_eq!(instance.set_integer("controller.observer_mode", 2), OK);
+            assert_eq!(instance.set_real("controller.monitor_start", 0.0), OK);
             assert_eq!(instance.set_integer("plant.switching_law", 3), OK);
             assert_eq!(instance.set_real("plant.theta_start", 0.3), OK);
             for (name, start) in [("controller.r", 0.5), ("controller.r_dot", 0.1)] {
@@ -858,6 +861,8 @@ fn dependency_bases(model: &Model) -> Vec<Vec<(&'static str, f64)>> {
         ("r", 0.4),
         ("r_dot", 0.3),
         ("r_ddot", -0.2),
+        // the tracking measures count from t0 on
+        ("monitor_start", 0.0),
     ];
     match model.identifier {
         "SwitchedManipulator" => vec![
@@ -886,6 +891,7 @@ fn dependency_bases(model: &Model) -> Vec<Vec<(&'static str, f64)>> {
                 ("controller.r", 0.4),
                 ("controller.r_dot", 0.3),
                 ("controller.r_ddot", -0.2),
+                ("controller.monitor_start", 0.0),
             ];
             let with = |extra: &[(&'static str, f64)]| [&base[..], extra].concat();
             vec![

@@ -1,9 +1,10 @@
 //! Pure model cores: the switched plant, the switching signals, the sliding-mode law and its
-//! reaching laws, the actuator's limits, the disturbance observer and the reference
-//! generator. Nothing here knows about FMI, and
+//! reaching laws, the actuator's limits, the disturbance observer, the reference
+//! generator and the tracking monitor. Nothing here knows about FMI, and
 //! nothing here is `unsafe`.
 
 pub mod actuator;
+pub mod monitor;
 pub mod observer;
 pub mod plant;
 pub mod reaching_law;

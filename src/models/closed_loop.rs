@@ -121,8 +121,12 @@ impl Model for ClosedLoop {
     }
 
     /// `n = ceil(step / fixed_step)` equal internal steps. The first uses the outputs as the
-    /// master read them; each later one exchanges at its own start. With `step = fixed_step`
-    /// this is exactly what the Gauss-Seidel master does with the two archives.
+    /// master read them; each later one exchanges first. With `step = fixed_step` this is
+    /// exactly what the Gauss-Seidel master does with the two archives, and the internal
+    /// steps keep its arithmetic too: a step starts at `t_k = time + k h`, and the exchange
+    /// before it happens at the components' own time, `t_(k-1) + h`, where an FMU stepped
+    /// by a master computes the outputs the master reads. So one long step gives the master's
+    /// numbers bit for bit, not only within rounding.
     fn do_step(
         &mut self,
         time: f64,
@@ -132,6 +136,7 @@ impl Model for ClosedLoop {
         let count = self.internal_steps(step)?;
         let internal = step / f64::from(count);
         let before = self.parts.clone();
+        let mut previous = time;
         for k in 0..count {
             let now = if k == 0 {
                 time
@@ -139,8 +144,9 @@ impl Model for ClosedLoop {
                 time + f64::from(k) * internal
             };
             if k > 0 {
-                self.exchange(now);
+                self.exchange(previous + internal);
             }
+            previous = now;
             let parts = &mut self.parts;
             let result = in_component("plant", parts.plant.do_step(now, internal, events))
                 .and_then(|()| {

@@ -13,6 +13,7 @@
 
 use super::require;
 use crate::core::actuator::ActuatorLimits;
+use crate::core::monitor::TrackingMonitor;
 use crate::core::observer::{DisturbanceObserver, ObserverGains, ObserverInputs, MAX_SCALED_ENTRY};
 use crate::core::reaching_law::{integrated, ReachingLaw};
 use crate::core::reference::{ReferenceSample, SineReference};
@@ -68,6 +69,12 @@ pub struct SmcDoController {
     u_saturated: bool,
     observer_init: i32,
     observer_mode: i32,
+    monitor_start: f64,
+    e_rms: f64,
+    e_abs_max: f64,
+    u_variation_per_s: f64,
+    /// The samples of the tracking measures taken so far.
+    monitor: TrackingMonitor,
     /// The running observer: the active mode's under `per_mode`.
     observer: DisturbanceObserver,
     /// Under `per_mode`, the estimate each mode's observer held when it was last left.
@@ -221,6 +228,10 @@ impl Model for SmcDoController {
             UMax => u_max,
             DuMax => du_max,
             UDemand => u_demand,
+            MonitorStart => monitor_start,
+            ERms => e_rms,
+            EAbsMax => e_abs_max,
+            UVariationPerS => u_variation_per_s,
         }
         Integer {
             Sigma => sigma,
@@ -297,6 +308,12 @@ impl Model for SmcDoController {
             self.du_max > 0.0,
             "the rate limit must be > 0",
         )?;
+        require(
+            "monitor_start",
+            self.monitor_start,
+            self.monitor_start >= 0.0,
+            "the settle time of the tracking measures must be >= 0",
+        )?;
         if self.u_min > self.u_max {
             return Err(format!(
                 "u_min = {:?} is invalid: it is above u_max = {:?}",
@@ -314,11 +331,13 @@ impl Model for SmcDoController {
             .into_iter()
             .chain(held.copied())
             .chain(applied)
-            .all(f64::is_finite);
+            .all(f64::is_finite)
+            && self.monitor.is_finite();
         if !finite {
             return Err(format!(
                 "the controller state is not finite: observer f_hat = {}, x_hat = {}, \
-                 super-twisting v = {}, or a held estimate or the last applied torque",
+                 super-twisting v = {}, or a held estimate, the last applied torque or a \
+                 tracking measure",
                 observer.f_hat, observer.x_hat, self.twisting
             ));
         }
@@ -334,6 +353,7 @@ impl Model for SmcDoController {
         self.last_mode = None;
         self.twisting = 0.0;
         self.last_applied = None;
+        self.monitor = TrackingMonitor::default();
     }
 
     fn update_outputs(&mut self, time: f64) {
@@ -364,6 +384,12 @@ impl Model for SmcDoController {
         // the observer's own state: a measured start sets it at the first step, so that the
         // outputs at a point depend on that point's inputs as ModelStructure says
         self.x_hat = self.observer.x_hat;
+        let measures = self
+            .monitor
+            .measures(self.monitor_start, time, self.e, self.u);
+        self.e_rms = measures.e_rms;
+        self.e_abs_max = measures.e_abs_max;
+        self.u_variation_per_s = measures.u_variation_per_s;
     }
 
     fn do_step(
@@ -396,6 +422,8 @@ impl Model for SmcDoController {
         self.last_mode = Some(self.sigma);
         self.twisting = twisting;
         self.last_applied = Some((time, self.u));
+        self.monitor
+            .record(self.monitor_start, time, self.e, self.u);
         Ok(())
     }
 }

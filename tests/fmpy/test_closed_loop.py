@@ -229,3 +229,38 @@ def test_the_plain_fmpy_path_gives_the_fast_paths_numbers_bit_for_bit(fmi, coupl
     for signal in fast.signals:
         assert np.array_equal(plain[signal], fast[signal]), signal
     assert np.count_nonzero(np.diff(fast["sigma"])) > 3 and fast["u_saturated"].any()
+
+
+def recorded_measures(result, start: float = 2.0) -> dict:
+    """The tracking measures from the master's record, with exact sums."""
+    import math
+
+    t, e, u = result["time"], result["e"], result["u"]
+    window = t >= start
+    return {
+        "e_rms": math.sqrt(math.fsum(e[window] ** 2) / np.count_nonzero(window)),
+        "e_abs_max": float(np.max(np.abs(e[window]))),
+        "u_variation_per_s": math.fsum(np.abs(np.diff(u[window]))) / (t[-1] - start),
+    }
+
+
+@pytest.mark.parametrize("name", ["paper-with-observer", "paper-without-observer", "random-dwell-with-observer"])
+def test_the_tracking_measures_are_the_exact_ones_of_the_record_and_one_long_step_gives_them_too(name):
+    result = run(name)
+    exact = recorded_measures(result)
+    for measure, value in exact.items():
+        assert result[measure][-1] == pytest.approx(value, rel=1e-15, abs=0), measure
+        # before the settle time nothing is counted
+        assert result[measure][result["time"] < 2.0].max() == 0.0
+    scenario = SCENARIOS[name]
+    loop = master.Slave(CONTAINER, "one_step")
+    try:
+        loop.initialize(0.0, 20.0, {f"{component}.{variable}": value
+                                    for component in ("plant", "controller")
+                                    for variable, value in getattr(scenario, component).items()})
+        loop.fmu.doStep(currentCommunicationPoint=0.0, communicationStepSize=20.0)
+        for measure in exact:
+            assert loop.get(f"controller.{measure}") == result[measure][-1], measure
+        assert loop.get("plant.theta") == result["theta"][-1]
+    finally:
+        loop.free()
