@@ -42,6 +42,10 @@ def the_run(results):
         (["--stop", "0"], "--stop"),
         (["--stop", "inf"], "--stop"),
         (["--step", "0.003"], "--step"),
+        (["--scenario", "paper-with-obsrver"], "--scenario"),
+        (["--plant", "missing.fmu"], "--plant"),
+        (["--controller", "missing.fmu"], "--controller"),
+        (["--scenario-file", "missing.toml"], "--scenario-file"),
     ],
 )
 def test_a_bad_argument_exits_with_2_and_one_line_naming_it(arguments, named, tmp_path):
@@ -76,3 +80,17 @@ def test_enumerations_take_an_item_name_or_number(text, tmp_path):
     assert metrics["steps"] == 2000
     recorded = json.loads((the_run(tmp_path) / "scenario.json").read_text())
     assert recorded["effective"]["plant"]["switching_law"] == "random"
+
+
+def test_archives_given_as_arguments_are_the_ones_run(tmp_path):
+    fmi3 = ROOT / "dist" / "fmi3"
+    given = runner("--plant", str(fmi3 / "SwitchedManipulator.fmu"), "--controller", str(fmi3 / "SmcDoController.fmu"),
+                   "--stop", "1", results=tmp_path / "given")
+    assert given.returncode == 0, given.stderr
+    recorded = json.loads((the_run(tmp_path / "given") / "scenario.json").read_text())
+    assert recorded["fmi_version"] == "3.0"
+    assert recorded["archives"]["plant"] == str(fmi3 / "SwitchedManipulator.fmu")
+    built = runner("--stop", "1", results=tmp_path / "built")
+    assert built.returncode == 0, built.stderr
+    ours, theirs = (json.loads((the_run(tmp_path / name) / "metrics.json").read_text()) for name in ("given", "built"))
+    assert ours | {"wall_seconds": 0} == theirs | {"wall_seconds": 0}
