@@ -37,7 +37,8 @@ def timed(run):
     return time.perf_counter() - began, result
 
 
-def paper(controller_fmu=master.CONTROLLER_FMU):
+def paper(controller_fmu: Path | None = None):
+    """The paper's scenario, with our controller unless another archive is given."""
     return master.run({"switching_law": "periodic"}, {}, controller_fmu=controller_fmu)
 
 

@@ -3,7 +3,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="ClosedLoop"
-  guid="{00156bd4-4bc9-1ad8-928b-802a7235e2e0}"
+  guid="{4e9e45d7-e235-d703-9a48-5094bf3ba5c8}"
   description="SwitchedManipulator and SmcDoController in one FMU, coupled Gauss-Seidel at every internal step: the paper's closed loop (defaults: with observer, periodic switching tau_D = 2 s)"
   author="smc-fmu contributors"
   version="0.1.0"
@@ -246,11 +246,11 @@
     </ScalarVariable>
     <!-- index 42 -->
     <ScalarVariable name="controller.b1" valueReference="41" causality="parameter" variability="fixed" initial="exact" description="Nominal damping b of mode 1">
-      <Real unit="1/s" start="12"/>
+      <Real unit="1/s" min="0" start="12"/>
     </ScalarVariable>
     <!-- index 43 -->
     <ScalarVariable name="controller.b2" valueReference="42" causality="parameter" variability="fixed" initial="exact" description="Nominal damping b of mode 2">
-      <Real unit="1/s" start="15"/>
+      <Real unit="1/s" min="0" start="15"/>
     </ScalarVariable>
     <!-- index 44 -->
     <ScalarVariable name="controller.f_hat_start" valueReference="43" causality="parameter" variability="fixed" initial="exact" description="Initial observer estimate of f">
@@ -326,7 +326,7 @@
     </ScalarVariable>
     <!-- index 62 -->
     <ScalarVariable name="controller.monitor_start" valueReference="61" causality="parameter" variability="fixed" initial="exact" description="Settle time of the tracking measures e_rms, e_abs_max and u_variation_per_s: they count the samples from this time on (monitor_start &gt;= 0)">
-      <Real unit="s" start="2.0"/>
+      <Real unit="s" min="0" start="2.0"/>
     </ScalarVariable>
     <!-- index 63 -->
     <ScalarVariable name="controller.e_rms" valueReference="62" causality="output" variability="continuous" initial="calculated" description="Rms of e over the controller's samples from monitor_start to now, this point included (0 before monitor_start)">

@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="SmcDoController"
-  guid="{b5b54e40-243c-b17f-edc9-853b5ea69b33}"
+  guid="{149747d6-6ee5-0cef-2ed4-e93ea96c0554}"
   description="Sliding-mode switching controller u = (c e' + r'' + b_i theta' + f_hat + k_f sgn(s)) / a_i, s = c e + e', with a disturbance observer that estimates the lumped disturbance f"
   author="smc-fmu contributors"
   version="0.1.0"
@@ -155,11 +155,11 @@
     </ScalarVariable>
     <!-- index 21 -->
     <ScalarVariable name="b1" valueReference="20" causality="parameter" variability="fixed" initial="exact" description="Nominal damping b of mode 1">
-      <Real unit="1/s" start="12"/>
+      <Real unit="1/s" min="0" start="12"/>
     </ScalarVariable>
     <!-- index 22 -->
     <ScalarVariable name="b2" valueReference="21" causality="parameter" variability="fixed" initial="exact" description="Nominal damping b of mode 2">
-      <Real unit="1/s" start="15"/>
+      <Real unit="1/s" min="0" start="15"/>
     </ScalarVariable>
     <!-- index 23 -->
     <ScalarVariable name="f_hat_start" valueReference="22" causality="parameter" variability="fixed" initial="exact" description="Initial observer estimate of f">
@@ -235,7 +235,7 @@
     </ScalarVariable>
     <!-- index 41 -->
     <ScalarVariable name="monitor_start" valueReference="40" causality="parameter" variability="fixed" initial="exact" description="Settle time of the tracking measures e_rms, e_abs_max and u_variation_per_s: they count the samples from this time on (monitor_start >= 0)">
-      <Real unit="s" start="2.0"/>
+      <Real unit="s" min="0" start="2.0"/>
     </ScalarVariable>
     <!-- index 42 -->
     <ScalarVariable name="e_rms" valueReference="41" causality="output" variability="continuous" initial="calculated" description="Rms of e over the controller's samples from monitor_start to now, this point included (0 before monitor_start)">

@@ -15,15 +15,17 @@ import csv
 import difflib
 import json
 import math
+import zipfile
 from pathlib import Path
 
 import numpy as np
 from fmpy import read_model_description
+from fmpy.fmi1 import FMICallException
 
 from . import figures, master, scenarios
 from .locations import RESULTS, archive
 from .metrics import metrics
-from .topology import COMPONENTS
+from .topology import COMPONENTS, CONNECTIONS
 
 COMPARISON = "comparison"
 
@@ -81,22 +83,36 @@ def typed(variable, text: str, argument: str):
             raise ValueError(f"{argument}: {text!r} is not a Boolean: give true, false, 1 or 0")
         return BOOLEANS[text.lower()]
     if kind == "Enumeration":
+        # by item name, whichever way it was given, so that one run has one name
         items = {item.name: int(item.value) for item in variable.declaredType.items}
+        names = {value: name for name, value in items.items()}
         if text in items:
             return text
-        if text.lstrip("-").isdigit() and int(text) in items.values():
-            return int(text)
+        number = _whole(text)
+        if number in names:
+            return names[number]
         listed = ", ".join(f"{name} ({value})" for name, value in items.items())
         raise ValueError(f"{argument}: {text!r} is not an item; the items are {listed}")
-    try:
-        value = int(text)
-    except ValueError:
-        raise ValueError(f"{argument}: {text!r} is not a whole number") from None
-    low = int(variable.min) if variable.min is not None else None
-    high = int(variable.max) if variable.max is not None else None
-    if (low is not None and value < low) or (high is not None and value > high):
-        raise ValueError(f"{argument}: {value} is outside the declared range [{low}, {high}]")
+    value = _whole(text)
+    if value is None:
+        raise ValueError(f"{argument}: {text!r} is not a whole number")
+    # an undeclared bound is the C type's: a wider value would wrap on its way in
+    low = int(variable.min) if variable.min is not None else INT32[0]
+    high = int(variable.max) if variable.max is not None else INT32[1]
+    if not low <= value <= high:
+        raise ValueError(f"{argument}: {value} is outside the range [{low}, {high}]")
     return value
+
+
+# fmi2Integer and fmi3Int32, the Integers these archives declare
+INT32 = (-(2**31), 2**31 - 1)
+
+
+def _whole(text: str) -> int | None:
+    try:
+        return int(text)
+    except ValueError:
+        return None
 
 
 def checked_overrides(
@@ -108,29 +124,57 @@ def checked_overrides(
         fmu: {v.name: v for v in read_model_description(str(path)).modelVariables}
         for fmu, path in archives.items()
     }
+    connected = {(target, input_) for _, _, target, input_ in CONNECTIONS}
+    settable = {
+        fmu: [n for n, v in known.items() if v.causality == "parameter"
+              or (v.causality == "input" and (fmu, n) not in connected)]
+        for fmu, known in variables.items()
+    }
     checked = []
     for fmu, name, text in overrides:
         argument = f"--set {fmu}.{name}"
-        known = variables[fmu]
-        if name not in known or known[name].causality not in ("parameter", "input"):
-            close = difflib.get_close_matches(name, [n for n, v in known.items()
-                                                     if v.causality in ("parameter", "input")])
+        if (fmu, name) in connected:
+            raise ValueError(f"{argument}: {fmu}.{name} is fed by a connection of the loop, which would "
+                             "overwrite it at every step")
+        if name not in settable[fmu]:
+            close = difflib.get_close_matches(name, settable[fmu])
             hint = f"; close names: {', '.join(f'{fmu}.{c}' for c in close)}" if close else ""
-            raise ValueError(f"{argument}: {fmu} has no parameter or input {name!r}{hint}")
-        checked.append((fmu, name, typed(known[name], text, argument)))
+            raise ValueError(f"{argument}: {fmu} has no parameter or unconnected input {name!r}{hint}")
+        checked.append((fmu, name, typed(variables[fmu][name], text, argument)))
     return checked
 
 
-def whole_steps(step: float, stop: float, name: str) -> None:
-    steps = round(stop / step)
-    if steps < 1 or abs(steps * step - stop) > 1e-9 * max(1.0, stop):
-        raise ValueError(f"--step {step!r}: {name} runs to {stop!r} s, not a whole number of steps")
+# beyond this a run would not end in a day; it also keeps stop / step a finite number
+MOST_STEPS = 10**9
 
 
-def archive_file(text: str) -> Path:
+def whole_steps(step: float, stop: float, name: str, blamed: str) -> None:
+    """Refuses a run that is not a whole number of steps, naming the argument (or the
+    scenario file) that set the value to blame."""
+    steps = stop / step
+    if not steps <= MOST_STEPS:
+        raise ValueError(f"{blamed}: {name} would take {steps:.3g} steps of {step!r} s to {stop!r} s; "
+                         f"at most {MOST_STEPS:.0e}")
+    whole = round(steps)
+    if whole < 1 or abs(whole * step - stop) > 1e-9 * max(1.0, stop):
+        raise ValueError(f"{blamed}: {name} runs to {stop!r} s, not a whole number of steps of {step!r} s")
+
+
+def existing_file(text: str) -> Path:
     path = Path(text)
     if not path.is_file():
         raise argparse.ArgumentTypeError(f"{text!r} is not a file")
+    return path
+
+
+def fmu_file(text: str) -> Path:
+    """An FMI archive: a zip file with a model description."""
+    path = existing_file(text)
+    try:
+        with zipfile.ZipFile(path) as archive_:
+            archive_.getinfo("modelDescription.xml")
+    except (zipfile.BadZipFile, KeyError):
+        raise argparse.ArgumentTypeError(f"{text!r} is not an FMU: no zip with a modelDescription.xml") from None
     return path
 
 
@@ -138,7 +182,7 @@ def parser() -> Parser:
     parser = Parser(prog="smc-cosim", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--scenario", action="append", metavar="NAME",
                         help="a scenario name (repeatable; default: every one)")
-    parser.add_argument("--scenario-file", type=archive_file, default=scenarios.SCENARIO_FILE, metavar="TOML",
+    parser.add_argument("--scenario-file", type=existing_file, default=scenarios.SCENARIO_FILE, metavar="TOML",
                         help="the scenario definitions (default: the paper's, scenarios/paper.toml)")
     parser.add_argument("--step", type=positive_seconds, metavar="H",
                         help="communication step in s, for every scenario")
@@ -151,7 +195,7 @@ def parser() -> Parser:
     parser.add_argument("--fmi", type=int, choices=master.FMI_VERSIONS, default=2,
                         help="the FMI version of the built archives to run (default 2)")
     for component, model in COMPONENTS.items():
-        parser.add_argument(f"--{component}", type=archive_file, metavar="FMU",
+        parser.add_argument(f"--{component}", type=fmu_file, metavar="FMU",
                             help=f"the {component} archive (default: the built {model}.fmu of --fmi)")
     parser.add_argument("--results", type=Path, metavar="DIR",
                         help="where each run's folder and comparison/ go (default results/, for "
@@ -176,7 +220,10 @@ def main(arguments: list[str] | None = None) -> None:
     output = args.results or default_results(args.fmi)
     archives = {c: getattr(args, c) or archive(model, args.fmi) for c, model in COMPONENTS.items()}
 
-    defined = scenarios.load(args.scenario_file)
+    try:
+        defined = scenarios.load(args.scenario_file)
+    except (ValueError, TypeError) as error:  # tomllib.TOMLDecodeError is a ValueError
+        command.error(f"--scenario-file {args.scenario_file}: {error}")
     chosen = args.scenario or list(defined)
     unknown = [name for name in chosen if name not in defined]
     if unknown:
@@ -185,44 +232,52 @@ def main(arguments: list[str] | None = None) -> None:
     if missing:
         command.error(f"{', '.join(missing)} missing: build the archives with scripts/main.sh, "
                       "or give them with --plant and --controller")
+    versions = {c: read_model_description(str(path)).fmiVersion for c, path in archives.items()}
+    if len(set(versions.values())) > 1:
+        command.error("--plant, --controller: the archives must speak one FMI version; these are "
+                      + ", ".join(f"{c} FMI {v}" for c, v in versions.items()))
     try:
         overrides = checked_overrides(args.overrides, archives)
+        timing = {}
         for name in chosen:
             step = defined[name].step if args.step is None else args.step
             stop = defined[name].stop if args.stop is None else args.stop
-            whole_steps(step, stop, name)
+            blamed = "--step" if args.step is not None else "--stop" if args.stop is not None else "--scenario-file"
+            whole_steps(step, stop, name, blamed)
+            timing[name] = step, stop
     except ValueError as error:
         command.error(str(error))
+    # what names a run: the overrides, sorted, and archives other than the built ones
+    overridden = dict(sorted((f"{fmu}.{variable}", value) for fmu, variable, value in overrides))
+    overridden |= {setting: getattr(args, setting) for setting in ("step", "stop") if getattr(args, setting)}
+    overridden |= {c: getattr(args, c).name for c in COMPONENTS if getattr(args, c)}
 
     results = {}
     for name in chosen:
         scenario = defined[name]
         values = {"plant": dict(scenario.plant), "controller": dict(scenario.controller)}
-        overridden: dict[str, object] = {}
         for fmu, variable, value in overrides:
             values[fmu][variable] = value
-            overridden[f"{fmu}.{variable}"] = value
-        for setting in ("step", "stop"):
-            if getattr(args, setting) is not None:
-                overridden[setting] = getattr(args, setting)
-        result = master.run(
-            values["plant"],
-            values["controller"],
-            step=scenario.step if args.step is None else args.step,
-            stop=scenario.stop if args.stop is None else args.stop,
-            plant_fmu=archives["plant"],
-            controller_fmu=archives["controller"],
-        )
         label = run_name(name, overridden)
+        errors = ErrorLines()
+        step, stop = timing[name]
+        try:
+            result = master.run(values["plant"], values["controller"], step=step, stop=stop,
+                                plant_fmu=archives["plant"], controller_fmu=archives["controller"], logger=errors)
+        except FMICallException:
+            blamed = "--set" if overrides else "--scenario-file"
+            command.error(f"{blamed}: the FMUs refused the run {label}: {errors.last()}")
         directory = output / label
         directory.mkdir(parents=True, exist_ok=True)
         summary = metrics(result)
         (directory / "metrics.json").write_text(json.dumps(summary, indent=2) + "\n")
+        # an altered scenario is not the paper's figure any more
+        paper_figures = {} if overridden else scenario.paper_figures
         recorded = {"name": label, "scenario": name, "version": scenario.version, "overrides": overridden,
-                    "paper_figures": scenario.paper_figures, **result.settings}
+                    "paper_figures": paper_figures, **result.settings}
         (directory / "scenario.json").write_text(json.dumps(recorded, indent=2) + "\n")
         write_time_series(result, directory / "timeseries.csv")
-        figures.scenario_figures(result, label, directory, scenario.paper_figures if not overridden else None)
+        figures.scenario_figures(result, label, directory, paper_figures)
         results[label] = result
         print(f"{label} (v{scenario.version}): " + ", ".join(f"{k} = {v}" for k, v in summary.items()))
     rebuild_comparison(output, list(defined))
@@ -231,6 +286,20 @@ def main(arguments: list[str] | None = None) -> None:
         if differing:
             raise SystemExit(f"metrics differ from {args.expect_metrics}:\n" + "\n".join(differing))
         print(f"every metric but the wall time equals {args.expect_metrics}'s")
+
+
+class ErrorLines:
+    """The FMUs' error lines of one run, for the one line a refused run exits with."""
+
+    def __init__(self):
+        self.lines: list[str] = []
+
+    def __call__(self, category: str, message: str) -> None:
+        if category == "logStatusError":
+            self.lines.append(message)
+
+    def last(self) -> str:
+        return self.lines[-1] if self.lines else "no message"
 
 
 def write_time_series(result: master.Result, path: Path) -> None:

@@ -43,8 +43,6 @@ from .topology import COMPONENTS, CONNECTIONS
 
 __all__ = ["DIST", "FMI_VERSIONS", "ROOT", "archive", "run", "Result", "Slave"]
 
-PLANT_FMU = archive(COMPONENTS["plant"])
-CONTROLLER_FMU = archive(COMPONENTS["controller"])
 COUPLINGS = ("gauss-seidel", "jacobi")
 
 # what a slave's log lines go to, if anything: (category, message)
@@ -190,7 +188,7 @@ class Slave:
         """`logger` receives the instance's log lines, with logging on for the categories that
         are on by default; `fmu.setDebugLogging` chooses others."""
         if not path.is_file():
-            raise FileNotFoundError(f"{path} is missing: run `cargo run --release -p fmu-package`")
+            raise FileNotFoundError(f"{path} is missing: build the archives with scripts/main.sh")
         self.name = instance_name
         self.path = path
         self.description = read_model_description(str(path))
@@ -199,13 +197,20 @@ class Slave:
             raise ValueError(f"{path} is FMI {self.description.fmiVersion}; the master runs FMI 2.0 and 3.0")
         self.directory = extract(str(path))
         self.variables = {v.name: v for v in self.description.modelVariables}
-        self.fmu = self.standard.slave_class(
-            guid=self.description.guid,
-            unzipDirectory=self.directory,
-            modelIdentifier=self.description.coSimulation.modelIdentifier,
-            instanceName=instance_name,
-        )
-        self.standard.instantiate(self.fmu, logger)
+        try:
+            self.fmu = self.standard.slave_class(
+                guid=self.description.guid,
+                unzipDirectory=self.directory,
+                modelIdentifier=self.description.coSimulation.modelIdentifier,
+                instanceName=instance_name,
+            )
+            self.standard.instantiate(self.fmu, logger)
+        except BaseException:
+            # nothing of a refused instance stays behind: not its library, not its files
+            if hasattr(self, "fmu"):
+                self.fmu.freeLibrary()
+            shutil.rmtree(self.directory, ignore_errors=True)
+            raise
         self.initialized = False
 
     def initialize(self, start: float, stop: float, values: dict) -> None:
@@ -267,13 +272,15 @@ class Slave:
 
     def free(self, terminate: bool = True) -> None:
         """Terminates only an initialized instance, so that a refused set-up is the error
-        the caller sees; freeing an instance is allowed in every state. The extracted
-        archive goes with it."""
-        if terminate and self.initialized:
-            self.fmu.terminate()
-        self.fmu.freeInstance()
-        self.fmu.freeLibrary()
-        shutil.rmtree(self.directory, ignore_errors=True)
+        the caller sees; freeing an instance is allowed in every state. The instance, the
+        library and the extracted archive go whatever the termination says."""
+        try:
+            if terminate and self.initialized:
+                self.fmu.terminate()
+        finally:
+            self.fmu.freeInstance()
+            self.fmu.freeLibrary()
+            shutil.rmtree(self.directory, ignore_errors=True)
 
 
 @dataclass
@@ -303,21 +310,27 @@ def run(
     fmi: int = 2,
     plant_fmu: Path | None = None,
     fast: bool = True,
+    logger: Logger | None = None,
 ) -> Result:
     """Runs the closed loop of smc_cosim.topology on the FMI `fmi`.0 archives (or on the
-    archives given, in either standard) and records every output at every communication
-    point from start to stop. Any archives whose variables the topology's connections name
-    can stand in for the plant and the controller.
+    archives given, both of one standard, FMI 2.0 or 3.0) and records every output at every
+    communication point from start to stop. Any archives whose variables the topology's
+    connections name can stand in for the plant and the controller.
 
     `fast` calls the loaded C functions with arguments converted once (see `_Exchange`);
     otherwise every call goes through fmpy's own accessors, which gives the same numbers bit
-    for bit at several times the master's cost per step."""
+    for bit at several times the master's cost per step. `logger` receives every log line
+    of both instances, as `Slave` says."""
     if coupling not in COUPLINGS:
         raise ValueError(f"coupling {coupling!r}: choose one of {', '.join(COUPLINGS)}")
     archives = {
         "plant": plant_fmu or archive(COMPONENTS["plant"], fmi),
         "controller": controller_fmu or archive(COMPONENTS["controller"], fmi),
     }
+    versions = {name: read_model_description(str(path)).fmiVersion for name, path in archives.items()}
+    if len(set(versions.values())) > 1:
+        raise ValueError("the archives must speak one FMI version: "
+                         + ", ".join(f"{name} is FMI {version}" for name, version in versions.items()))
     values = {"plant": plant_values or {}, "controller": controller_values or {}}
     steps = int(round((stop - start) / step))
     if steps <= 0 or abs(start + steps * step - stop) > 1e-9 * max(1.0, abs(stop)):
@@ -325,7 +338,7 @@ def run(
     slaves: dict[str, Slave] = {}
     try:
         for name in COMPONENTS:
-            slaves[name] = Slave(archives[name], name)
+            slaves[name] = Slave(archives[name], name, logger)
         for name, slave in slaves.items():
             slave.initialize(start, stop, values[name])
         # every parameter in force, whether set here or left at the archive's start value
@@ -342,8 +355,14 @@ def run(
         for slave in slaves.values():
             slave.free(terminate=False)
         raise
-    for slave in slaves.values():
-        slave.free()
+    try:
+        for slave in slaves.values():
+            slave.free()
+    finally:
+        # a termination that fails still frees the other instances
+        for slave in slaves.values():
+            if slave.directory and Path(slave.directory).exists():
+                slave.free(terminate=False)
     signals = {"time": start + np.arange(steps + 1) * step, **recorded}
     if "r" not in signals and {"theta", "e"} <= signals.keys():
         signals["r"] = signals["theta"] + signals["e"]

@@ -34,13 +34,17 @@ def _max_abs(values: np.ndarray) -> float | None:
 def metrics(result: Result) -> dict:
     """Tracking, control effort and the observer's error, and what explains them: the steady
     error, and how often the sliding condition of eq. (12), k_f > |f - f_hat| (f_hat taken as
-    0 when the law does not use it), fails. The last two need a controller with `k_f` and
-    `use_observer`; with another they are None."""
+    0 when the law does not use it), fails. The disturbance's measures need a plant with
+    `f` and a controller with `f_hat` (the sliding condition's also `k_f` and
+    `use_observer`); with others they are None. The variation of `u` is over the whole run,
+    per second of it: the controller's own `u_variation_per_s` counts from its settle time
+    only."""
     t, e, u = result["time"], result["e"], result["u"]
     late = t >= 2.0
     controller = result.settings.get("effective", {}).get("controller", {})
+    estimated = {"f", "f_hat"} <= result.signals.keys()
     sliding_failing = unmatched_max = None
-    if {"k_f", "use_observer"} <= controller.keys():
+    if estimated and {"k_f", "use_observer"} <= controller.keys():
         f_hat_used = result["f_hat"] if controller["use_observer"] else 0.0
         unmatched = np.abs(result["f"] - f_hat_used)[late]
         if unmatched.size:
@@ -50,9 +54,9 @@ def metrics(result: Result) -> dict:
         "rms_e_after_2s": _rms(e[late]),
         "max_abs_e_after_2s": _max_abs(e[late]),
         "max_abs_e_after_10s": _max_abs(e[t >= 10.0]),
-        "u_total_variation_per_s": float(np.sum(np.abs(np.diff(u))) / result.stop),
+        "u_total_variation_per_s": float(np.sum(np.abs(np.diff(u))) / (t[-1] - t[0])),
         "max_abs_u": _max_abs(u),
-        "rms_f_error_after_2s": _rms((result["f"] - result["f_hat"])[late]),
+        "rms_f_error_after_2s": _rms((result["f"] - result["f_hat"])[late]) if estimated else None,
         "sliding_condition_failing_after_2s": sliding_failing,
         "max_unmatched_disturbance_after_2s": unmatched_max,
         "switches": int(np.count_nonzero(np.diff(result["sigma"]))),

@@ -32,7 +32,6 @@ SSP = DIST / "ClosedLoop.ssp"
 STEP = topology.FIXED_STEP
 CONNECTIONS = topology.CONNECTIONS
 COMPONENTS = {name: archive(model) for name, model in topology.COMPONENTS.items()}
-CONNECTOR_TYPES = {"theta": "Real", "omega": "Real", "u": "Real", "sigma": "Integer"}
 # the name of every component's parameter set, the name an ecos user passes to init()
 PARAMETER_SET = "initialValues"
 # the plant's default parameter set: the switching-law knob for tools without Enumerations,
@@ -68,8 +67,10 @@ def system_structure(parameters: dict[str, dict] | None = None, step: float = ST
         connectors[target].append((input_, "input"))
     elements = []
     for name, fmu in COMPONENTS.items():
+        # each connector's type is its variable's, as the component's description declares it
+        types = {v.name: v.type for v in read_model_description(str(fmu), validate=False).modelVariables}
         lines = [
-            f'      <ssd:Connector name="{variable}" kind="{kind}"><ssc:{CONNECTOR_TYPES[variable]}/></ssd:Connector>'
+            f'      <ssd:Connector name="{variable}" kind="{kind}"><ssc:{types[variable]}/></ssd:Connector>'
             for variable, kind in connectors[name]
         ]
         bindings = ""

@@ -688,7 +688,7 @@ fn debug_logging_controls_events_and_calls_but_never_errors() {
     let lines = host.lines();
     assert!(lines
         .iter()
-        .any(|l| l.category == "logEvents" && l.message.contains("switched to mode 1 at t = 4")));
+        .any(|l| l.category == "logEvents" && l.message.contains("switched to mode 1 at t = 4.0")));
     assert!(lines.iter().all(|l| l.category != "logCalls"));
     let unknown = [c"logEverything".as_ptr()];
     assert_eq!(

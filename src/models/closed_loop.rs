@@ -42,8 +42,8 @@ impl ClosedLoop {
         };
         if count > MAX_INTERNAL_STEPS {
             return Err(format!(
-                "a communication step of {step} would take {count} internal steps of \
-                 fixed_step = {}; the limit is {MAX_INTERNAL_STEPS}",
+                "a communication step of {step:?} would take {count:?} internal steps of \
+                 fixed_step = {:?}; the limit is {MAX_INTERNAL_STEPS}",
                 self.parts.fixed_step
             ));
         }

@@ -75,6 +75,10 @@ pub struct SmcDoController {
     u_variation_per_s: f64,
     /// The samples of the tracking measures taken so far.
     monitor: TrackingMonitor,
+    /// The time the outputs were computed at, which the tracking measures' sample carries:
+    /// the step may start at the master's reading of that instant, a rounding apart.
+    #[serde(skip)]
+    sampled_at: f64,
     /// The running observer: the active mode's under `per_mode`.
     observer: DisturbanceObserver,
     /// Under `per_mode`, the estimate each mode's observer held when it was last left.
@@ -335,8 +339,8 @@ impl Model for SmcDoController {
             && self.monitor.is_finite();
         if !finite {
             return Err(format!(
-                "the controller state is not finite: observer f_hat = {}, x_hat = {}, \
-                 super-twisting v = {}, or a held estimate, the last applied torque or a \
+                "the controller state is not finite: observer f_hat = {:?}, x_hat = {:?}, \
+                 super-twisting v = {:?}, or a held estimate, the last applied torque or a \
                  tracking measure",
                 observer.f_hat, observer.x_hat, self.twisting
             ));
@@ -384,6 +388,7 @@ impl Model for SmcDoController {
         // the observer's own state: a measured start sets it at the first step, so that the
         // outputs at a point depend on that point's inputs as ModelStructure says
         self.x_hat = self.observer.x_hat;
+        self.sampled_at = time;
         let measures = self
             .monitor
             .measures(self.monitor_start, time, self.e, self.u);
@@ -423,7 +428,7 @@ impl Model for SmcDoController {
         self.twisting = twisting;
         self.last_applied = Some((time, self.u));
         self.monitor
-            .record(self.monitor_start, time, self.e, self.u);
+            .record(self.monitor_start, self.sampled_at, self.e, self.u);
         Ok(())
     }
 }
@@ -447,15 +452,15 @@ impl SmcDoController {
         };
         let Some((f_hat, x_hat)) = self.observer.propagated(gains, &inputs, step) else {
             return Err(format!(
-                "the observer cannot be propagated over {step}: k1 = {}, k2 = {} times the \
+                "the observer cannot be propagated over {step:?}: k1 = {:?}, k2 = {:?} times the \
                  step overflows the exact propagation (limit {MAX_SCALED_ENTRY:e})",
                 self.k1, self.k2
             ));
         };
         if !(f_hat.is_finite() && x_hat.is_finite()) {
             return Err(format!(
-                "the observer state became non-finite (f_hat {f_hat}, x_hat {x_hat}) with \
-                 u = {}, e_dot = {}",
+                "the observer state became non-finite (f_hat {f_hat:?}, x_hat {x_hat:?}) with \
+                 u = {:?}, e_dot = {:?}",
                 self.u, self.e_dot
             ));
         }
@@ -464,7 +469,7 @@ impl SmcDoController {
             .map_or(self.twisting, |beta| integrated(self.twisting, beta, self.s, step));
         if !twisting.is_finite() {
             return Err(format!(
-                "the super-twisting integral became {twisting} with st_beta = {}",
+                "the super-twisting integral became {twisting:?} with st_beta = {:?}",
                 self.st_beta
             ));
         }

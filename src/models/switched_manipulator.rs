@@ -153,7 +153,7 @@ impl Model for SwitchedManipulator {
     fn check_states(&self) -> Result<(), String> {
         if !self.joint.is_finite() {
             return Err(format!(
-                "the joint state (theta = {}, omega = {}) is not finite",
+                "the joint state (theta = {:?}, omega = {:?}) is not finite",
                 self.joint.theta, self.joint.omega
             ));
         }
@@ -214,14 +214,14 @@ impl Model for SwitchedManipulator {
             now = segment_end;
             signal.switch();
             events(format_args!(
-                "switched to mode {} at t = {at} (in the step from t = {time} by {step})",
+                "switched to mode {} at t = {at:?} (in the step from t = {time:?} by {step:?})",
                 signal.mode().number()
             ));
             switches += 1;
             if switches > MAX_SWITCHES_PER_STEP {
                 return Err(format!(
                     "more than {MAX_SWITCHES_PER_STEP} switching instants in one step; \
-                     tau_a = {} is too small for a step of {step}",
+                     tau_a = {:?} is too small for a step of {step:?}",
                     self.tau_a
                 ));
             }
@@ -233,7 +233,7 @@ impl Model for SwitchedManipulator {
         }
         if !joint.is_finite() {
             return Err(format!(
-                "the joint state became non-finite (theta = {}, omega = {}) with u = {}",
+                "the joint state became non-finite (theta = {:?}, omega = {:?}) with u = {:?}",
                 joint.theta, joint.omega, self.u
             ));
         }

@@ -46,6 +46,15 @@ def the_run(results):
         (["--plant", "missing.fmu"], "--plant"),
         (["--controller", "missing.fmu"], "--controller"),
         (["--scenario-file", "missing.toml"], "--scenario-file"),
+        (["--step", "1e-320", "--stop", "1"], "--step"),
+        (["--stop", "1e300", "--step", "1e-300"], "--step"),
+        (["--plant", "README.md"], "--plant"),
+        (["--controller", "dist/fmi3/SmcDoController.fmu"], "--plant, --controller"),
+        (["--set", "controller.c=-1"], "--set"),
+        (["--set", "plant.a1=0"], "--set"),
+        (["--set", "plant.switching_law=--1"], "--set plant.switching_law"),
+        (["--set", "plant.seed=4294967297"], "--set plant.seed"),
+        (["--set", "controller.theta=0.5"], "--set controller.theta"),
     ],
 )
 def test_a_bad_argument_exits_with_2_and_one_line_naming_it(arguments, named, tmp_path):
@@ -94,3 +103,28 @@ def test_archives_given_as_arguments_are_the_ones_run(tmp_path):
     assert built.returncode == 0, built.stderr
     ours, theirs = (json.loads((the_run(tmp_path / name) / "metrics.json").read_text()) for name in ("given", "built"))
     assert ours | {"wall_seconds": 0} == theirs | {"wall_seconds": 0}
+
+
+@pytest.mark.parametrize("text", ["[broken", "[a]\nversion = 1\n", "[a]\nversion = 1\ndescription = 'x'\ncolour = 2\n"])
+def test_a_bad_scenario_file_exits_with_2_and_one_line_naming_it(text, tmp_path):
+    scenario_file = tmp_path / "bad.toml"
+    scenario_file.write_text(text)
+    run = subprocess.run([sys.executable, "-m", "smc_cosim", "--scenario-file", str(scenario_file),
+                          "--results", str(tmp_path / "out")], cwd=ROOT, capture_output=True, text=True, timeout=120)
+    assert run.returncode == 2, run.stderr
+    lines = run.stderr.strip().splitlines()
+    assert len(lines) == 1 and "--scenario-file" in lines[0], run.stderr
+
+
+def test_a_refused_value_is_named_by_the_fmus_message(tmp_path):
+    run = runner("--set", "controller.c=-1", results=tmp_path)
+    assert run.returncode == 2
+    assert "c = -1" in run.stderr and "must be > 0" in run.stderr, run.stderr
+
+
+def test_one_run_has_one_name_however_its_overrides_are_written(tmp_path):
+    for arguments in (["--set", "plant.switching_law=2", "--set", "controller.k_f=0.5"],
+                      ["--set", "controller.k_f=0.5", "--set", "plant.switching_law=random"]):
+        assert runner(*arguments, "--stop", "0.5", results=tmp_path).returncode == 0
+    assert the_run(tmp_path).name == "paper-with-observer+controller.k_f=0.5+plant.switching_law=random+stop=0.5"
+

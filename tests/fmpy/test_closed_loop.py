@@ -209,14 +209,31 @@ def test_the_runner_writes_metrics_time_series_figures_and_a_summary_of_every_ru
     assert f"| {name} |" in table and "| mode-1-without-observer+stop=1.0 |" in table
 
 
-def test_a_run_leaves_no_extracted_archive_behind():
-    from pathlib import Path
+def test_a_run_leaves_no_extracted_archive_behind_whether_it_succeeds_or_is_refused(tmp_path, monkeypatch):
+    import re
+    import tempfile
+    import zipfile
 
-    slave = master.Slave(master.PLANT_FMU, "plant")
-    directory = Path(slave.directory)
-    assert directory.is_dir()
-    slave.free(terminate=False)
-    assert not directory.exists()
+    extracted = tmp_path / "extracted"
+    extracted.mkdir()
+    monkeypatch.setattr(tempfile, "tempdir", str(extracted))
+    master.run(stop=0.01)
+    assert not any(extracted.iterdir())
+    with pytest.raises(FMICallException):
+        master.run(controller_values={"c": -1.0}, stop=0.01)
+    assert not any(extracted.iterdir())
+    # an archive whose library refuses to instantiate it: its GUID is not the binary's
+    plant = master.archive("SwitchedManipulator")
+    stranger = tmp_path / "SwitchedManipulator.fmu"
+    with zipfile.ZipFile(plant) as source, zipfile.ZipFile(stranger, "w") as target:
+        for item in source.infolist():
+            data = source.read(item)
+            if item.filename == "modelDescription.xml":
+                data = re.sub(rb'guid="[^"]*"', b'guid="{00000000-0000-0000-0000-000000000000}"', data)
+            target.writestr(item, data)
+    with pytest.raises(Exception, match="instantiate"):
+        master.run(stop=0.01, plant_fmu=stranger)
+    assert not any(extracted.iterdir())
 
 
 @pytest.mark.parametrize("fmi", [2, 3])

@@ -88,7 +88,7 @@ def limiter_outputs(controller: dict, plant: dict | None = None) -> master.Resul
 
 
 def test_the_options_are_declared_as_the_issue_says():
-    declared = {v.name: v for v in read_model_description(str(master.CONTROLLER_FMU)).modelVariables}
+    declared = {v.name: v for v in read_model_description(str(master.archive("SmcDoController"))).modelVariables}
     for name, value in DEFAULTS.items():
         variable = declared[name]
         assert variable.causality == "parameter", name

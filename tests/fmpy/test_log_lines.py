@@ -43,3 +43,30 @@ def test_every_log_line_of_every_scenario_reads_as_a_sentence(name, fmi):
         assert not any(dump in message for dump in DUMPS), message
         longest = max((significant_digits(n) for n in NUMBER.findall(message)), default=0)
         assert longest <= 17, message
+
+
+@pytest.mark.parametrize("fmi", master.FMI_VERSIONS)
+@pytest.mark.parametrize("model, settings", [
+    ("SwitchedManipulator", {"u": 1e308}),
+    ("SmcDoController", {"theta": 1e308, "k1": 1e30}),
+    ("SmcDoController", {"u_min": 3.0, "u_max": -3.0}),
+])
+def test_the_lines_of_refusals_and_failed_steps_read_too(model, settings, fmi):
+    lines = []
+    slave = master.Slave(master.archive(model, fmi), "failing", logger=lambda *line: lines.append(line))
+    try:
+        slave.fmu.setDebugLogging(True, [category.name for category in slave.description.logCategories])
+        try:
+            slave.initialize(0.0, 1.0, settings)
+            for k in range(100):
+                slave.fmu.doStep(k * 1e-2, 1e-2)
+        except Exception:
+            pass
+    finally:
+        slave.free(terminate=False)
+    errors = [message for category, message in lines if category == "logStatusError"]
+    assert errors, lines[-3:]
+    for _, message in lines:
+        assert not any(dump in message for dump in DUMPS), message
+        longest = max((significant_digits(n) for n in NUMBER.findall(message)), default=0)
+        assert longest <= 17, message

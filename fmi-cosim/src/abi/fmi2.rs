@@ -129,8 +129,8 @@ pub unsafe fn fmi2SetupExperiment<I: Instance>(
         guarded::<I>(c, function, |component| {
             trace!(
                 component,
-                "{function}(startTime = {start_time}, stopTimeDefined = {stop_time_defined}, \
-                 stopTime = {stop_time})"
+                "{function}(startTime = {start_time:?}, stopTimeDefined = {stop_time_defined}, \
+                 stopTime = {stop_time:?})"
             );
             let stop = (stop_time_defined != 0).then_some(stop_time);
             component
@@ -465,8 +465,8 @@ pub unsafe fn fmi2DoStep<I: Instance>(
         guarded::<I>(c, function, |component| {
             trace!(
                 component,
-                "{function}(currentCommunicationPoint = {current_communication_point}, \
-                 communicationStepSize = {communication_step_size})"
+                "{function}(currentCommunicationPoint = {current_communication_point:?}, \
+                 communicationStepSize = {communication_step_size:?})"
             );
             component.instance.do_step(
                 function,

@@ -184,8 +184,8 @@ pub unsafe fn fmi3EnterInitializationMode<I: Instance>(
         guarded::<I>(instance, function, |component| {
             trace!(
                 component,
-                "{function}(startTime = {start_time}, stopTimeDefined = {stop_time_defined}, \
-                 stopTime = {stop_time})"
+                "{function}(startTime = {start_time:?}, stopTimeDefined = {stop_time_defined}, \
+                 stopTime = {stop_time:?})"
             );
             let stop = stop_time_defined.then_some(stop_time);
             component
@@ -525,8 +525,8 @@ pub unsafe fn fmi3DoStep<I: Instance>(
         guarded::<I>(instance, function, |component| {
             trace!(
                 component,
-                "{function}(currentCommunicationPoint = {current_communication_point}, \
-                 communicationStepSize = {communication_step_size})"
+                "{function}(currentCommunicationPoint = {current_communication_point:?}, \
+                 communicationStepSize = {communication_step_size:?})"
             );
             let (Some(event), Some(terminate), Some(early), Some(last)) = (
                 event_handling_needed.as_mut(),

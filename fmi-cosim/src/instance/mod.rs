@@ -362,11 +362,11 @@ impl<M: Model, S: Standard> Instance for ModelInstance<M, S> {
         }
         match self.stop_time {
             Some(stop) => self.event(format_args!(
-                "initialized at t = {}, stop time {stop}",
+                "initialized at t = {:?}, stop time {stop:?}",
                 self.time
             )),
             None => self.event(format_args!(
-                "initialized at t = {}, no stop time",
+                "initialized at t = {:?}, no stop time",
                 self.time
             )),
         }
@@ -376,7 +376,7 @@ impl<M: Model, S: Standard> Instance for ModelInstance<M, S> {
     fn terminate(&mut self, function: &'static str) -> Result<(), Status> {
         self.check(Call::Terminate, function)?;
         self.phase = Phase::Terminated;
-        self.event(format_args!("terminated at t = {}", self.time));
+        self.event(format_args!("terminated at t = {:?}", self.time));
         Ok(())
     }
 

@@ -309,7 +309,7 @@ fn placeholders_are_checked_against_the_description() {
 
 /// The pages call the defaults the paper's scenario with the observer (its section 4).
 #[test]
-fn the_defaults_are_the_papers_scenario_as_the_pages_say() {
+fn the_closed_loops_start_values_are_the_papers_scenario() {
     let closed_loop = interface("ClosedLoop");
     let start = |name: &str| {
         let variable = closed_loop.variable(name).unwrap();
