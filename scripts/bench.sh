@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The benchmarks, apart from the tests: the model cores (criterion), the native closed loop
 # through the FMI C ABI against the direct loop (times, and instructions counted by
-# callgrind), scaling and memory, and the Python side.
+# callgrind), scaling and memory, the Python side and the sweeps on Dask.
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 
 # valgrind: the instruction counts of the native loops
@@ -25,3 +25,5 @@ step "Instructions per step of the native loops (callgrind)"
 bash benches/instructions.sh
 step "Python side"
 python benches/fmpy_master.py
+step "Sweeps on Dask: throughput with 1 and 2 workers, batch and per-task costs"
+python benches/sweep.py

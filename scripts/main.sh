@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The main job: build the FMUs into dist/ (the plant, the controller and the closed loop of
 # both) and their FMI 3.0 twins into dist/fmi3/, check them with fmpy, run the paper's
-# scenarios into results/ and through the FMI 3.0 archives into results/fmi3/, and build the
-# SSP dist/ClosedLoop.ssp.
+# scenarios into results/ and through the FMI 3.0 archives into results/fmi3/, build the
+# SSP dist/ClosedLoop.ssp, and run the example sweeps into results/sweeps/.
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 
 ensure_python
@@ -21,3 +21,7 @@ python -m smc_cosim --fmi 3 --expect-metrics results
 
 step "Closed-loop SSP (dist/ClosedLoop.ssp)"
 python -m smc_cosim.ssp
+
+step "Example sweeps on Dask (results/sweeps/)"
+python -m smc_cosim sweep scenarios/monte-carlo.sweep.toml --quiet
+python -m smc_cosim sweep scenarios/gain-grid.sweep.toml --quiet

@@ -1,5 +1,6 @@
 """smc-cosim [--scenario NAME ...] [--step H] [--stop T] [--set fmu.name=value ...] [--fmi 2|3]
 [--plant FMU] [--controller FMU] [--results DIR]
+smc-cosim sweep SPEC.toml [...]   (see `smc-cosim sweep --help`)
 
 Runs the scenarios of scenarios/paper.toml (all by default) through the built archives and
 writes, per run, results/<run>/metrics.json, scenario.json, timeseries.csv and figures, then
@@ -15,6 +16,7 @@ import csv
 import difflib
 import json
 import math
+import sys
 import zipfile
 from pathlib import Path
 
@@ -215,6 +217,11 @@ def _text(value) -> str:
 
 
 def main(arguments: list[str] | None = None) -> None:
+    arguments = sys.argv[1:] if arguments is None else arguments
+    if arguments[:1] == ["sweep"]:
+        from .sweep import main as sweep
+
+        return sweep(arguments[1:])
     command = parser()
     args = command.parse_args(arguments)
     output = args.results or default_results(args.fmi)
