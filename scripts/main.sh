@@ -2,7 +2,8 @@
 # The main job: build the FMUs into dist/ (the plant, the controller and the closed loop of
 # both) and their FMI 3.0 twins into dist/fmi3/, check them with fmpy, run the paper's
 # scenarios into results/ and through the FMI 3.0 archives into results/fmi3/, build the
-# SSP dist/ClosedLoop.ssp, and run the example sweeps into results/sweeps/.
+# SSP dist/ClosedLoop.ssp, run the example sweeps into results/sweeps/ and the analysis of
+# where the observer pays off into results/analysis/.
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 
 ensure_python
@@ -25,3 +26,6 @@ python -m smc_cosim.ssp
 step "Example sweeps on Dask (results/sweeps/)"
 python -m smc_cosim sweep scenarios/monte-carlo.sweep.toml --quiet
 python -m smc_cosim sweep scenarios/gain-grid.sweep.toml --quiet
+
+step "Where the observer pays off: dwell times and Pareto fronts (results/analysis/)"
+python -m smc_cosim analyze all

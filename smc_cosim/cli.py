@@ -1,6 +1,7 @@
 """smc-cosim [--scenario NAME ...] [--step H] [--stop T] [--set fmu.name=value ...] [--fmi 2|3]
 [--plant FMU] [--controller FMU] [--results DIR]
 smc-cosim sweep SPEC.toml [...]   (see `smc-cosim sweep --help`)
+smc-cosim analyze dwell|pareto|all   (see `smc-cosim analyze --help`)
 
 Runs the scenarios of scenarios/paper.toml (all by default) through the built archives and
 writes, per run, results/<run>/metrics.json, scenario.json, timeseries.csv and figures, then
@@ -222,6 +223,10 @@ def main(arguments: list[str] | None = None) -> None:
         from .sweep import main as sweep
 
         return sweep(arguments[1:])
+    if arguments[:1] == ["analyze"]:
+        from .analysis import main as analyze
+
+        return analyze(arguments[1:])
     command = parser()
     args = command.parse_args(arguments)
     output = args.results or default_results(args.fmi)
