@@ -219,14 +219,13 @@ def _text(value) -> str:
 
 def main(arguments: list[str] | None = None) -> None:
     arguments = sys.argv[1:] if arguments is None else arguments
-    if arguments[:1] == ["sweep"]:
-        from .sweep import main as sweep
-
-        return sweep(arguments[1:])
-    if arguments[:1] == ["analyze"]:
-        from .analysis import main as analyze
-
-        return analyze(arguments[1:])
+    if arguments[:1] in (["sweep"], ["analyze"]):
+        try:
+            from . import analysis, sweep
+        except ImportError as error:
+            raise SystemExit(f"smc-cosim {arguments[0]}: needs the package's sweep extra "
+                             f"(pip install 'smc-cosim[sweep]'): {error}") from None
+        return (sweep if arguments[0] == "sweep" else analysis).main(arguments[1:])
     command = parser()
     args = command.parse_args(arguments)
     output = args.results or default_results(args.fmi)
