@@ -28,6 +28,7 @@ import numpy as np  # noqa: E402
 import pyarrow.parquet as pq  # noqa: E402
 from distributed import Client, LocalCluster  # noqa: E402
 
+from .cli import Parser  # noqa: E402
 from .locations import RESULTS, ROOT, SCENARIO_FILE  # noqa: E402
 from .sweep import CLOSED_LOOP, SweepError, execute  # noqa: E402
 from .sweep_spec import SpecError, load  # noqa: E402
@@ -182,13 +183,6 @@ def pareto(tables: dict, output: Path) -> list[str]:
                       f"{paper['e_rms']:.3g} rad at {paper['u_variation_per_s']:.3g} N.m/s; {beaten} of the "
                       f"{len(points)} configurations beat it on both"]
     return lines
-
-
-class Parser(argparse.ArgumentParser):
-    """A usage error is one line naming the argument, and exit status 2."""
-
-    def error(self, message: str):
-        self.exit(2, f"{self.prog}: error: {message}\n")
 
 
 def main(arguments: list[str]) -> None:

@@ -24,6 +24,7 @@ from pathlib import Path
 import numpy as np
 from fmpy import read_model_description
 from fmpy.fmi1 import FMICallException
+from fmpy.model_description import ModelDescription
 
 from . import figures, master, scenarios
 from .locations import RESULTS, archive
@@ -119,13 +120,12 @@ def _whole(text: str) -> int | None:
 
 
 def checked_overrides(
-    overrides: list[tuple[str, str, str]], archives: dict[str, Path]
+    overrides: list[tuple[str, str, str]], descriptions: dict[str, ModelDescription]
 ) -> list[tuple[str, str, object]]:
     """Each override with its value typed by the archive's description; an unknown name is
     refused with the names close to it."""
     variables = {
-        fmu: {v.name: v for v in read_model_description(str(path)).modelVariables}
-        for fmu, path in archives.items()
+        fmu: {v.name: v for v in description.modelVariables} for fmu, description in descriptions.items()
     }
     connected = {(target, input_) for _, _, target, input_ in CONNECTIONS}
     settable = {
@@ -243,12 +243,12 @@ def main(arguments: list[str] | None = None) -> None:
     if missing:
         command.error(f"{', '.join(missing)} missing: build the archives with scripts/main.sh, "
                       "or give them with --plant and --controller")
-    versions = {c: read_model_description(str(path)).fmiVersion for c, path in archives.items()}
-    if len(set(versions.values())) > 1:
+    descriptions = {c: read_model_description(str(path)) for c, path in archives.items()}
+    if len({description.fmiVersion for description in descriptions.values()}) > 1:
         command.error("--plant, --controller: the archives must speak one FMI version; these are "
-                      + ", ".join(f"{c} FMI {v}" for c, v in versions.items()))
+                      + ", ".join(f"{c} FMI {d.fmiVersion}" for c, d in descriptions.items()))
     try:
-        overrides = checked_overrides(args.overrides, archives)
+        overrides = checked_overrides(args.overrides, descriptions)
         timing = {}
         for name in chosen:
             step = defined[name].step if args.step is None else args.step

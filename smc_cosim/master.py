@@ -327,10 +327,6 @@ def run(
         "plant": plant_fmu or archive(COMPONENTS["plant"], fmi),
         "controller": controller_fmu or archive(COMPONENTS["controller"], fmi),
     }
-    versions = {name: read_model_description(str(path)).fmiVersion for name, path in archives.items()}
-    if len(set(versions.values())) > 1:
-        raise ValueError("the archives must speak one FMI version: "
-                         + ", ".join(f"{name} is FMI {version}" for name, version in versions.items()))
     values = {"plant": plant_values or {}, "controller": controller_values or {}}
     steps = int(round((stop - start) / step))
     if steps <= 0 or abs(start + steps * step - stop) > 1e-9 * max(1.0, abs(stop)):
@@ -339,6 +335,10 @@ def run(
     try:
         for name in COMPONENTS:
             slaves[name] = Slave(archives[name], name, logger)
+        versions = {name: slave.description.fmiVersion for name, slave in slaves.items()}
+        if len(set(versions.values())) > 1:
+            raise ValueError("the archives must speak one FMI version: "
+                             + ", ".join(f"{name} is FMI {version}" for name, version in versions.items()))
         for name, slave in slaves.items():
             slave.initialize(start, stop, values[name])
         # every parameter in force, whether set here or left at the archive's start value
@@ -355,14 +355,15 @@ def run(
         for slave in slaves.values():
             slave.free(terminate=False)
         raise
-    try:
-        for slave in slaves.values():
+    # every instance is freed, even after another's termination fails; the first failure tells
+    failures = []
+    for slave in slaves.values():
+        try:
             slave.free()
-    finally:
-        # a termination that fails still frees the other instances
-        for slave in slaves.values():
-            if slave.directory and Path(slave.directory).exists():
-                slave.free(terminate=False)
+        except Exception as failure:
+            failures.append(failure)
+    if failures:
+        raise failures[0]
     signals = {"time": start + np.arange(steps + 1) * step, **recorded}
     if "r" not in signals and {"theta", "e"} <= signals.keys():
         signals["r"] = signals["theta"] + signals["e"]

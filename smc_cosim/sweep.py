@@ -94,6 +94,7 @@ except ImportError as missing:
     raise ImportError(f"smc-cosim sweep needs {missing.name}: install the package with its sweep extra, "
                       "pip install 'smc-cosim[sweep]'") from missing
 
+from .cli import Parser
 from .locations import RESULTS, SCENARIO_FILE, archive
 from .sweep_spec import FIXED_STEP, Plan, SpecError, load
 
@@ -398,13 +399,6 @@ def execute(
 
 class SweepError(RuntimeError):
     """A sweep the cluster cannot run; the message is one line."""
-
-
-class Parser(argparse.ArgumentParser):
-    """A usage error is one line naming the argument, and exit status 2."""
-
-    def error(self, message: str):
-        self.exit(2, f"{self.prog}: error: {message}\n")
 
 
 def positive(text: str) -> int:

@@ -248,23 +248,12 @@ def test_the_plain_fmpy_path_gives_the_fast_paths_numbers_bit_for_bit(fmi, coupl
     assert np.count_nonzero(np.diff(fast["sigma"])) > 3 and fast["u_saturated"].any()
 
 
-def recorded_measures(result, start: float = 2.0) -> dict:
-    """The tracking measures from the master's record, with exact sums."""
-    import math
-
-    t, e, u = result["time"], result["e"], result["u"]
-    window = t >= start
-    return {
-        "e_rms": math.sqrt(math.fsum(e[window] ** 2) / np.count_nonzero(window)),
-        "e_abs_max": float(np.max(np.abs(e[window]))),
-        "u_variation_per_s": math.fsum(np.abs(np.diff(u[window]))) / (t[-1] - start),
-    }
-
-
 @pytest.mark.parametrize("name", ["paper-with-observer", "paper-without-observer", "random-dwell-with-observer"])
 def test_the_tracking_measures_are_the_exact_ones_of_the_record_and_one_long_step_gives_them_too(name):
     result = run(name)
-    exact = recorded_measures(result)
+    from smc_cosim.sweep import reference_metrics
+
+    exact = reference_metrics(result["time"], result["e"], result["u"], monitor_start=2.0)
     for measure, value in exact.items():
         assert result[measure][-1] == pytest.approx(value, rel=1e-15, abs=0), measure
         # before the settle time nothing is counted
