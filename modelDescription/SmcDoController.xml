@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="SmcDoController"
-  guid="{149747d6-6ee5-0cef-2ed4-e93ea96c0554}"
+  guid="{dbc5ff84-223e-a863-e083-1ca479b5aa72}"
   description="Sliding-mode switching controller u = (c e' + r'' + b_i theta' + f_hat + k_f sgn(s)) / a_i, s = c e + e', with a disturbance observer that estimates the lumped disturbance f"
   author="smc-fmu contributors"
   version="0.1.0"
@@ -86,8 +86,8 @@
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
     <!-- index 4 -->
-    <ScalarVariable name="sigma" valueReference="3" causality="input" variability="discrete" description="Active mode of the plant (1 or 2): selects the nominal a_i, b_i">
-      <Integer start="1" min="1" max="2"/>
+    <ScalarVariable name="sigma" valueReference="3" causality="input" variability="discrete" description="Active mode of the plant (1 to n_modes): selects the nominal a_i, b_i">
+      <Integer start="1" min="1" max="8"/>
     </ScalarVariable>
     <!-- index 5 -->
     <ScalarVariable name="r" valueReference="4" causality="input" variability="continuous" description="Reference angle, used only when internal_reference = false">
@@ -249,6 +249,58 @@
     <ScalarVariable name="u_variation_per_s" valueReference="43" causality="output" variability="continuous" initial="calculated" description="Total variation of the applied u over consecutive samples from monitor_start to now, divided by the time since monitor_start: the chattering index (0 until then)">
       <Real unit="N.m/s"/>
     </ScalarVariable>
+    <!-- index 45 -->
+    <ScalarVariable name="n_modes" valueReference="44" causality="parameter" variability="fixed" initial="exact" description="Number of modes (1 to 8) of the plant: sigma ranges over 1..n_modes">
+      <Integer start="2" min="1" max="8"/>
+    </ScalarVariable>
+    <!-- index 46 -->
+    <ScalarVariable name="a3" valueReference="45" causality="parameter" variability="fixed" initial="exact" description="Nominal input gain a of mode 3 (a > 0)">
+      <Real unit="rad/(N.m.s2)" start="5"/>
+    </ScalarVariable>
+    <!-- index 47 -->
+    <ScalarVariable name="a4" valueReference="46" causality="parameter" variability="fixed" initial="exact" description="Nominal input gain a of mode 4 (a > 0)">
+      <Real unit="rad/(N.m.s2)" start="10"/>
+    </ScalarVariable>
+    <!-- index 48 -->
+    <ScalarVariable name="a5" valueReference="47" causality="parameter" variability="fixed" initial="exact" description="Nominal input gain a of mode 5 (a > 0)">
+      <Real unit="rad/(N.m.s2)" start="4"/>
+    </ScalarVariable>
+    <!-- index 49 -->
+    <ScalarVariable name="a6" valueReference="48" causality="parameter" variability="fixed" initial="exact" description="Nominal input gain a of mode 6 (a > 0)">
+      <Real unit="rad/(N.m.s2)" start="12.5"/>
+    </ScalarVariable>
+    <!-- index 50 -->
+    <ScalarVariable name="a7" valueReference="49" causality="parameter" variability="fixed" initial="exact" description="Nominal input gain a of mode 7 (a > 0)">
+      <Real unit="rad/(N.m.s2)" start="6.25"/>
+    </ScalarVariable>
+    <!-- index 51 -->
+    <ScalarVariable name="a8" valueReference="50" causality="parameter" variability="fixed" initial="exact" description="Nominal input gain a of mode 8 (a > 0)">
+      <Real unit="rad/(N.m.s2)" start="2.5"/>
+    </ScalarVariable>
+    <!-- index 52 -->
+    <ScalarVariable name="b3" valueReference="51" causality="parameter" variability="fixed" initial="exact" description="Nominal damping b of mode 3">
+      <Real unit="1/s" min="0" start="10"/>
+    </ScalarVariable>
+    <!-- index 53 -->
+    <ScalarVariable name="b4" valueReference="52" causality="parameter" variability="fixed" initial="exact" description="Nominal damping b of mode 4">
+      <Real unit="1/s" min="0" start="18"/>
+    </ScalarVariable>
+    <!-- index 54 -->
+    <ScalarVariable name="b5" valueReference="53" causality="parameter" variability="fixed" initial="exact" description="Nominal damping b of mode 5">
+      <Real unit="1/s" min="0" start="9"/>
+    </ScalarVariable>
+    <!-- index 55 -->
+    <ScalarVariable name="b6" valueReference="54" causality="parameter" variability="fixed" initial="exact" description="Nominal damping b of mode 6">
+      <Real unit="1/s" min="0" start="20"/>
+    </ScalarVariable>
+    <!-- index 56 -->
+    <ScalarVariable name="b7" valueReference="55" causality="parameter" variability="fixed" initial="exact" description="Nominal damping b of mode 7">
+      <Real unit="1/s" min="0" start="12.5"/>
+    </ScalarVariable>
+    <!-- index 57 -->
+    <ScalarVariable name="b8" valueReference="56" causality="parameter" variability="fixed" initial="exact" description="Nominal damping b of mode 8">
+      <Real unit="1/s" min="0" start="6"/>
+    </ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>
@@ -266,14 +318,14 @@
       <Unknown index="44" dependencies="2 3 4 5 6 7"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="8" dependencies="2 3 4 5 6 7 14 15 18 19 20 21 22 23 25 26 27 28 29 30 31 32 34 35"/>
+      <Unknown index="8" dependencies="2 3 4 5 6 7 14 15 18 19 20 21 22 23 25 26 27 28 29 30 31 32 34 35 46 47 48 49 50 51 52 53 54 55 56 57"/>
       <Unknown index="9" dependencies="2 5 25 26 27 28"/>
       <Unknown index="10" dependencies="3 6 25 26 27 28"/>
       <Unknown index="11" dependencies="2 3 5 6 14 25 26 27 28"/>
       <Unknown index="12" dependencies="23"/>
       <Unknown index="13" dependencies="24"/>
-      <Unknown index="39" dependencies="2 3 4 5 6 7 14 15 18 19 20 21 22 23 25 26 27 28 29 30 31 32"/>
-      <Unknown index="40" dependencies="2 3 4 5 6 7 14 15 18 19 20 21 22 23 25 26 27 28 29 30 31 32 34 35"/>
+      <Unknown index="39" dependencies="2 3 4 5 6 7 14 15 18 19 20 21 22 23 25 26 27 28 29 30 31 32 46 47 48 49 50 51 52 53 54 55 56 57"/>
+      <Unknown index="40" dependencies="2 3 4 5 6 7 14 15 18 19 20 21 22 23 25 26 27 28 29 30 31 32 34 35 46 47 48 49 50 51 52 53 54 55 56 57"/>
       <Unknown index="42" dependencies="2 5 25 26 27 28 41"/>
       <Unknown index="43" dependencies="2 5 25 26 27 28 41"/>
       <Unknown index="44" dependencies=""/>

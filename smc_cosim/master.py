@@ -7,7 +7,8 @@ each archive's own description says which one it speaks.
 
 Per communication point t_k = t0 + k h, with the default Gauss-Seidel coupling: read the
 plant's outputs, set the controller's inputs, read u (direct feedthrough), set the plant's
-input, then doStep both over [t_k, t_k + h].
+input, read again the plant's outputs that depend on it (the physical plant's f), then
+doStep both over [t_k, t_k + h].
 
 The Jacobi coupling reads every output before it sets any input, so the u read at t_k was
 computed from the measurements of t_(k-1): this is how libcosim and ecos move values along
@@ -475,12 +476,32 @@ class _Exchange:
         order = list(COMPONENTS)
         getters = {c: [self.getter(o) for (s, _), o in self.outputs.items() if s == c] for c in order}
         if jacobi:
-            return [g for c in order for g in getters[c]] + self.setters(CONNECTIONS)
+            return [g for c in order for g in getters[c]] + self.setters(CONNECTIONS) + self.rereads(CONNECTIONS)
         calls = []
         for c in order:
             calls += self.setters([k for k in CONNECTIONS if k[2] == c and order.index(k[0]) < order.index(c)])
             calls += getters[c]
-        return calls + self.setters([k for k in CONNECTIONS if order.index(k[0]) >= order.index(k[2])])
+        feedback = [k for k in CONNECTIONS if order.index(k[0]) >= order.index(k[2])]
+        return calls + self.setters(feedback) + self.rereads(feedback)
+
+    def rereads(self, connections) -> list[tuple[str, Callable[[], int]]]:
+        """The getters of the outputs that depend on inputs these connections set after the
+        outputs were read (the physical plant's f depends on u), so that the record of a
+        point holds the outputs of that point's inputs."""
+        fed: dict[str, set[str]] = {}
+        for _, _, target, input_ in connections:
+            fed.setdefault(target, set()).add(input_)
+        calls = []
+        for (component, _), buffer in self.outputs.items():
+            inputs = fed.get(component, set())
+            dependent = {
+                unknown.variable.name
+                for unknown in buffer.slave.description.outputs
+                if any(dependency.name in inputs for dependency in unknown.dependencies or [])
+            }
+            if dependent & set(buffer.names):
+                calls.append(self.getter(buffer))
+        return calls
 
     def loop(self, start: float, step: float, steps: int, jacobi: bool) -> dict[str, np.ndarray]:
         calls = self.calls(jacobi)

@@ -167,9 +167,27 @@ fn plant_parameters_are_checked_too() {
     assert_eq!(plant.exit_initialization(), ERROR);
     assert!(host.logged_error("plant", &["b2 = -1.0", "declared range"]));
     // integer ranges are refused when set, keeping the old value
-    assert_eq!(plant.set_integer("mode_start", 3), ERROR);
+    assert_eq!(plant.set_integer("mode_start", 9), ERROR);
     assert_eq!(plant.set_integer("switching_law", 0), ERROR);
     assert!(host.logged_error("plant", &["switching_law = 0", "keeps its value 1"]));
+    // a mode beyond n_modes is refused when initialization ends, in whatever order the two
+    // were set
+    assert_eq!(plant.set_real("b2", 15.0), OK);
+    assert_eq!(plant.set_integer("mode_start", 3), OK);
+    assert_eq!(plant.exit_initialization(), ERROR);
+    assert!(host.logged_error(
+        "plant",
+        &["mode_start = 3 is not a mode in use", "n_modes = 2"]
+    ));
+    assert_eq!(plant.set_integer("n_modes", 3), OK);
+    assert_eq!(plant.exit_initialization(), OK, "{:?}", host.lines());
+    // then the external mode is refused when set beyond n_modes, keeping its value
+    assert_eq!(plant.set_integer("mode_in", 4), ERROR);
+    assert!(host.logged_error(
+        "plant",
+        &["mode_in = 4 is not a mode in use", "keeps its value 1"]
+    ));
+    assert_eq!(plant.set_integer("mode_in", 3), OK);
 }
 
 #[test]
@@ -568,9 +586,24 @@ fn output_moves(model: &Model, output: &str, input: &str, input_type: &str) -> b
     } else {
         &[0.77, -5.0, 50.0]
     };
-    trials.iter().any(|&value| {
+    // the physical plant's f depends on u, the lumped one's does not
+    let plant_model = match model.identifier {
+        "SwitchedManipulator" => Some("plant_model"),
+        "ClosedLoop" => Some("plant.plant_model"),
+        _ => None,
+    };
+    let plant_models: &[i32] = if plant_model.is_some() { &[1, 2] } else { &[1] };
+    let settings = trials.iter().flat_map(|&value| {
+        plant_models
+            .iter()
+            .map(move |&equations| (value, equations))
+    });
+    settings.into_iter().any(|(value, equations)| {
         let host = Host::new();
         let instance = host.instantiate(model, "probe");
+        if let Some(name) = plant_model {
+            assert_eq!(instance.set_integer(name, equations), OK);
+        }
         // per-mode observers show f_hat's dependency on the active mode, and the tracking
         // measures count from the start
         if model.identifier == "SmcDoController" {
@@ -626,7 +659,11 @@ fn read_as_real(instance: &Instance, name: &str) -> f64 {
         } else if fmi2GetInteger(instance.component, &vr, 1, &mut integer) == OK {
             f64::from(integer)
         } else {
-            assert_eq!(fmi2GetBoolean(instance.component, &vr, 1, &mut integer), OK);
+            assert_eq!(
+                fmi2GetBoolean(instance.component, &vr, 1, &mut integer),
+                OK,
+                "{name}"
+            );
             f64::from(integer)
         }
     }
@@ -840,18 +877,25 @@ fn perturbed(variable: &Declared, value: f64) -> Vec<f64> {
     match (variable.kind.as_str(), variable.max) {
         ("Boolean", _) => vec![1.0 - value],
         ("Integer", Some(2.0)) => vec![3.0 - value],
+        ("Integer", Some(max)) if value >= max => vec![value - 1.0],
         ("Enumeration", _) => {
             let (low, high) = variable.items.expect("an Enumeration's items");
             vec![if value == high { low } else { high }]
         }
         ("Integer", Some(3.0)) => vec![if value == 3.0 { 1.0 } else { 3.0 }],
         ("Integer", _) => vec![value + 1.0],
-        _ => vec![value * 1.5 + 0.25, value - 5.0, value + 50.0],
+        // none lands on 0, which a divisor such as a = 5 would reach at value - 5
+        _ => vec![value * 1.5 + 0.25, value - 5.5, value + 50.0],
     }
 }
 
-/// Settings under which each declared dependency can show: a second mode, the external
-/// reference, the external switching law, nonzero states and estimates.
+/// Each of the 8 modes under each plant model, as `(mode_in, plant_model)`.
+fn modes_of_both_models() -> impl Iterator<Item = (f64, f64)> {
+    (1..=8).flat_map(|mode| [(f64::from(mode), 1.0), (f64::from(mode), 2.0)])
+}
+
+/// Settings under which each declared dependency can show: every mode, the physical plant,
+/// the external reference, the external switching law, nonzero states and estimates.
 fn dependency_bases(model: &Model) -> Vec<Vec<(&'static str, f64)>> {
     let controller = [
         ("f_hat_start", 0.7),
@@ -865,17 +909,38 @@ fn dependency_bases(model: &Model) -> Vec<Vec<(&'static str, f64)>> {
         ("monitor_start", 0.0),
     ];
     match model.identifier {
-        "SwitchedManipulator" => vec![
-            vec![("mode_in", 2.0)],
-            vec![("mode_in", 1.0), ("mode_start", 2.0)],
-            vec![("mode_in", 2.0), ("switching_law", 3.0)],
-        ],
+        "SwitchedManipulator" => {
+            let mut bases = vec![
+                vec![("mode_in", 2.0)],
+                vec![("mode_in", 1.0), ("mode_start", 2.0)],
+                vec![("mode_in", 2.0), ("switching_law", 3.0)],
+            ];
+            // every mode of both models, with a state that gravity, the spring and the
+            // friction all act on
+            for (mode, plant_model) in modes_of_both_models() {
+                bases.push(vec![
+                    ("n_modes", 8.0),
+                    ("switching_law", 3.0),
+                    ("mode_in", mode),
+                    ("plant_model", plant_model),
+                    ("theta_start", 0.4),
+                    ("omega_start", 0.003),
+                ]);
+            }
+            bases
+        }
         "SmcDoController" => {
             let with = |extra: &[(&'static str, f64)]| [&controller[..], extra].concat();
             vec![
                 with(&[]),
                 with(&[("internal_reference", 0.0)]),
                 with(&[("sigma", 2.0)]),
+                with(&[("n_modes", 8.0), ("sigma", 3.0)]),
+                with(&[("n_modes", 8.0), ("sigma", 4.0)]),
+                with(&[("n_modes", 8.0), ("sigma", 5.0)]),
+                with(&[("n_modes", 8.0), ("sigma", 6.0)]),
+                with(&[("n_modes", 8.0), ("sigma", 7.0)]),
+                with(&[("n_modes", 8.0), ("sigma", 8.0)]),
                 with(&[("reaching_law", 2.0)]),
                 with(&[("reaching_law", 4.0)]),
                 with(&[("reaching_law", 5.0)]),
@@ -894,7 +959,7 @@ fn dependency_bases(model: &Model) -> Vec<Vec<(&'static str, f64)>> {
                 ("controller.monitor_start", 0.0),
             ];
             let with = |extra: &[(&'static str, f64)]| [&base[..], extra].concat();
-            vec![
+            let mut bases = vec![
                 with(&[]),
                 with(&[
                     ("controller.internal_reference", 0.0),
@@ -902,9 +967,29 @@ fn dependency_bases(model: &Model) -> Vec<Vec<(&'static str, f64)>> {
                 ]),
                 with(&[("plant.switching_law", 3.0)]),
                 with(&[("controller.reaching_law", 2.0)]),
+                // the physical plant's f depends on u, and so on all that u depends on
+                with(&[
+                    ("plant.plant_model", 2.0),
+                    ("plant.switching_law", 3.0),
+                    ("controller.internal_reference", 0.0),
+                ]),
+                with(&[("plant.plant_model", 2.0), ("controller.reaching_law", 2.0)]),
+                with(&[("plant.plant_model", 2.0), ("controller.reaching_law", 4.0)]),
+                with(&[("plant.plant_model", 2.0), ("controller.reaching_law", 5.0)]),
                 with(&[("controller.reaching_law", 4.0)]),
                 with(&[("controller.reaching_law", 5.0)]),
-            ]
+            ];
+            for (mode, plant_model) in modes_of_both_models() {
+                bases.push(with(&[
+                    ("plant.n_modes", 8.0),
+                    ("controller.n_modes", 8.0),
+                    ("plant.switching_law", 3.0),
+                    ("plant.mode_in", mode),
+                    ("plant.plant_model", plant_model),
+                    ("plant.omega_start", 0.003),
+                ]));
+            }
+            bases
         }
     }
 }

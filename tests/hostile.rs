@@ -570,7 +570,7 @@ fn fmi2_bad_arrays_and_references(cases: &mut Cases, host: &Host, model: &Model)
     }
     // out-of-range integers
     let integer_input = model.integer_input();
-    for value in [0, 3, i32::MIN, i32::MAX] {
+    for value in [0, model.integer_input_max() + 1, i32::MIN, i32::MAX] {
         let status = instance.set_integer(integer_input, value);
         cases.check(
             host,
@@ -581,6 +581,16 @@ fn fmi2_bad_arrays_and_references(cases: &mut Cases, host: &Host, model: &Model)
             "outside its declared range",
         );
     }
+    // within the declared range, but beyond the modes in use (n_modes = 2)
+    let status = instance.set_integer(integer_input, 3);
+    cases.check(
+        host,
+        "victim",
+        &format!("{integer_input} = 3"),
+        status,
+        ERROR,
+        "is not a mode in use",
+    );
     // logging: unknown categories, NULL category arrays
     let unknown_category = [c"logNothing".as_ptr()];
     let status = unsafe { fmi2SetDebugLogging(c, 1, 1, unknown_category.as_ptr()) };

@@ -36,6 +36,14 @@ pub trait Model: Default + Clone + Serialize + DeserializeOwned + 'static {
     /// The message names the parameter and its value.
     fn check_parameters(&self) -> Result<(), String>;
 
+    /// Why an Integer input cannot take `value` now although its declared range admits it,
+    /// if it cannot: a bound that a parameter sets, such as the number of modes. Asked when
+    /// the input is set after initialization; before, `check_parameters` must check the
+    /// inputs' values too, so that a tool may set parameters and inputs in any order.
+    fn input_refusal(&self, _variable: Self::Integer, _value: i32) -> Option<String> {
+        None
+    }
+
     /// Whether the internal states (those that are not variables) are consistent; used on
     /// deserialized FMU states.
     fn check_states(&self) -> Result<(), String>;
@@ -93,11 +101,11 @@ pub fn model_with_start_values<M: Model>() -> M {
 }
 
 /// The six accessors of [`Model`] from one table: each variable of the generated enums and
-/// the field (or field path) that holds it.
+/// the field (or field path, or an element of an array field) that holds it.
 ///
 /// ```ignore
 /// fmi_cosim::accessors! {
-///     Real { U => u, Theta => joint.theta }
+///     Real { U => u, Theta => joint.theta, A1 => a[0] }
 ///     Integer { Sigma => sigma }
 ///     Boolean {}
 /// }
@@ -105,27 +113,27 @@ pub fn model_with_start_values<M: Model>() -> M {
 #[macro_export]
 macro_rules! accessors {
     (
-        $real_type:ident { $($real:ident => $($real_field:ident).+),* $(,)? }
-        $integer_type:ident { $($integer:ident => $($integer_field:ident).+),* $(,)? }
-        $boolean_type:ident { $($boolean:ident => $($boolean_field:ident).+),* $(,)? }
+        $real_type:ident { $($real:ident => $($real_field:ident).+ $([$real_index:literal])?),* $(,)? }
+        $integer_type:ident { $($integer:ident => $($integer_field:ident).+ $([$integer_index:literal])?),* $(,)? }
+        $boolean_type:ident { $($boolean:ident => $($boolean_field:ident).+ $([$boolean_index:literal])?),* $(,)? }
     ) => {
         fn real(&mut self, variable: $real_type) -> &mut f64 {
-            match variable { $($real_type::$real => &mut self.$($real_field).+,)* }
+            match variable { $($real_type::$real => &mut self.$($real_field).+ $([$real_index])?,)* }
         }
         fn integer(&mut self, variable: $integer_type) -> &mut i32 {
-            match variable { $($integer_type::$integer => &mut self.$($integer_field).+,)* }
+            match variable { $($integer_type::$integer => &mut self.$($integer_field).+ $([$integer_index])?,)* }
         }
         fn boolean(&mut self, variable: $boolean_type) -> &mut bool {
-            match variable { $($boolean_type::$boolean => &mut self.$($boolean_field).+,)* }
+            match variable { $($boolean_type::$boolean => &mut self.$($boolean_field).+ $([$boolean_index])?,)* }
         }
         fn real_value(&self, variable: $real_type) -> f64 {
-            match variable { $($real_type::$real => self.$($real_field).+,)* }
+            match variable { $($real_type::$real => self.$($real_field).+ $([$real_index])?,)* }
         }
         fn integer_value(&self, variable: $integer_type) -> i32 {
-            match variable { $($integer_type::$integer => self.$($integer_field).+,)* }
+            match variable { $($integer_type::$integer => self.$($integer_field).+ $([$integer_index])?,)* }
         }
         fn boolean_value(&self, variable: $boolean_type) -> bool {
-            match variable { $($boolean_type::$boolean => self.$($boolean_field).+,)* }
+            match variable { $($boolean_type::$boolean => self.$($boolean_field).+ $([$boolean_index])?,)* }
         }
     };
 }

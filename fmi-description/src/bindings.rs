@@ -345,6 +345,31 @@ fn generate_parts(code: &mut String, topology: &Topology, variables: &Variables)
         let _ = writeln!(code, "        }}");
         let _ = writeln!(code, "    }}");
     }
+    let _ = writeln!(
+        code,
+        "    /// The component's own refusal of an Integer input, its name qualified."
+    );
+    let _ = writeln!(
+        code,
+        "    pub fn input_refusal(&self, variable: Integer, value: i32) -> Option<String> {{"
+    );
+    let _ = writeln!(code, "        match variable {{");
+    for v in &variables.integer {
+        if let Some((component, name)) = v.name.split_once('.') {
+            let _ = writeln!(
+                code,
+                "            Integer::{} => fmi_cosim::Model::input_refusal(&self.{component}, crate::models::{}::Integer::{}, value).map(|why| format!(\"{component}.{{why}}\")),",
+                v.variant,
+                module_name(model_of(component)),
+                variant_name(name)
+            );
+        }
+    }
+    if variables.integer.iter().any(|v| !v.name.contains('.')) {
+        let _ = writeln!(code, "            _ => None,");
+    }
+    let _ = writeln!(code, "        }}");
+    let _ = writeln!(code, "    }}");
     for component in &topology.components {
         let _ = writeln!(
             code,

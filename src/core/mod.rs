@@ -1,9 +1,11 @@
-//! Pure model cores: the switched plant, the switching signals, the sliding-mode law and its
+//! Pure model cores: the switched plant in its lumped form and as the physical manipulator,
+//! the switching signals, the sliding-mode law and its
 //! reaching laws, the actuator's limits, the disturbance observer, the reference
 //! generator and the tracking monitor. Nothing here knows about FMI, and
 //! nothing here is `unsafe`.
 
 pub mod actuator;
+pub mod manipulator;
 pub mod monitor;
 pub mod observer;
 pub mod plant;

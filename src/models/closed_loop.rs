@@ -5,6 +5,8 @@
 //! (`modelDescription/ClosedLoop.toml` names the components and the connections), so that the
 //! loop runs the very glue the two archives run.
 
+use super::smc_do_controller::Integer as ControllerInteger;
+use super::switched_manipulator::Integer as PlantInteger;
 use fmi_cosim::Model;
 use std::fmt;
 
@@ -23,13 +25,14 @@ pub struct ClosedLoop {
 
 impl ClosedLoop {
     /// The Gauss-Seidel exchange at `time`: the plant's outputs, then the controller's
-    /// inputs and `u`, then the plant's input. The plant's outputs do not depend on `u`.
+    /// inputs and `u`, then the plant's input, and the plant's outputs that depend on it.
     fn exchange(&mut self, time: f64) {
         let parts = &mut self.parts;
         parts.plant.update_outputs(time);
         parts.feed_from_plant();
         parts.controller.update_outputs(time);
         parts.feed_from_controller();
+        parts.plant.torque_changed(time);
     }
 
     fn internal_steps(&self, step: f64) -> Result<u32, String> {
@@ -103,7 +106,21 @@ impl Model for ClosedLoop {
             "the internal step must be > 0",
         )?;
         qualified("plant", self.parts.plant.check_parameters())?;
-        qualified("controller", self.parts.controller.check_parameters())
+        qualified("controller", self.parts.controller.check_parameters())?;
+        let plant_modes = self.parts.plant.integer_value(PlantInteger::NModes);
+        let controller_modes = self.parts.controller.integer_value(ControllerInteger::NModes);
+        if controller_modes < plant_modes {
+            return Err(format!(
+                "controller.n_modes = {controller_modes} is invalid: the plant has \
+                 plant.n_modes = {plant_modes} modes, and the controller needs the nominal \
+                 a_i, b_i of each"
+            ));
+        }
+        Ok(())
+    }
+
+    fn input_refusal(&self, variable: Integer, value: i32) -> Option<String> {
+        self.parts.input_refusal(variable, value)
     }
 
     fn check_states(&self) -> Result<(), String> {

@@ -18,7 +18,7 @@ use crate::core::observer::{DisturbanceObserver, ObserverGains, ObserverInputs, 
 use crate::core::reaching_law::{integrated, ReachingLaw};
 use crate::core::reference::{ReferenceSample, SineReference};
 use crate::core::sliding_mode::{NominalMode, SlidingModeLaw};
-use crate::core::switching::Mode;
+use crate::core::switching::{Mode, ModeCount, MAX_MODES};
 use fmi_cosim::Model;
 use serde::{Deserialize, Serialize};
 use std::fmt;
@@ -47,10 +47,10 @@ pub struct SmcDoController {
     k1: f64,
     k2: f64,
     use_observer: bool,
-    a1: f64,
-    a2: f64,
-    b1: f64,
-    b2: f64,
+    /// The nominal `a_i` and `b_i` of modes 1 to 8.
+    a: [f64; MAX_MODES],
+    b: [f64; MAX_MODES],
+    n_modes: i32,
     f_hat_start: f64,
     x_hat_start: f64,
     internal_reference: bool,
@@ -82,7 +82,7 @@ pub struct SmcDoController {
     /// The running observer: the active mode's under `per_mode`.
     observer: DisturbanceObserver,
     /// Under `per_mode`, the estimate each mode's observer held when it was last left.
-    held_f_hat: [Option<f64>; 2],
+    held_f_hat: [Option<f64>; MAX_MODES],
     /// The mode of the last step, `None` before the first.
     last_mode: Option<i32>,
     /// The super-twisting integral `v`.
@@ -100,18 +100,27 @@ pub struct SmcDoController {
 }
 
 impl SmcDoController {
-    /// `sigma` is range-checked when set (declared min 1, max 2), so only 1 and 2 arrive.
     fn nominal(&self) -> NominalMode {
-        match Mode::from_number(self.sigma) {
-            Some(Mode::Two) => NominalMode {
-                a: self.a2,
-                b: self.b2,
-            },
-            _ => NominalMode {
-                a: self.a1,
-                b: self.b1,
-            },
+        let index = mode_index(self.sigma);
+        NominalMode {
+            a: self.a[index],
+            b: self.b[index],
         }
+    }
+
+    /// `n_modes` is range-checked (1..8) when set.
+    fn modes(&self) -> ModeCount {
+        ModeCount::new(self.n_modes).unwrap_or(ModeCount::TWO)
+    }
+
+    /// Why `sigma` cannot be `number`, if it cannot.
+    fn sigma_refusal(&self, number: i32) -> Option<String> {
+        (number > self.n_modes).then(|| {
+            format!(
+                "sigma = {number} is not a mode in use: n_modes = {} allows 1 to {}",
+                self.n_modes, self.n_modes
+            )
+        })
     }
 
     /// The range-checked item of `reaching_law`, with its gains.
@@ -179,13 +188,9 @@ impl SmcDoController {
     }
 }
 
-/// `sigma` is range-checked when set (declared min 1, max 2).
+/// `sigma` is range-checked against `n_modes` when set, and `n_modes` against 1..8.
 fn mode_index(sigma: i32) -> usize {
-    if sigma == 2 {
-        1
-    } else {
-        0
-    }
+    Mode::from_number(sigma).unwrap_or(Mode::FIRST).index()
 }
 
 impl Model for SmcDoController {
@@ -215,10 +220,22 @@ impl Model for SmcDoController {
             KF => k_f,
             K1 => k1,
             K2 => k2,
-            A1 => a1,
-            A2 => a2,
-            B1 => b1,
-            B2 => b2,
+            A1 => a[0],
+            A2 => a[1],
+            A3 => a[2],
+            A4 => a[3],
+            A5 => a[4],
+            A6 => a[5],
+            A7 => a[6],
+            A8 => a[7],
+            B1 => b[0],
+            B2 => b[1],
+            B3 => b[2],
+            B4 => b[3],
+            B5 => b[4],
+            B6 => b[5],
+            B7 => b[6],
+            B8 => b[7],
             FHatStart => f_hat_start,
             XHatStart => x_hat_start,
             RAmplitude => r_amplitude,
@@ -242,6 +259,7 @@ impl Model for SmcDoController {
             ReachingLaw => reaching_law,
             ObserverInit => observer_init,
             ObserverMode => observer_mode,
+            NModes => n_modes,
         }
         Boolean {
             UseObserver => use_observer,
@@ -275,18 +293,17 @@ impl Model for SmcDoController {
             self.k2 > 0.0,
             "the observer gain must be > 0",
         )?;
-        require(
-            "a1",
-            self.a1,
-            self.a1 > 0.0,
-            "the nominal input gain must be > 0",
-        )?;
-        require(
-            "a2",
-            self.a2,
-            self.a2 > 0.0,
-            "the nominal input gain must be > 0",
-        )?;
+        for (index, &a) in self.a.iter().enumerate().take(self.modes().get() as usize) {
+            require(
+                &format!("a{}", index + 1),
+                a,
+                a > 0.0,
+                "the nominal input gain must be > 0",
+            )?;
+        }
+        if let Some(why) = self.sigma_refusal(self.sigma) {
+            return Err(why);
+        }
         require(
             "phi",
             self.phi,
@@ -345,15 +362,24 @@ impl Model for SmcDoController {
                 observer.f_hat, observer.x_hat, self.twisting
             ));
         }
-        if let Some(mode) = self.last_mode.filter(|mode| !(1..=2).contains(mode)) {
-            return Err(format!("the last mode {mode} is not 1 or 2"));
+        if let Some(mode) = self.last_mode.filter(|mode| !(1..=self.n_modes).contains(mode)) {
+            return Err(format!(
+                "the last mode {mode} is not a mode in use (1 to n_modes = {})",
+                self.n_modes
+            ));
         }
         Ok(())
     }
 
+    fn input_refusal(&self, variable: Integer, value: i32) -> Option<String> {
+        (variable == Integer::Sigma)
+            .then(|| self.sigma_refusal(value))
+            .flatten()
+    }
+
     fn initialize(&mut self, _start_time: f64) {
         self.observer = DisturbanceObserver::new(self.f_hat_start, self.x_hat_start);
-        self.held_f_hat = [None; 2];
+        self.held_f_hat = [None; MAX_MODES];
         self.last_mode = None;
         self.twisting = 0.0;
         self.last_applied = None;

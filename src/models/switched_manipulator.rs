@@ -1,8 +1,9 @@
 //! Glue of the SwitchedManipulator FMU: its variables onto the plant and switching cores.
 
 use super::require;
+use crate::core::manipulator::{Link, PhysicalMode, Tolerances};
 use crate::core::plant::{Disturbance, JointState, ModeDynamics};
-use crate::core::switching::{Mode, SwitchingLaw, SwitchingSignal};
+use crate::core::switching::{Mode, ModeCount, SwitchingLaw, SwitchingSignal, MAX_MODES};
 use crate::core::time::same_instant_tolerance;
 use fmi_cosim::Model;
 use serde::{Deserialize, Serialize};
@@ -16,6 +17,52 @@ pub use variables::{Boolean, Integer, Real};
 /// Stops a runaway step (a tiny average dwell time with a long step) with an error.
 const MAX_SWITCHES_PER_STEP: u32 = 100_000;
 
+/// The parameters of one mode: eq. (3)'s for the lumped model, eq. (1)'s for the physical.
+#[derive(Clone, Copy, Debug, Default, Serialize, Deserialize)]
+struct ModeParameters {
+    a: f64,
+    b: f64,
+    f_offset: f64,
+    f_amplitude: f64,
+    inertia: f64,
+    inertia_error: f64,
+    damping: f64,
+    damping_error: f64,
+    stiffness: f64,
+    mass: f64,
+    length: f64,
+    viscous_friction: f64,
+    coulomb_friction: f64,
+}
+
+impl ModeParameters {
+    /// Eq. (1)'s conditions, for a mode in use; `number` names it in the message.
+    fn check_physical(&self, number: usize) -> Result<(), String> {
+        let name = |symbol: &str| format!("{symbol}{number}");
+        require(
+            &name("I"),
+            self.inertia,
+            self.inertia > 0.0,
+            "the nominal inertia must be > 0",
+        )?;
+        let inertia = self.inertia + self.inertia_error;
+        require(
+            &name("dI"),
+            self.inertia_error,
+            inertia > 0.0,
+            &format!(
+                "the true inertia I{number} + dI{number} = {inertia:?} must be > 0"
+            ),
+        )?;
+        require(
+            &name("l"),
+            self.length,
+            self.length > 0.0,
+            "the distance to the centre of mass must be > 0",
+        )
+    }
+}
+
 #[derive(Clone, Debug, Default, Serialize, Deserialize)]
 pub struct SwitchedManipulator {
     u: f64,
@@ -24,14 +71,14 @@ pub struct SwitchedManipulator {
     omega: f64,
     sigma: i32,
     f: f64,
-    a1: f64,
-    a2: f64,
-    b1: f64,
-    b2: f64,
-    f_offset1: f64,
-    f_offset2: f64,
-    f_amplitude1: f64,
-    f_amplitude2: f64,
+    mode1: ModeParameters,
+    mode2: ModeParameters,
+    mode3: ModeParameters,
+    mode4: ModeParameters,
+    mode5: ModeParameters,
+    mode6: ModeParameters,
+    mode7: ModeParameters,
+    mode8: ModeParameters,
     f_frequency: f64,
     theta_start: f64,
     omega_start: f64,
@@ -42,29 +89,119 @@ pub struct SwitchedManipulator {
     tau_a: f64,
     n0: i32,
     seed: i32,
+    n_modes: i32,
+    plant_model: i32,
+    gravity: f64,
+    stiction_velocity: f64,
+    rtol: f64,
+    atol: f64,
     joint: JointState,
     signal: SwitchingSignal,
 }
 
-/// Mode numbers are range-checked when set (declared min 1, max 2), so only 1 and 2 arrive.
+/// Mode numbers are range-checked against `n_modes` when set, and `n_modes` against 1..8,
+/// so only modes in use arrive.
 fn mode(number: i32) -> Mode {
-    Mode::from_number(number).unwrap_or(Mode::One)
+    Mode::from_number(number).unwrap_or(Mode::FIRST)
+}
+
+/// What a mode integrates: eq. (3) in closed form, or eq. (1) with error control.
+enum Dynamics {
+    Lumped(ModeDynamics),
+    Physical(PhysicalMode, Tolerances),
 }
 
 impl SwitchedManipulator {
-    fn dynamics(&self, mode: Mode) -> ModeDynamics {
-        let (a, b, offset, amplitude) = match mode {
-            Mode::One => (self.a1, self.b1, self.f_offset1, self.f_amplitude1),
-            Mode::Two => (self.a2, self.b2, self.f_offset2, self.f_amplitude2),
-        };
-        ModeDynamics {
-            a,
-            b,
-            disturbance: Disturbance {
-                offset,
-                amplitude,
-                frequency: self.f_frequency,
-            },
+    fn parameters(&self, mode: Mode) -> &ModeParameters {
+        [
+            &self.mode1,
+            &self.mode2,
+            &self.mode3,
+            &self.mode4,
+            &self.mode5,
+            &self.mode6,
+            &self.mode7,
+            &self.mode8,
+        ][mode.index()]
+    }
+
+    /// `n_modes` is range-checked (1..8) when set.
+    fn modes(&self) -> ModeCount {
+        ModeCount::new(self.n_modes).unwrap_or(ModeCount::TWO)
+    }
+
+    fn physical(&self) -> bool {
+        self.plant_model == variables::PlantModel::Physical as i32
+    }
+
+    fn dynamics(&self, mode: Mode) -> Dynamics {
+        let p = self.parameters(mode);
+        if self.physical() {
+            let link = Link {
+                inertia: p.inertia,
+                inertia_error: p.inertia_error,
+                damping: p.damping,
+                damping_error: p.damping_error,
+                stiffness: p.stiffness,
+                mass: p.mass,
+                length: p.length,
+                viscous_friction: p.viscous_friction,
+                coulomb_friction: p.coulomb_friction,
+            };
+            let physical = PhysicalMode {
+                link,
+                gravity: self.gravity,
+                stiction_velocity: self.stiction_velocity,
+            };
+            let tolerances = Tolerances {
+                relative: self.rtol,
+                absolute: self.atol,
+            };
+            Dynamics::Physical(physical, tolerances)
+        } else {
+            Dynamics::Lumped(ModeDynamics {
+                a: p.a,
+                b: p.b,
+                disturbance: Disturbance {
+                    offset: p.f_offset,
+                    amplitude: p.f_amplitude,
+                    frequency: self.f_frequency,
+                },
+            })
+        }
+    }
+
+    /// The state after `duration` from `now` in `mode` with `u` held.
+    fn advance(
+        &self,
+        mode: Mode,
+        joint: JointState,
+        now: f64,
+        duration: f64,
+    ) -> Result<JointState, String> {
+        match self.dynamics(mode) {
+            Dynamics::Lumped(lumped) => Ok(lumped.advance(joint, self.u, now, duration)),
+            Dynamics::Physical(physical, tolerances) => {
+                physical.advance(joint, self.u, duration, tolerances)
+            }
+        }
+    }
+
+    /// The lumped disturbance of `mode` at `time` in the current state and torque.
+    fn disturbance(&self, mode: Mode, time: f64) -> f64 {
+        match self.dynamics(mode) {
+            Dynamics::Lumped(lumped) => lumped.disturbance.at(time),
+            Dynamics::Physical(physical, _) => {
+                physical.lumped_disturbance(self.joint.theta, self.joint.omega, self.u)
+            }
+        }
+    }
+
+    /// Recomputes the outputs that depend on `u` after it changed: `f` of the physical model.
+    /// (The lumped `f` does not depend on `u`.)
+    pub fn torque_changed(&mut self, time: f64) {
+        if self.physical() {
+            self.f = self.disturbance(self.signal.mode(), time);
         }
     }
 
@@ -88,6 +225,16 @@ impl SwitchedManipulator {
             }
         }
     }
+
+    /// Why `number`, given for `name`, is not a mode in use, if it is not.
+    fn mode_refusal(&self, name: &str, number: i32) -> Option<String> {
+        (number > self.n_modes).then(|| {
+            format!(
+                "{name} = {number} is not a mode in use: n_modes = {} allows 1 to {}",
+                self.n_modes, self.n_modes
+            )
+        })
+    }
 }
 
 impl Model for SwitchedManipulator {
@@ -106,19 +253,119 @@ impl Model for SwitchedManipulator {
             Theta => theta,
             Omega => omega,
             F => f,
-            A1 => a1,
-            A2 => a2,
-            B1 => b1,
-            B2 => b2,
-            FOffset1 => f_offset1,
-            FOffset2 => f_offset2,
-            FAmplitude1 => f_amplitude1,
-            FAmplitude2 => f_amplitude2,
+            A1 => mode1.a,
+            A2 => mode2.a,
+            A3 => mode3.a,
+            A4 => mode4.a,
+            A5 => mode5.a,
+            A6 => mode6.a,
+            A7 => mode7.a,
+            A8 => mode8.a,
+            B1 => mode1.b,
+            B2 => mode2.b,
+            B3 => mode3.b,
+            B4 => mode4.b,
+            B5 => mode5.b,
+            B6 => mode6.b,
+            B7 => mode7.b,
+            B8 => mode8.b,
+            FOffset1 => mode1.f_offset,
+            FOffset2 => mode2.f_offset,
+            FOffset3 => mode3.f_offset,
+            FOffset4 => mode4.f_offset,
+            FOffset5 => mode5.f_offset,
+            FOffset6 => mode6.f_offset,
+            FOffset7 => mode7.f_offset,
+            FOffset8 => mode8.f_offset,
+            FAmplitude1 => mode1.f_amplitude,
+            FAmplitude2 => mode2.f_amplitude,
+            FAmplitude3 => mode3.f_amplitude,
+            FAmplitude4 => mode4.f_amplitude,
+            FAmplitude5 => mode5.f_amplitude,
+            FAmplitude6 => mode6.f_amplitude,
+            FAmplitude7 => mode7.f_amplitude,
+            FAmplitude8 => mode8.f_amplitude,
+            I1 => mode1.inertia,
+            I2 => mode2.inertia,
+            I3 => mode3.inertia,
+            I4 => mode4.inertia,
+            I5 => mode5.inertia,
+            I6 => mode6.inertia,
+            I7 => mode7.inertia,
+            I8 => mode8.inertia,
+            DI1 => mode1.inertia_error,
+            DI2 => mode2.inertia_error,
+            DI3 => mode3.inertia_error,
+            DI4 => mode4.inertia_error,
+            DI5 => mode5.inertia_error,
+            DI6 => mode6.inertia_error,
+            DI7 => mode7.inertia_error,
+            DI8 => mode8.inertia_error,
+            D1 => mode1.damping,
+            D2 => mode2.damping,
+            D3 => mode3.damping,
+            D4 => mode4.damping,
+            D5 => mode5.damping,
+            D6 => mode6.damping,
+            D7 => mode7.damping,
+            D8 => mode8.damping,
+            Dd1 => mode1.damping_error,
+            Dd2 => mode2.damping_error,
+            Dd3 => mode3.damping_error,
+            Dd4 => mode4.damping_error,
+            Dd5 => mode5.damping_error,
+            Dd6 => mode6.damping_error,
+            Dd7 => mode7.damping_error,
+            Dd8 => mode8.damping_error,
+            Delta01 => mode1.stiffness,
+            Delta02 => mode2.stiffness,
+            Delta03 => mode3.stiffness,
+            Delta04 => mode4.stiffness,
+            Delta05 => mode5.stiffness,
+            Delta06 => mode6.stiffness,
+            Delta07 => mode7.stiffness,
+            Delta08 => mode8.stiffness,
+            M1 => mode1.mass,
+            M2 => mode2.mass,
+            M3 => mode3.mass,
+            M4 => mode4.mass,
+            M5 => mode5.mass,
+            M6 => mode6.mass,
+            M7 => mode7.mass,
+            M8 => mode8.mass,
+            L1 => mode1.length,
+            L2 => mode2.length,
+            L3 => mode3.length,
+            L4 => mode4.length,
+            L5 => mode5.length,
+            L6 => mode6.length,
+            L7 => mode7.length,
+            L8 => mode8.length,
+            FV1 => mode1.viscous_friction,
+            FV2 => mode2.viscous_friction,
+            FV3 => mode3.viscous_friction,
+            FV4 => mode4.viscous_friction,
+            FV5 => mode5.viscous_friction,
+            FV6 => mode6.viscous_friction,
+            FV7 => mode7.viscous_friction,
+            FV8 => mode8.viscous_friction,
+            FC1 => mode1.coulomb_friction,
+            FC2 => mode2.coulomb_friction,
+            FC3 => mode3.coulomb_friction,
+            FC4 => mode4.coulomb_friction,
+            FC5 => mode5.coulomb_friction,
+            FC6 => mode6.coulomb_friction,
+            FC7 => mode7.coulomb_friction,
+            FC8 => mode8.coulomb_friction,
             FFrequency => f_frequency,
             ThetaStart => theta_start,
             OmegaStart => omega_start,
             TauD => tau_d,
             TauA => tau_a,
+            G => gravity,
+            VS => stiction_velocity,
+            Rtol => rtol,
+            Atol => atol,
         }
         Integer {
             ModeIn => mode_in,
@@ -128,14 +375,48 @@ impl Model for SwitchedManipulator {
             SwitchingLawCode => switching_law_code,
             N0 => n0,
             Seed => seed,
+            NModes => n_modes,
+            PlantModel => plant_model,
         }
         Boolean {}
     }
 
+    /// Only what is in force is checked: the modes in use, and of them the model chosen.
     fn check_parameters(&self) -> Result<(), String> {
-        // a = 1/I: the input gain of a joint is positive
-        require("a1", self.a1, self.a1 > 0.0, "the input gain must be > 0")?;
-        require("a2", self.a2, self.a2 > 0.0, "the input gain must be > 0")?;
+        for number in 1..=self.modes().get() as usize {
+            let parameters = self.parameters(mode(number as i32));
+            if self.physical() {
+                parameters.check_physical(number)?;
+            } else {
+                // a = 1/I: the input gain of a joint is positive
+                require(
+                    &format!("a{number}"),
+                    parameters.a,
+                    parameters.a > 0.0,
+                    "the input gain must be > 0",
+                )?;
+            }
+        }
+        if self.physical() {
+            require(
+                "v_s",
+                self.stiction_velocity,
+                self.stiction_velocity > 0.0,
+                "the friction's smoothing velocity must be > 0",
+            )?;
+            require(
+                "rtol",
+                self.rtol,
+                self.rtol > 0.0,
+                "the relative tolerance must be > 0",
+            )?;
+            require(
+                "atol",
+                self.atol,
+                self.atol > 0.0,
+                "the absolute tolerance must be > 0",
+            )?;
+        }
         require(
             "tau_D",
             self.tau_d,
@@ -147,7 +428,14 @@ impl Model for SwitchedManipulator {
             self.tau_a,
             self.tau_a > 0.0,
             "the average dwell time must be > 0",
-        )
+        )?;
+        let external = self.law() == SwitchingLaw::External;
+        let (name, first) = if external {
+            ("mode_in", self.mode_in)
+        } else {
+            ("mode_start", self.mode_start)
+        };
+        self.mode_refusal(name, first).map_or(Ok(()), Err)
     }
 
     fn check_states(&self) -> Result<(), String> {
@@ -157,7 +445,7 @@ impl Model for SwitchedManipulator {
                 self.joint.theta, self.joint.omega
             ));
         }
-        if !self.signal.is_consistent() {
+        if !self.signal.is_consistent() || self.signal.mode().number() > self.n_modes {
             return Err(
                 "the switching signal is inconsistent: its mode, next switching instant or \
                  dwell budget is out of range"
@@ -165,6 +453,12 @@ impl Model for SwitchedManipulator {
             );
         }
         Ok(())
+    }
+
+    fn input_refusal(&self, variable: Integer, value: i32) -> Option<String> {
+        (variable == Integer::ModeIn)
+            .then(|| self.mode_refusal("mode_in", value))
+            .flatten()
     }
 
     fn initialize(&mut self, start_time: f64) {
@@ -176,7 +470,7 @@ impl Model for SwitchedManipulator {
             SwitchingLaw::External => mode(self.mode_in),
             _ => mode(self.mode_start),
         };
-        self.signal = SwitchingSignal::new(self.law(), first, start_time);
+        self.signal = SwitchingSignal::new(self.law(), self.modes(), first, start_time);
     }
 
     fn update_outputs(&mut self, time: f64) {
@@ -185,12 +479,12 @@ impl Model for SwitchedManipulator {
         self.theta = self.joint.theta;
         self.omega = self.joint.omega;
         self.sigma = active.number();
-        self.f = self.dynamics(active).disturbance.at(time);
+        self.f = self.disturbance(active, time);
     }
 
-    /// Integrates in closed form, segment by segment, landing on every switching instant
-    /// inside the step. A switch within floating-point noise of the step's end happens at
-    /// the end, so that `t_k = k h` grids see the paper's instants on the grid.
+    /// Integrates mode by mode, landing on every switching instant inside the step. A switch
+    /// within floating-point noise of the step's end happens at the end, so that `t_k = k h`
+    /// grids see the paper's instants on the grid.
     fn do_step(
         &mut self,
         time: f64,
@@ -208,9 +502,7 @@ impl Model for SwitchedManipulator {
         while signal.next_switch() <= end + tolerance {
             let at = signal.next_switch().max(now);
             let segment_end = if at < end - tolerance { at } else { end };
-            joint = self
-                .dynamics(signal.mode())
-                .advance(joint, self.u, now, segment_end - now);
+            joint = self.advance(signal.mode(), joint, now, segment_end - now)?;
             now = segment_end;
             signal.switch();
             events(format_args!(
@@ -227,9 +519,7 @@ impl Model for SwitchedManipulator {
             }
         }
         if now < end {
-            joint = self
-                .dynamics(signal.mode())
-                .advance(joint, self.u, now, end - now);
+            joint = self.advance(signal.mode(), joint, now, end - now)?;
         }
         if !joint.is_finite() {
             return Err(format!(
@@ -242,3 +532,5 @@ impl Model for SwitchedManipulator {
         Ok(())
     }
 }
+
+const _: () = assert!(MAX_MODES == 8, "the description declares the parameters of 8 modes");

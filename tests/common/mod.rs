@@ -96,7 +96,7 @@ pub struct Model {
 /// Variables of the kinds the suites need, the first of each in the description.
 struct Picked {
     real_input: String,
-    integer_input: String,
+    integer_input: (String, i32),
     output: String,
     fixed_parameter: String,
 }
@@ -144,12 +144,22 @@ impl Model {
             real_input: first("Real input", &|v, t| {
                 is(v, "causality", "input") && t.has_tag_name("Real")
             }),
-            integer_input: first("Integer input in [1, 2]", &|v, t| {
-                is(v, "causality", "input")
-                    && t.has_tag_name("Integer")
-                    && is(t, "min", "1")
-                    && is(t, "max", "2")
-            }),
+            integer_input: {
+                let name = first("Integer input in [1, max]", &|v, t| {
+                    is(v, "causality", "input")
+                        && t.has_tag_name("Integer")
+                        && is(t, "min", "1")
+                        && t.attribute("max").is_some()
+                });
+                let max = doc
+                    .descendants()
+                    .find(|n| n.has_tag_name("ScalarVariable") && is(*n, "name", &name))
+                    .and_then(|n| n.children().find(|t| t.has_tag_name("Integer")))
+                    .and_then(|t| t.attribute("max"))
+                    .and_then(|max| max.parse().ok())
+                    .unwrap();
+                (name, max)
+            },
             output: first("Real output", &|v, t| {
                 is(v, "causality", "output") && t.has_tag_name("Real")
             }),
@@ -174,9 +184,14 @@ impl Model {
         &self.picked.real_input
     }
 
-    /// An Integer input declared with the range [1, 2].
+    /// An Integer input declared with a range from 1.
     pub fn integer_input(&self) -> &str {
-        &self.picked.integer_input
+        &self.picked.integer_input.0
+    }
+
+    /// The declared maximum of [`Self::integer_input`].
+    pub fn integer_input_max(&self) -> i32 {
+        self.picked.integer_input.1
     }
 
     /// A Real output.

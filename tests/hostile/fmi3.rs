@@ -482,7 +482,7 @@ pub fn fmi3_bad_arrays_and_references(cases: &mut Cases, host: &Host, model: &Mo
         cases.check(host, "", &label, status, ERROR, "not a finite number");
     }
     let integer_input = model.integer_input();
-    for value in [0, 3, i32::MIN] {
+    for value in [0, model.integer_input_max() + 1, i32::MIN] {
         let status = instance.set_integer(integer_input, value);
         let label = format!("{integer_input} = {value}");
         cases.check(
@@ -494,6 +494,10 @@ pub fn fmi3_bad_arrays_and_references(cases: &mut Cases, host: &Host, model: &Mo
             "outside its declared range",
         );
     }
+    // within the declared range, but beyond the modes in use
+    let status = instance.set_integer(integer_input, 3);
+    let label = format!("{integer_input} = 3");
+    cases.check(host, "", &label, status, ERROR, "is not a mode in use");
     // a step's results need somewhere to go
     let mut flag = false;
     let mut time = 0.0;

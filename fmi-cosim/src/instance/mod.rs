@@ -6,6 +6,7 @@ mod steps;
 mod variables;
 
 pub use variables::CBoolean;
+use variables::Slots;
 
 use crate::abi::Logger;
 use crate::fmu_state::{self, FmuState, Snapshot};
@@ -442,7 +443,8 @@ impl<M: Model, S: Standard> Instance for ModelInstance<M, S> {
         vrs: &[u32],
         values: &[f64],
     ) -> Result<(), Status> {
-        self.set_values::<M::Real, f64>(function, vrs, values, |_| true, identity, M::real)
+        let slots = Slots::<M, M::Real>::plain(M::real);
+        self.set_values(function, vrs, values, |_| true, identity, slots)
     }
 
     fn set_integer(
@@ -457,7 +459,7 @@ impl<M: Model, S: Standard> Instance for ModelInstance<M, S> {
             values,
             |info| !(S::ENUMERATIONS_AS_INT64 && info.enumeration),
             identity,
-            M::integer,
+            Slots::integers(),
         )
     }
 
@@ -473,7 +475,7 @@ impl<M: Model, S: Standard> Instance for ModelInstance<M, S> {
             values,
             |info| info.enumeration,
             saturated,
-            M::integer,
+            Slots::integers(),
         )
     }
 
@@ -483,7 +485,8 @@ impl<M: Model, S: Standard> Instance for ModelInstance<M, S> {
         vrs: &[u32],
         values: &[B],
     ) -> Result<(), Status> {
-        self.set_values::<M::Boolean, B>(function, vrs, values, |_| true, B::to_model, M::boolean)
+        let slots = Slots::<M, M::Boolean>::plain(M::boolean);
+        self.set_values(function, vrs, values, |_| true, B::to_model, slots)
     }
 
     fn no_variables_of_type(

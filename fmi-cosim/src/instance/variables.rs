@@ -36,6 +36,32 @@ impl CBoolean for u8 {
     }
 }
 
+/// Where a setter writes a variable of type `V`, and the model's own refusal of a value of an
+/// input after initialization (see [`Model::input_refusal`]).
+pub(super) struct Slots<M: Model, V: Variable> {
+    slot: fn(&mut M, V) -> &mut V::Value,
+    refusal: fn(&M, V, V::Value) -> Option<String>,
+}
+
+impl<M: Model, V: Variable> Slots<M, V> {
+    /// Variables whose admissible values the declaration alone says.
+    pub(super) fn plain(slot: fn(&mut M, V) -> &mut V::Value) -> Self {
+        Slots {
+            slot,
+            refusal: |_, _, _| None,
+        }
+    }
+}
+
+impl<M: Model> Slots<M, M::Integer> {
+    pub(super) fn integers() -> Self {
+        Slots {
+            slot: M::integer,
+            refusal: M::input_refusal,
+        }
+    }
+}
+
 impl<M: Model, S: Standard> ModelInstance<M, S> {
     pub(super) fn get_values<O>(
         &mut self,
@@ -139,14 +165,18 @@ impl<M: Model, S: Standard> ModelInstance<M, S> {
         values: &[I],
         reaches: fn(&VariableInfo<V::Value>) -> bool,
         convert: fn(I) -> V::Value,
-        slot: fn(&mut M, V) -> &mut V::Value,
+        slots: Slots<M, V>,
     ) -> Result<(), Status> {
+        let slot = slots.slot;
+        let initialized = self.initialized();
+        let model = &self.model;
         let input = |vr: u32, value: I| {
-            V::from_value_reference(vr).filter(|variable| {
+            V::from_value_reference(vr).filter(|&variable| {
                 let info = variable.info();
                 info.causality == Causality::Input
                     && reaches(info)
                     && convert(value).admissible(info)
+                    && !(initialized && (slots.refusal)(model, variable, convert(value)).is_some())
             })
         };
         if S::allows(Call::SetValues, self.phase) {
@@ -172,7 +202,14 @@ impl<M: Model, S: Standard> ModelInstance<M, S> {
                 return Ok(());
             }
         }
-        self.set_checked(function, vrs, values, reaches, convert, slot)
+        self.set_checked(function, vrs, values, reaches, convert, slots)
+    }
+
+    /// Whether initialization has ended: from then on the model's own refusals of inputs
+    /// apply when they are set, since its parameters are fixed.
+    #[inline]
+    fn initialized(&self) -> bool {
+        !matches!(self.phase, Phase::Instantiated | Phase::InitializationMode)
     }
 
     /// Checks every value first and changes nothing unless all are accepted; a tunable
@@ -185,8 +222,9 @@ impl<M: Model, S: Standard> ModelInstance<M, S> {
         values: &[I],
         reaches: fn(&VariableInfo<V::Value>) -> bool,
         convert: fn(I) -> V::Value,
-        slot: fn(&mut M, V) -> &mut V::Value,
+        slots: Slots<M, V>,
     ) -> Result<(), Status> {
+        let slot = slots.slot;
         self.check(Call::SetValues, function)?;
         let mut retunes = false;
         let mut stales = false;
@@ -210,7 +248,12 @@ impl<M: Model, S: Standard> ModelInstance<M, S> {
                 )));
             }
             let value = convert(value);
-            if let Some(why) = value.refusal(info) {
+            let model_refusal = || {
+                (info.causality == Causality::Input && self.initialized())
+                    .then(|| (slots.refusal)(&self.model, variable, value))
+                    .flatten()
+            };
+            if let Some(why) = value.refusal(info).or_else(model_refusal) {
                 return Err(self.log.error(format_args!(
                     "{function}: refused {why}; {} keeps its value {:?}",
                     info.name,
