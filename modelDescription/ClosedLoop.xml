@@ -3,7 +3,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="ClosedLoop"
-  guid="{1a81fd64-f346-0712-215a-fa9978ea4bd5}"
+  guid="{ac689375-65bc-f5a0-a676-678490ed18f4}"
   description="SwitchedManipulator and SmcDoController in one FMU, coupled Gauss-Seidel at every internal step: the paper's closed loop (defaults: with observer, periodic switching tau_D = 2 s)"
   author="smc-fmu contributors"
   version="0.1.0"
@@ -32,6 +32,7 @@
     <Unit name="rad/s2"><BaseUnit rad="1" s="-2"/></Unit>
     <Unit name="N.m"><BaseUnit kg="1" m="2" s="-2"/></Unit>
     <Unit name="rad/(N.m.s2)"><BaseUnit rad="1" kg="-1" m="-2"/></Unit>
+    <Unit name="1"/>
     <Unit name="kg"><BaseUnit kg="1"/></Unit>
     <Unit name="m"><BaseUnit m="1"/></Unit>
     <Unit name="m/s2"><BaseUnit m="1" s="-2"/></Unit>
@@ -306,11 +307,11 @@
     </ScalarVariable>
     <!-- index 54 -->
     <ScalarVariable name="plant.rtol" valueReference="53" causality="parameter" variability="fixed" initial="exact" description="Relative tolerance of the physical model's integrator (Dormand-Prince 5(4), error-controlled; rtol &gt; 0)">
-      <Real start="1e-10"/>
+      <Real unit="1" start="1e-10"/>
     </ScalarVariable>
     <!-- index 55 -->
-    <ScalarVariable name="plant.atol" valueReference="54" causality="parameter" variability="fixed" initial="exact" description="Absolute tolerance of the physical model's integrator, for theta and theta' (atol &gt; 0)">
-      <Real start="1e-12"/>
+    <ScalarVariable name="plant.atol" valueReference="54" causality="parameter" variability="fixed" initial="exact" description="Absolute tolerance of the physical model's integrator, the same number for theta in rad and theta' in rad/s (atol &gt; 0)">
+      <Real unit="rad" start="1e-12"/>
     </ScalarVariable>
     <!-- index 56 -->
     <ScalarVariable name="plant.I1" valueReference="55" causality="parameter" variability="fixed" initial="exact" description="Nominal moment of inertia I of mode 1 (I &gt; 0; physical model; the controller's a = 1/I)">

@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="SwitchedManipulator"
-  guid="{b962f647-f37a-fab2-385b-5da1b96ebd6d}"
+  guid="{ffc5321a-da5f-7dba-f61b-0a94065f30b1}"
   description="Single-link robot joint as a switched plant of 1 to 8 modes, mode i chosen by a switching signal sigma(t): the lumped theta'' = -b_i theta' + a_i u - f_i(t) of eq. (3), or the manipulator of eq. (1)"
   author="smc-fmu contributors"
   version="0.1.0"
@@ -31,6 +31,7 @@
     <Unit name="rad/s2"><BaseUnit rad="1" s="-2"/></Unit>
     <Unit name="N.m"><BaseUnit kg="1" m="2" s="-2"/></Unit>
     <Unit name="rad/(N.m.s2)"><BaseUnit rad="1" kg="-1" m="-2"/></Unit>
+    <Unit name="1"/>
     <Unit name="kg"><BaseUnit kg="1"/></Unit>
     <Unit name="m"><BaseUnit m="1"/></Unit>
     <Unit name="m/s2"><BaseUnit m="1" s="-2"/></Unit>
@@ -280,11 +281,11 @@
     </ScalarVariable>
     <!-- index 54 -->
     <ScalarVariable name="rtol" valueReference="53" causality="parameter" variability="fixed" initial="exact" description="Relative tolerance of the physical model's integrator (Dormand-Prince 5(4), error-controlled; rtol > 0)">
-      <Real start="1e-10"/>
+      <Real unit="1" start="1e-10"/>
     </ScalarVariable>
     <!-- index 55 -->
-    <ScalarVariable name="atol" valueReference="54" causality="parameter" variability="fixed" initial="exact" description="Absolute tolerance of the physical model's integrator, for theta and theta' (atol > 0)">
-      <Real start="1e-12"/>
+    <ScalarVariable name="atol" valueReference="54" causality="parameter" variability="fixed" initial="exact" description="Absolute tolerance of the physical model's integrator, the same number for theta in rad and theta' in rad/s (atol > 0)">
+      <Real unit="rad" start="1e-12"/>
     </ScalarVariable>
     <!-- index 56 -->
     <ScalarVariable name="I1" valueReference="55" causality="parameter" variability="fixed" initial="exact" description="Nominal moment of inertia I of mode 1 (I > 0; physical model; the controller's a = 1/I)">

@@ -1,7 +1,7 @@
 """smc-cosim [--scenario NAME ...] [--step H] [--stop T] [--set fmu.name=value ...] [--fmi 2|3]
 [--plant FMU] [--controller FMU] [--results DIR]
 smc-cosim sweep SPEC.toml [...]   (see `smc-cosim sweep --help`)
-smc-cosim analyze dwell|pareto|all   (see `smc-cosim analyze --help`)
+smc-cosim analyze dwell|pareto|physical|modes|all   (see `smc-cosim analyze --help`)
 
 Runs the scenarios of scenarios/paper.toml (all by default) through the built archives and
 writes, per run, results/<run>/metrics.json, scenario.json, timeseries.csv and figures, then

@@ -429,13 +429,15 @@ impl Model for SwitchedManipulator {
             self.tau_a > 0.0,
             "the average dwell time must be > 0",
         )?;
-        let external = self.law() == SwitchingLaw::External;
-        let (name, first) = if external {
-            ("mode_in", self.mode_in)
-        } else {
-            ("mode_start", self.mode_start)
-        };
-        self.mode_refusal(name, first).map_or(Ok(()), Err)
+        // the input as the refusal when it is set later has it, under every law
+        if let Some(why) = self.mode_refusal("mode_in", self.mode_in) {
+            return Err(why);
+        }
+        if self.law() == SwitchingLaw::External {
+            return Ok(());
+        }
+        self.mode_refusal("mode_start", self.mode_start)
+            .map_or(Ok(()), Err)
     }
 
     fn check_states(&self) -> Result<(), String> {
