@@ -25,5 +25,7 @@ step "Instructions per step of the native loops (callgrind)"
 bash benches/instructions.sh
 step "Python side"
 python benches/fmpy_master.py
+step "The physical plant against the lumped one"
+python benches/plant_models.py
 step "Sweeps on Dask: throughput with 1 and 2 workers, batch and per-task costs"
 python benches/sweep.py

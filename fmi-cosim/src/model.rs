@@ -44,6 +44,15 @@ pub trait Model: Default + Clone + Serialize + DeserializeOwned + 'static {
         None
     }
 
+    /// Whether setting the Real input `variable`, on which the description declares some
+    /// output to depend, can change the outputs under the parameters in force. The
+    /// description's dependencies are the union over every configuration; a model whose
+    /// dependency holds only in some (the physical plant's `f` on `u`) says so here, and the
+    /// instance then keeps the outputs it computed instead of computing them again.
+    fn real_input_affects_outputs(&self, _variable: Self::Real) -> bool {
+        true
+    }
+
     /// Whether the internal states (those that are not variables) are consistent; used on
     /// deserialized FMU states.
     fn check_states(&self) -> Result<(), String>;
@@ -117,21 +126,27 @@ macro_rules! accessors {
         $integer_type:ident { $($integer:ident => $($integer_field:ident).+ $([$integer_index:literal])?),* $(,)? }
         $boolean_type:ident { $($boolean:ident => $($boolean_field:ident).+ $([$boolean_index:literal])?),* $(,)? }
     ) => {
+        #[inline]
         fn real(&mut self, variable: $real_type) -> &mut f64 {
             match variable { $($real_type::$real => &mut self.$($real_field).+ $([$real_index])?,)* }
         }
+        #[inline]
         fn integer(&mut self, variable: $integer_type) -> &mut i32 {
             match variable { $($integer_type::$integer => &mut self.$($integer_field).+ $([$integer_index])?,)* }
         }
+        #[inline]
         fn boolean(&mut self, variable: $boolean_type) -> &mut bool {
             match variable { $($boolean_type::$boolean => &mut self.$($boolean_field).+ $([$boolean_index])?,)* }
         }
+        #[inline]
         fn real_value(&self, variable: $real_type) -> f64 {
             match variable { $($real_type::$real => self.$($real_field).+ $([$real_index])?,)* }
         }
+        #[inline]
         fn integer_value(&self, variable: $integer_type) -> i32 {
             match variable { $($integer_type::$integer => self.$($integer_field).+ $([$integer_index])?,)* }
         }
+        #[inline]
         fn boolean_value(&self, variable: $boolean_type) -> bool {
             match variable { $($boolean_type::$boolean => self.$($boolean_field).+ $([$boolean_index])?,)* }
         }

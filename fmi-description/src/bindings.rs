@@ -534,6 +534,9 @@ fn emit_enum(
             "    fn from_value_reference(_: u32) -> Option<Self> {{ None }}"
         );
     } else {
+        // inlined into the setters and getters, where the master's calls pass constant
+        // references: the compiler keeps a match of over a hundred arms apart otherwise
+        let _ = writeln!(code, "    #[inline]");
         let _ = writeln!(
             code,
             "    fn from_value_reference(vr: u32) -> Option<Self> {{"
@@ -550,6 +553,7 @@ fn emit_enum(
         let _ = writeln!(code, "        }}");
         let _ = writeln!(code, "    }}");
     }
+    let _ = writeln!(code, "    #[inline]");
     let _ = writeln!(
         code,
         "    fn info(self) -> &'static fmi_cosim::VariableInfo<{value_type}> {{"

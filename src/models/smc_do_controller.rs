@@ -432,11 +432,10 @@ impl Model for SmcDoController {
         // the step starts from the running observer, or from the handover at a switch, or
         // from the measured e' at a measured start; on error the observer is put back
         let before = (self.observer.f_hat, self.observer.x_hat);
-        let mut held_f_hat = self.held_f_hat;
+        // the estimate the mode left holds, stored once the step has succeeded
+        let mut left = None;
         if self.switches_observer() {
-            if let Some(left) = self.last_mode {
-                held_f_hat[mode_index(left)] = Some(before.0);
-            }
+            left = self.last_mode.map(|mode| (mode_index(mode), before.0));
             self.observer.f_hat = self.estimate();
         }
         if self.last_mode.is_none() && self.measured_start() {
@@ -449,7 +448,9 @@ impl Model for SmcDoController {
         let (f_hat, x_hat, twisting) = result?;
         self.observer.f_hat = f_hat;
         self.observer.x_hat = x_hat;
-        self.held_f_hat = held_f_hat;
+        if let Some((index, estimate)) = left {
+            self.held_f_hat[index] = Some(estimate);
+        }
         self.last_mode = Some(self.sigma);
         self.twisting = twisting;
         self.last_applied = Some((time, self.u));

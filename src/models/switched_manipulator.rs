@@ -113,16 +113,16 @@ enum Dynamics {
 
 impl SwitchedManipulator {
     fn parameters(&self, mode: Mode) -> &ModeParameters {
-        [
-            &self.mode1,
-            &self.mode2,
-            &self.mode3,
-            &self.mode4,
-            &self.mode5,
-            &self.mode6,
-            &self.mode7,
-            &self.mode8,
-        ][mode.index()]
+        match mode.number() {
+            1 => &self.mode1,
+            2 => &self.mode2,
+            3 => &self.mode3,
+            4 => &self.mode4,
+            5 => &self.mode5,
+            6 => &self.mode6,
+            7 => &self.mode7,
+            _ => &self.mode8,
+        }
     }
 
     /// `n_modes` is range-checked (1..8) when set.
@@ -455,6 +455,11 @@ impl Model for SwitchedManipulator {
             );
         }
         Ok(())
+    }
+
+    /// Only the physical model's `f` depends on `u`.
+    fn real_input_affects_outputs(&self, variable: Real) -> bool {
+        variable != Real::U || self.physical()
     }
 
     fn input_refusal(&self, variable: Integer, value: i32) -> Option<String> {

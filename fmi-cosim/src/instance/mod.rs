@@ -6,7 +6,7 @@ mod steps;
 mod variables;
 
 pub use variables::CBoolean;
-use variables::Slots;
+use variables::{Booleans, Integers, Reals};
 
 use crate::abi::Logger;
 use crate::fmu_state::{self, FmuState, Snapshot};
@@ -443,8 +443,7 @@ impl<M: Model, S: Standard> Instance for ModelInstance<M, S> {
         vrs: &[u32],
         values: &[f64],
     ) -> Result<(), Status> {
-        let slots = Slots::<M, M::Real>::plain(M::real);
-        self.set_values(function, vrs, values, |_| true, identity, slots)
+        self.set_values::<Reals, f64>(function, vrs, values, |_| true, identity)
     }
 
     fn set_integer(
@@ -453,13 +452,12 @@ impl<M: Model, S: Standard> Instance for ModelInstance<M, S> {
         vrs: &[u32],
         values: &[i32],
     ) -> Result<(), Status> {
-        self.set_values::<M::Integer, i32>(
+        self.set_values::<Integers, i32>(
             function,
             vrs,
             values,
             |info| !(S::ENUMERATIONS_AS_INT64 && info.enumeration),
             identity,
-            Slots::integers(),
         )
     }
 
@@ -469,14 +467,7 @@ impl<M: Model, S: Standard> Instance for ModelInstance<M, S> {
         vrs: &[u32],
         values: &[i64],
     ) -> Result<(), Status> {
-        self.set_values::<M::Integer, i64>(
-            function,
-            vrs,
-            values,
-            |info| info.enumeration,
-            saturated,
-            Slots::integers(),
-        )
+        self.set_values::<Integers, i64>(function, vrs, values, |info| info.enumeration, saturated)
     }
 
     fn set_boolean<B: CBoolean>(
@@ -485,8 +476,7 @@ impl<M: Model, S: Standard> Instance for ModelInstance<M, S> {
         vrs: &[u32],
         values: &[B],
     ) -> Result<(), Status> {
-        let slots = Slots::<M, M::Boolean>::plain(M::boolean);
-        self.set_values(function, vrs, values, |_| true, B::to_model, slots)
+        self.set_values::<Booleans, B>(function, vrs, values, |_| true, B::to_model)
     }
 
     fn no_variables_of_type(

@@ -36,29 +36,60 @@ impl CBoolean for u8 {
     }
 }
 
-/// Where a setter writes a variable of type `V`, and the model's own refusal of a value of an
-/// input after initialization (see [`Model::input_refusal`]).
-pub(super) struct Slots<M: Model, V: Variable> {
-    slot: fn(&mut M, V) -> &mut V::Value,
-    refusal: fn(&M, V, V::Value) -> Option<String>,
-}
-
-impl<M: Model, V: Variable> Slots<M, V> {
-    /// Variables whose admissible values the declaration alone says.
-    pub(super) fn plain(slot: fn(&mut M, V) -> &mut V::Value) -> Self {
-        Slots {
-            slot,
-            refusal: |_, _, _| None,
-        }
+/// One FMI type's variables as the setters reach them: where a value goes, the model's own
+/// refusal of an input's value after initialization (see [`Model::input_refusal`]), and
+/// whether an input that the description makes outputs depend on does so in the model's
+/// configuration (see [`Model::real_input_affects_outputs`]). Static, so that the master's
+/// every-step path inlines all three.
+pub(super) trait Access<M: Model> {
+    type Variable: Variable;
+    fn slot(model: &mut M, variable: Self::Variable) -> &mut Value<M, Self>;
+    #[inline]
+    fn refusal(_model: &M, _variable: Self::Variable, _value: Value<M, Self>) -> Option<String> {
+        None
+    }
+    #[inline]
+    fn affects_outputs(_model: &M, _variable: Self::Variable) -> bool {
+        true
     }
 }
 
-impl<M: Model> Slots<M, M::Integer> {
-    pub(super) fn integers() -> Self {
-        Slots {
-            slot: M::integer,
-            refusal: M::input_refusal,
-        }
+/// The value type of an [`Access`]'s variables.
+pub(super) type Value<M, A> = <<A as Access<M>>::Variable as Variable>::Value;
+
+pub(super) struct Reals;
+pub(super) struct Integers;
+pub(super) struct Booleans;
+
+impl<M: Model> Access<M> for Reals {
+    type Variable = M::Real;
+    #[inline]
+    fn slot(model: &mut M, variable: M::Real) -> &mut f64 {
+        model.real(variable)
+    }
+    #[inline]
+    fn affects_outputs(model: &M, variable: M::Real) -> bool {
+        model.real_input_affects_outputs(variable)
+    }
+}
+
+impl<M: Model> Access<M> for Integers {
+    type Variable = M::Integer;
+    #[inline]
+    fn slot(model: &mut M, variable: M::Integer) -> &mut i32 {
+        model.integer(variable)
+    }
+    #[inline]
+    fn refusal(model: &M, variable: M::Integer, value: i32) -> Option<String> {
+        model.input_refusal(variable, value)
+    }
+}
+
+impl<M: Model> Access<M> for Booleans {
+    type Variable = M::Boolean;
+    #[inline]
+    fn slot(model: &mut M, variable: M::Boolean) -> &mut bool {
+        model.boolean(variable)
     }
 }
 
@@ -158,51 +189,58 @@ impl<M: Model, S: Standard> ModelInstance<M, S> {
     /// a single value is written as soon as it is checked); everything else takes
     /// [`Self::set_checked`], which applies the full rules and says what is wrong.
     #[inline]
-    pub(super) fn set_values<V: Variable, I: Copy>(
+    pub(super) fn set_values<A: Access<M>, I: Copy>(
         &mut self,
         function: &str,
         vrs: &[u32],
         values: &[I],
-        reaches: fn(&VariableInfo<V::Value>) -> bool,
-        convert: fn(I) -> V::Value,
-        slots: Slots<M, V>,
+        reaches: fn(&VariableInfo<Value<M, A>>) -> bool,
+        convert: fn(I) -> Value<M, A>,
     ) -> Result<(), Status> {
-        let slot = slots.slot;
-        let initialized = self.initialized();
-        let model = &self.model;
-        let input = |vr: u32, value: I| {
-            V::from_value_reference(vr).filter(|&variable| {
-                let info = variable.info();
-                info.causality == Causality::Input
-                    && reaches(info)
-                    && convert(value).admissible(info)
-                    && !(initialized && (slots.refusal)(model, variable, convert(value)).is_some())
-            })
-        };
         if S::allows(Call::SetValues, self.phase) {
             if let (&[vr], &[value]) = (vrs, values) {
-                if let Some(variable) = input(vr, value) {
-                    *slot(&mut self.model, variable) = convert(value);
-                    self.outputs_stale |= variable.info().affects_outputs;
+                let value = convert(value);
+                if let Some(variable) = self.settable_input::<A>(vr, value, reaches) {
+                    *A::slot(&mut self.model, variable) = value;
+                    self.outputs_stale |= variable.info().affects_outputs
+                        && A::affects_outputs(&self.model, variable);
                     return Ok(());
                 }
-            } else if vrs
-                .iter()
-                .zip(values)
-                .all(|(&vr, &v)| input(vr, v).is_some())
-            {
+            } else if vrs.iter().zip(values).all(|(&vr, &value)| {
+                self.settable_input::<A>(vr, convert(value), reaches)
+                    .is_some()
+            }) {
                 let mut stales = false;
                 for (&vr, &value) in vrs.iter().zip(values) {
-                    if let Some(variable) = V::from_value_reference(vr) {
-                        stales |= variable.info().affects_outputs;
-                        *slot(&mut self.model, variable) = convert(value);
+                    if let Some(variable) = A::Variable::from_value_reference(vr) {
+                        *A::slot(&mut self.model, variable) = convert(value);
+                        stales |= variable.info().affects_outputs
+                            && A::affects_outputs(&self.model, variable);
                     }
                 }
                 self.outputs_stale |= stales;
                 return Ok(());
             }
         }
-        self.set_checked(function, vrs, values, reaches, convert, slots)
+        self.set_checked::<A, I>(function, vrs, values, reaches, convert)
+    }
+
+    /// The input `vr` names, if the fast path may set it to `value`: an input of this type
+    /// whose declaration admits the value, and after initialization the model too.
+    #[inline(always)]
+    fn settable_input<A: Access<M>>(
+        &self,
+        vr: u32,
+        value: Value<M, A>,
+        reaches: fn(&VariableInfo<Value<M, A>>) -> bool,
+    ) -> Option<A::Variable> {
+        let variable = A::Variable::from_value_reference(vr)?;
+        let info = variable.info();
+        let accepted = info.causality == Causality::Input
+            && reaches(info)
+            && value.admissible(info)
+            && !(self.initialized() && A::refusal(&self.model, variable, value).is_some());
+        accepted.then_some(variable)
     }
 
     /// Whether initialization has ended: from then on the model's own refusals of inputs
@@ -215,16 +253,14 @@ impl<M: Model, S: Standard> ModelInstance<M, S> {
     /// Checks every value first and changes nothing unless all are accepted; a tunable
     /// parameter changed during the run must also pass the model's parameter check.
     #[inline(never)]
-    fn set_checked<V: Variable, I: Copy>(
+    fn set_checked<A: Access<M>, I: Copy>(
         &mut self,
         function: &str,
         vrs: &[u32],
         values: &[I],
-        reaches: fn(&VariableInfo<V::Value>) -> bool,
-        convert: fn(I) -> V::Value,
-        slots: Slots<M, V>,
+        reaches: fn(&VariableInfo<Value<M, A>>) -> bool,
+        convert: fn(I) -> Value<M, A>,
     ) -> Result<(), Status> {
-        let slot = slots.slot;
         self.check(Call::SetValues, function)?;
         let mut retunes = false;
         let mut stales = false;
@@ -236,10 +272,12 @@ impl<M: Model, S: Standard> ModelInstance<M, S> {
                     S::PREFIX
                 )));
             }
-            let Some(variable) = V::from_value_reference(vr).filter(|v| reaches(v.info())) else {
+            let Some(variable) =
+                A::Variable::from_value_reference(vr).filter(|v| reaches(v.info()))
+            else {
                 return Err(self.unknown_reference(function, vr));
             };
-            let info: &VariableInfo<V::Value> = variable.info();
+            let info: &VariableInfo<Value<M, A>> = variable.info();
             if let Some(why) = self.set_refusal(info.causality, info.variability) {
                 return Err(self.log.error(format_args!(
                     "{function}: cannot set {} (value reference {vr}) in state {}: {why}",
@@ -250,23 +288,24 @@ impl<M: Model, S: Standard> ModelInstance<M, S> {
             let value = convert(value);
             let model_refusal = || {
                 (info.causality == Causality::Input && self.initialized())
-                    .then(|| (slots.refusal)(&self.model, variable, value))
+                    .then(|| A::refusal(&self.model, variable, value))
                     .flatten()
             };
             if let Some(why) = value.refusal(info).or_else(model_refusal) {
                 return Err(self.log.error(format_args!(
                     "{function}: refused {why}; {} keeps its value {:?}",
                     info.name,
-                    *slot(&mut self.model, variable)
+                    *A::slot(&mut self.model, variable)
                 )));
             }
             retunes |= info.causality == Causality::Parameter && self.phase == Phase::StepMode;
-            stales |= info.causality != Causality::Input || info.affects_outputs;
+            stales |= info.causality != Causality::Input
+                || info.affects_outputs && A::affects_outputs(&self.model, variable);
         }
         let before = retunes.then(|| self.model.clone());
         for (&vr, &value) in vrs.iter().zip(values) {
-            if let Some(variable) = V::from_value_reference(vr) {
-                *slot(&mut self.model, variable) = convert(value);
+            if let Some(variable) = A::Variable::from_value_reference(vr) {
+                *A::slot(&mut self.model, variable) = convert(value);
             }
         }
         if let Some(before) = before {
