@@ -3,7 +3,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="ClosedLoop"
-  guid="{ac689375-65bc-f5a0-a676-678490ed18f4}"
+  guid="{557aed1d-6ab4-dcf8-4f28-446d4c919489}"
   description="SwitchedManipulator and SmcDoController in one FMU, coupled Gauss-Seidel at every internal step: the paper's closed loop (defaults: with observer, periodic switching tau_D = 2 s)"
   author="smc-fmu contributors"
   version="0.1.0"
@@ -306,11 +306,11 @@
       <Real unit="rad/s" start="0.01"/>
     </ScalarVariable>
     <!-- index 54 -->
-    <ScalarVariable name="plant.rtol" valueReference="53" causality="parameter" variability="fixed" initial="exact" description="Relative tolerance of the physical model's integrator (Dormand-Prince 5(4), error-controlled; rtol &gt; 0)">
+    <ScalarVariable name="plant.rtol" valueReference="53" causality="parameter" variability="fixed" initial="exact" description="Relative tolerance of the physical model's integrator (Dormand-Prince 5(4), error-controlled; 2.2e-14 &lt;= rtol &lt; 1)">
       <Real unit="1" start="1e-10"/>
     </ScalarVariable>
     <!-- index 55 -->
-    <ScalarVariable name="plant.atol" valueReference="54" causality="parameter" variability="fixed" initial="exact" description="Absolute tolerance of the physical model's integrator, the same number for theta in rad and theta' in rad/s (atol &gt; 0)">
+    <ScalarVariable name="plant.atol" valueReference="54" causality="parameter" variability="fixed" initial="exact" description="Absolute tolerance of the physical model's integrator, the same number for theta in rad and theta' in rad/s (0 &lt; atol &lt; 1)">
       <Real unit="rad" start="1e-12"/>
     </ScalarVariable>
     <!-- index 56 -->
@@ -602,215 +602,219 @@
       <Real unit="N.m" min="0" start="0.1"/>
     </ScalarVariable>
     <!-- index 128 -->
-    <ScalarVariable name="controller.r" valueReference="127" causality="input" variability="continuous" description="Reference angle, used only when internal_reference = false">
-      <Real unit="rad" start="0"/>
+    <ScalarVariable name="plant.plant_model_code" valueReference="127" causality="parameter" variability="fixed" initial="exact" description="plant_model as a plain Integer, for tools that do not read Enumerations: 0 = as plant_model says (default), 1 = lumped, 2 = physical; any other value overrides plant_model">
+      <Integer start="0" min="0" max="2"/>
     </ScalarVariable>
     <!-- index 129 -->
-    <ScalarVariable name="controller.r_dot" valueReference="128" causality="input" variability="continuous" description="First derivative of the reference, used only when internal_reference = false">
-      <Real unit="rad/s" start="0"/>
+    <ScalarVariable name="controller.r" valueReference="128" causality="input" variability="continuous" description="Reference angle, used only when internal_reference = false">
+      <Real unit="rad" start="0"/>
     </ScalarVariable>
     <!-- index 130 -->
-    <ScalarVariable name="controller.r_ddot" valueReference="129" causality="input" variability="continuous" description="Second derivative of the reference, used only when internal_reference = false">
-      <Real unit="rad/s2" start="0"/>
+    <ScalarVariable name="controller.r_dot" valueReference="129" causality="input" variability="continuous" description="First derivative of the reference, used only when internal_reference = false">
+      <Real unit="rad/s" start="0"/>
     </ScalarVariable>
     <!-- index 131 -->
-    <ScalarVariable name="controller.u" valueReference="130" causality="output" variability="continuous" initial="calculated" description="Control torque of the sliding-mode law (eq. 6), direct feedthrough of the inputs">
-      <Real unit="N.m"/>
+    <ScalarVariable name="controller.r_ddot" valueReference="130" causality="input" variability="continuous" description="Second derivative of the reference, used only when internal_reference = false">
+      <Real unit="rad/s2" start="0"/>
     </ScalarVariable>
     <!-- index 132 -->
-    <ScalarVariable name="controller.e" valueReference="131" causality="output" variability="continuous" initial="calculated" description="Tracking error e = r - theta">
-      <Real unit="rad"/>
+    <ScalarVariable name="controller.u" valueReference="131" causality="output" variability="continuous" initial="calculated" description="Control torque of the sliding-mode law (eq. 6), direct feedthrough of the inputs">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 133 -->
-    <ScalarVariable name="controller.e_dot" valueReference="132" causality="output" variability="continuous" initial="calculated" description="Tracking error rate e' = r' - theta'">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="controller.e" valueReference="132" causality="output" variability="continuous" initial="calculated" description="Tracking error e = r - theta">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 134 -->
-    <ScalarVariable name="controller.s" valueReference="133" causality="output" variability="continuous" initial="calculated" description="Sliding variable s = c e + e' (eq. 5)">
+    <ScalarVariable name="controller.e_dot" valueReference="133" causality="output" variability="continuous" initial="calculated" description="Tracking error rate e' = r' - theta'">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 135 -->
-    <ScalarVariable name="controller.f_hat" valueReference="134" causality="output" variability="continuous" initial="calculated" description="Observer estimate of the lumped disturbance f (eq. 10)">
-      <Real unit="rad/s2"/>
-    </ScalarVariable>
-    <!-- index 136 -->
-    <ScalarVariable name="controller.x_hat" valueReference="135" causality="output" variability="continuous" initial="calculated" description="Observer estimate of e' (eq. 11)">
+    <ScalarVariable name="controller.s" valueReference="134" causality="output" variability="continuous" initial="calculated" description="Sliding variable s = c e + e' (eq. 5)">
       <Real unit="rad/s"/>
     </ScalarVariable>
+    <!-- index 136 -->
+    <ScalarVariable name="controller.f_hat" valueReference="135" causality="output" variability="continuous" initial="calculated" description="Observer estimate of the lumped disturbance f (eq. 10)">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
     <!-- index 137 -->
-    <ScalarVariable name="controller.c" valueReference="136" causality="parameter" variability="tunable" initial="exact" description="Slope of the sliding surface (c &gt; 0)">
-      <Real unit="1/s" start="2.5"/>
+    <ScalarVariable name="controller.x_hat" valueReference="136" causality="output" variability="continuous" initial="calculated" description="Observer estimate of e' (eq. 11)">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 138 -->
-    <ScalarVariable name="controller.k_f" valueReference="137" causality="parameter" variability="tunable" initial="exact" description="Switching gain of the sgn(s) term (k_f &gt;= 0), also of the saturation, tanh and exponential laws; the sliding condition needs k_f &gt; |f - f_hat|">
-      <Real unit="rad/s2" start="0.25"/>
+    <ScalarVariable name="controller.c" valueReference="137" causality="parameter" variability="tunable" initial="exact" description="Slope of the sliding surface (c &gt; 0)">
+      <Real unit="1/s" start="2.5"/>
     </ScalarVariable>
     <!-- index 139 -->
-    <ScalarVariable name="controller.k1" valueReference="138" causality="parameter" variability="fixed" initial="exact" description="Observer gain k1 (k1 &gt; 0); observer error poles are the roots of s^2 + k2 s + k1">
-      <Real unit="1/s2" start="1200"/>
+    <ScalarVariable name="controller.k_f" valueReference="138" causality="parameter" variability="tunable" initial="exact" description="Switching gain of the sgn(s) term (k_f &gt;= 0), also of the saturation, tanh and exponential laws; the sliding condition needs k_f &gt; |f - f_hat|">
+      <Real unit="rad/s2" start="0.25"/>
     </ScalarVariable>
     <!-- index 140 -->
-    <ScalarVariable name="controller.k2" valueReference="139" causality="parameter" variability="fixed" initial="exact" description="Observer gain k2 (k2 &gt; 0)">
-      <Real unit="1/s" start="250"/>
+    <ScalarVariable name="controller.k1" valueReference="139" causality="parameter" variability="fixed" initial="exact" description="Observer gain k1 (k1 &gt; 0); observer error poles are the roots of s^2 + k2 s + k1">
+      <Real unit="1/s2" start="1200"/>
     </ScalarVariable>
     <!-- index 141 -->
-    <ScalarVariable name="controller.use_observer" valueReference="140" causality="parameter" variability="tunable" initial="exact" description="Feed the observer estimate f_hat into the law (false reproduces the controller without observer; the observer still runs)">
-      <Boolean start="true"/>
+    <ScalarVariable name="controller.k2" valueReference="140" causality="parameter" variability="fixed" initial="exact" description="Observer gain k2 (k2 &gt; 0)">
+      <Real unit="1/s" start="250"/>
     </ScalarVariable>
     <!-- index 142 -->
-    <ScalarVariable name="controller.a1" valueReference="141" causality="parameter" variability="fixed" initial="exact" description="Nominal input gain a of mode 1 (a &gt; 0)">
-      <Real unit="rad/(N.m.s2)" start="6"/>
-    </ScalarVariable>
-    <!-- index 143 -->
-    <ScalarVariable name="controller.a2" valueReference="142" causality="parameter" variability="fixed" initial="exact" description="Nominal input gain a of mode 2 (a &gt; 0)">
-      <Real unit="rad/(N.m.s2)" start="8"/>
-    </ScalarVariable>
-    <!-- index 144 -->
-    <ScalarVariable name="controller.b1" valueReference="143" causality="parameter" variability="fixed" initial="exact" description="Nominal damping b of mode 1">
-      <Real unit="1/s" min="0" start="12"/>
-    </ScalarVariable>
-    <!-- index 145 -->
-    <ScalarVariable name="controller.b2" valueReference="144" causality="parameter" variability="fixed" initial="exact" description="Nominal damping b of mode 2">
-      <Real unit="1/s" min="0" start="15"/>
-    </ScalarVariable>
-    <!-- index 146 -->
-    <ScalarVariable name="controller.f_hat_start" valueReference="145" causality="parameter" variability="fixed" initial="exact" description="Initial observer estimate of f">
-      <Real unit="rad/s2" start="0"/>
-    </ScalarVariable>
-    <!-- index 147 -->
-    <ScalarVariable name="controller.x_hat_start" valueReference="146" causality="parameter" variability="fixed" initial="exact" description="Initial observer estimate of e'">
-      <Real unit="rad/s" start="0"/>
-    </ScalarVariable>
-    <!-- index 148 -->
-    <ScalarVariable name="controller.internal_reference" valueReference="147" causality="parameter" variability="fixed" initial="exact" description="Use the internal reference r = r_amplitude sin(r_frequency t + r_phase) instead of the inputs r, r_dot, r_ddot">
+    <ScalarVariable name="controller.use_observer" valueReference="141" causality="parameter" variability="tunable" initial="exact" description="Feed the observer estimate f_hat into the law (false reproduces the controller without observer; the observer still runs)">
       <Boolean start="true"/>
     </ScalarVariable>
+    <!-- index 143 -->
+    <ScalarVariable name="controller.a1" valueReference="142" causality="parameter" variability="fixed" initial="exact" description="Nominal input gain a of mode 1 (a &gt; 0)">
+      <Real unit="rad/(N.m.s2)" start="6"/>
+    </ScalarVariable>
+    <!-- index 144 -->
+    <ScalarVariable name="controller.a2" valueReference="143" causality="parameter" variability="fixed" initial="exact" description="Nominal input gain a of mode 2 (a &gt; 0)">
+      <Real unit="rad/(N.m.s2)" start="8"/>
+    </ScalarVariable>
+    <!-- index 145 -->
+    <ScalarVariable name="controller.b1" valueReference="144" causality="parameter" variability="fixed" initial="exact" description="Nominal damping b of mode 1">
+      <Real unit="1/s" min="0" start="12"/>
+    </ScalarVariable>
+    <!-- index 146 -->
+    <ScalarVariable name="controller.b2" valueReference="145" causality="parameter" variability="fixed" initial="exact" description="Nominal damping b of mode 2">
+      <Real unit="1/s" min="0" start="15"/>
+    </ScalarVariable>
+    <!-- index 147 -->
+    <ScalarVariable name="controller.f_hat_start" valueReference="146" causality="parameter" variability="fixed" initial="exact" description="Initial observer estimate of f">
+      <Real unit="rad/s2" start="0"/>
+    </ScalarVariable>
+    <!-- index 148 -->
+    <ScalarVariable name="controller.x_hat_start" valueReference="147" causality="parameter" variability="fixed" initial="exact" description="Initial observer estimate of e'">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
     <!-- index 149 -->
-    <ScalarVariable name="controller.r_amplitude" valueReference="148" causality="parameter" variability="fixed" initial="exact" description="Amplitude of the internal reference">
-      <Real unit="rad" start="1"/>
+    <ScalarVariable name="controller.internal_reference" valueReference="148" causality="parameter" variability="fixed" initial="exact" description="Use the internal reference r = r_amplitude sin(r_frequency t + r_phase) instead of the inputs r, r_dot, r_ddot">
+      <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 150 -->
-    <ScalarVariable name="controller.r_frequency" valueReference="149" causality="parameter" variability="fixed" initial="exact" description="Angular frequency of the internal reference">
-      <Real unit="rad/s" start="1"/>
+    <ScalarVariable name="controller.r_amplitude" valueReference="149" causality="parameter" variability="fixed" initial="exact" description="Amplitude of the internal reference">
+      <Real unit="rad" start="1"/>
     </ScalarVariable>
     <!-- index 151 -->
-    <ScalarVariable name="controller.r_phase" valueReference="150" causality="parameter" variability="fixed" initial="exact" description="Phase of the internal reference">
-      <Real unit="rad" start="0"/>
+    <ScalarVariable name="controller.r_frequency" valueReference="150" causality="parameter" variability="fixed" initial="exact" description="Angular frequency of the internal reference">
+      <Real unit="rad/s" start="1"/>
     </ScalarVariable>
     <!-- index 152 -->
-    <ScalarVariable name="controller.reaching_law" valueReference="151" causality="parameter" variability="fixed" initial="exact" description="The reaching term R(s) of the law">
-      <Enumeration declaredType="ReachingLaw" start="1"/>
+    <ScalarVariable name="controller.r_phase" valueReference="151" causality="parameter" variability="fixed" initial="exact" description="Phase of the internal reference">
+      <Real unit="rad" start="0"/>
     </ScalarVariable>
     <!-- index 153 -->
-    <ScalarVariable name="controller.phi" valueReference="152" causality="parameter" variability="tunable" initial="exact" description="Boundary layer of the saturation and tanh laws (phi &gt; 0)">
-      <Real unit="rad/s" start="0.05"/>
+    <ScalarVariable name="controller.reaching_law" valueReference="152" causality="parameter" variability="fixed" initial="exact" description="The reaching term R(s) of the law">
+      <Enumeration declaredType="ReachingLaw" start="1"/>
     </ScalarVariable>
     <!-- index 154 -->
-    <ScalarVariable name="controller.q" valueReference="153" causality="parameter" variability="tunable" initial="exact" description="Proportional rate of the exponential law (q &gt;= 0)">
-      <Real unit="1/s" start="0"/>
+    <ScalarVariable name="controller.phi" valueReference="153" causality="parameter" variability="tunable" initial="exact" description="Boundary layer of the saturation and tanh laws (phi &gt; 0)">
+      <Real unit="rad/s" start="0.05"/>
     </ScalarVariable>
     <!-- index 155 -->
-    <ScalarVariable name="controller.st_alpha" valueReference="154" causality="parameter" variability="tunable" initial="exact" description="Super-twisting gain alpha of alpha sqrt(|s|) sgn(s) (&gt;= 0)">
-      <Real unit="rad^0.5/s^1.5" start="1.5"/>
+    <ScalarVariable name="controller.q" valueReference="154" causality="parameter" variability="tunable" initial="exact" description="Proportional rate of the exponential law (q &gt;= 0)">
+      <Real unit="1/s" start="0"/>
     </ScalarVariable>
     <!-- index 156 -->
-    <ScalarVariable name="controller.st_beta" valueReference="155" causality="parameter" variability="tunable" initial="exact" description="Super-twisting gain beta of v' = beta sgn(s) (&gt;= 0), integrated over each step as v_(k+1) = v_k + h beta sgn(s_k); for |df/dt| &lt;= L the usual sufficient condition is beta &gt; L and st_alpha &gt; 1.5 sqrt(L), not enforced">
-      <Real unit="rad/s3" start="1.1"/>
+    <ScalarVariable name="controller.st_alpha" valueReference="155" causality="parameter" variability="tunable" initial="exact" description="Super-twisting gain alpha of alpha sqrt(|s|) sgn(s) (&gt;= 0)">
+      <Real unit="rad^0.5/s^1.5" start="1.5"/>
     </ScalarVariable>
     <!-- index 157 -->
-    <ScalarVariable name="controller.u_min" valueReference="156" causality="parameter" variability="tunable" initial="exact" description="Lowest torque the actuator applies (u_min &lt;= u_max; the default is no limit)">
-      <Real unit="N.m" start="-1.7976931348623157e308"/>
+    <ScalarVariable name="controller.st_beta" valueReference="156" causality="parameter" variability="tunable" initial="exact" description="Super-twisting gain beta of v' = beta sgn(s) (&gt;= 0), integrated over each step as v_(k+1) = v_k + h beta sgn(s_k); for |df/dt| &lt;= L the usual sufficient condition is beta &gt; L and st_alpha &gt; 1.5 sqrt(L), not enforced">
+      <Real unit="rad/s3" start="1.1"/>
     </ScalarVariable>
     <!-- index 158 -->
-    <ScalarVariable name="controller.u_max" valueReference="157" causality="parameter" variability="tunable" initial="exact" description="Highest torque the actuator applies (the default is no limit)">
-      <Real unit="N.m" start="1.7976931348623157e308"/>
+    <ScalarVariable name="controller.u_min" valueReference="157" causality="parameter" variability="tunable" initial="exact" description="Lowest torque the actuator applies (u_min &lt;= u_max; the default is no limit)">
+      <Real unit="N.m" start="-1.7976931348623157e308"/>
     </ScalarVariable>
     <!-- index 159 -->
-    <ScalarVariable name="controller.du_max" valueReference="158" causality="parameter" variability="tunable" initial="exact" description="Largest rate of change of the applied torque between communication points (du_max &gt; 0; the default is no limit)">
-      <Real unit="N.m/s" start="1.7976931348623157e308"/>
+    <ScalarVariable name="controller.u_max" valueReference="158" causality="parameter" variability="tunable" initial="exact" description="Highest torque the actuator applies (the default is no limit)">
+      <Real unit="N.m" start="1.7976931348623157e308"/>
     </ScalarVariable>
     <!-- index 160 -->
-    <ScalarVariable name="controller.observer_init" valueReference="159" causality="parameter" variability="fixed" initial="exact" description="Where the observer's x_hat starts">
-      <Enumeration declaredType="ObserverInit" start="1"/>
+    <ScalarVariable name="controller.du_max" valueReference="159" causality="parameter" variability="tunable" initial="exact" description="Largest rate of change of the applied torque between communication points (du_max &gt; 0; the default is no limit)">
+      <Real unit="N.m/s" start="1.7976931348623157e308"/>
     </ScalarVariable>
     <!-- index 161 -->
-    <ScalarVariable name="controller.observer_mode" valueReference="160" causality="parameter" variability="fixed" initial="exact" description="One observer, or one per mode">
-      <Enumeration declaredType="ObserverMode" start="1"/>
+    <ScalarVariable name="controller.observer_init" valueReference="160" causality="parameter" variability="fixed" initial="exact" description="Where the observer's x_hat starts">
+      <Enumeration declaredType="ObserverInit" start="1"/>
     </ScalarVariable>
     <!-- index 162 -->
-    <ScalarVariable name="controller.u_demand" valueReference="161" causality="output" variability="continuous" initial="calculated" description="The torque the law demands, before the actuator's rate and range limits">
-      <Real unit="N.m"/>
+    <ScalarVariable name="controller.observer_mode" valueReference="161" causality="parameter" variability="fixed" initial="exact" description="One observer, or one per mode">
+      <Enumeration declaredType="ObserverMode" start="1"/>
     </ScalarVariable>
     <!-- index 163 -->
-    <ScalarVariable name="controller.u_saturated" valueReference="162" causality="output" variability="discrete" initial="calculated" description="Whether a limit holds the applied u away from u_demand">
-      <Boolean/>
+    <ScalarVariable name="controller.u_demand" valueReference="162" causality="output" variability="continuous" initial="calculated" description="The torque the law demands, before the actuator's rate and range limits">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 164 -->
-    <ScalarVariable name="controller.monitor_start" valueReference="163" causality="parameter" variability="fixed" initial="exact" description="Settle time of the tracking measures e_rms, e_abs_max and u_variation_per_s: they count the samples from this time on (monitor_start &gt;= 0)">
-      <Real unit="s" min="0" start="2.0"/>
+    <ScalarVariable name="controller.u_saturated" valueReference="163" causality="output" variability="discrete" initial="calculated" description="Whether a limit holds the applied u away from u_demand">
+      <Boolean/>
     </ScalarVariable>
     <!-- index 165 -->
-    <ScalarVariable name="controller.e_rms" valueReference="164" causality="output" variability="continuous" initial="calculated" description="Rms of e over the controller's samples from monitor_start to now, this point included (0 before monitor_start)">
-      <Real unit="rad"/>
+    <ScalarVariable name="controller.monitor_start" valueReference="164" causality="parameter" variability="fixed" initial="exact" description="Settle time of the tracking measures e_rms, e_abs_max and u_variation_per_s: they count the samples from this time on (monitor_start &gt;= 0)">
+      <Real unit="s" min="0" start="2.0"/>
     </ScalarVariable>
     <!-- index 166 -->
-    <ScalarVariable name="controller.e_abs_max" valueReference="165" causality="output" variability="continuous" initial="calculated" description="Largest |e| over the controller's samples from monitor_start to now, this point included (0 before monitor_start)">
+    <ScalarVariable name="controller.e_rms" valueReference="165" causality="output" variability="continuous" initial="calculated" description="Rms of e over the controller's samples from monitor_start to now, this point included (0 before monitor_start)">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 167 -->
-    <ScalarVariable name="controller.u_variation_per_s" valueReference="166" causality="output" variability="continuous" initial="calculated" description="Total variation of the applied u over consecutive samples from monitor_start to now, divided by the time since monitor_start: the chattering index (0 until then)">
-      <Real unit="N.m/s"/>
+    <ScalarVariable name="controller.e_abs_max" valueReference="166" causality="output" variability="continuous" initial="calculated" description="Largest |e| over the controller's samples from monitor_start to now, this point included (0 before monitor_start)">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 168 -->
-    <ScalarVariable name="controller.n_modes" valueReference="167" causality="parameter" variability="fixed" initial="exact" description="Number of modes (1 to 8) of the plant: sigma ranges over 1..n_modes">
-      <Integer start="2" min="1" max="8"/>
+    <ScalarVariable name="controller.u_variation_per_s" valueReference="167" causality="output" variability="continuous" initial="calculated" description="Total variation of the applied u over consecutive samples from monitor_start to now, divided by the time since monitor_start: the chattering index (0 until then)">
+      <Real unit="N.m/s"/>
     </ScalarVariable>
     <!-- index 169 -->
-    <ScalarVariable name="controller.a3" valueReference="168" causality="parameter" variability="fixed" initial="exact" description="Nominal input gain a of mode 3 (a &gt; 0)">
-      <Real unit="rad/(N.m.s2)" start="5"/>
+    <ScalarVariable name="controller.n_modes" valueReference="168" causality="parameter" variability="fixed" initial="exact" description="Number of modes (1 to 8) of the plant: sigma ranges over 1..n_modes">
+      <Integer start="2" min="1" max="8"/>
     </ScalarVariable>
     <!-- index 170 -->
-    <ScalarVariable name="controller.a4" valueReference="169" causality="parameter" variability="fixed" initial="exact" description="Nominal input gain a of mode 4 (a &gt; 0)">
-      <Real unit="rad/(N.m.s2)" start="10"/>
+    <ScalarVariable name="controller.a3" valueReference="169" causality="parameter" variability="fixed" initial="exact" description="Nominal input gain a of mode 3 (a &gt; 0)">
+      <Real unit="rad/(N.m.s2)" start="5"/>
     </ScalarVariable>
     <!-- index 171 -->
-    <ScalarVariable name="controller.a5" valueReference="170" causality="parameter" variability="fixed" initial="exact" description="Nominal input gain a of mode 5 (a &gt; 0)">
-      <Real unit="rad/(N.m.s2)" start="4"/>
+    <ScalarVariable name="controller.a4" valueReference="170" causality="parameter" variability="fixed" initial="exact" description="Nominal input gain a of mode 4 (a &gt; 0)">
+      <Real unit="rad/(N.m.s2)" start="10"/>
     </ScalarVariable>
     <!-- index 172 -->
-    <ScalarVariable name="controller.a6" valueReference="171" causality="parameter" variability="fixed" initial="exact" description="Nominal input gain a of mode 6 (a &gt; 0)">
-      <Real unit="rad/(N.m.s2)" start="12.5"/>
+    <ScalarVariable name="controller.a5" valueReference="171" causality="parameter" variability="fixed" initial="exact" description="Nominal input gain a of mode 5 (a &gt; 0)">
+      <Real unit="rad/(N.m.s2)" start="4"/>
     </ScalarVariable>
     <!-- index 173 -->
-    <ScalarVariable name="controller.a7" valueReference="172" causality="parameter" variability="fixed" initial="exact" description="Nominal input gain a of mode 7 (a &gt; 0)">
-      <Real unit="rad/(N.m.s2)" start="6.25"/>
+    <ScalarVariable name="controller.a6" valueReference="172" causality="parameter" variability="fixed" initial="exact" description="Nominal input gain a of mode 6 (a &gt; 0)">
+      <Real unit="rad/(N.m.s2)" start="12.5"/>
     </ScalarVariable>
     <!-- index 174 -->
-    <ScalarVariable name="controller.a8" valueReference="173" causality="parameter" variability="fixed" initial="exact" description="Nominal input gain a of mode 8 (a &gt; 0)">
-      <Real unit="rad/(N.m.s2)" start="2.5"/>
+    <ScalarVariable name="controller.a7" valueReference="173" causality="parameter" variability="fixed" initial="exact" description="Nominal input gain a of mode 7 (a &gt; 0)">
+      <Real unit="rad/(N.m.s2)" start="6.25"/>
     </ScalarVariable>
     <!-- index 175 -->
-    <ScalarVariable name="controller.b3" valueReference="174" causality="parameter" variability="fixed" initial="exact" description="Nominal damping b of mode 3">
-      <Real unit="1/s" min="0" start="10"/>
+    <ScalarVariable name="controller.a8" valueReference="174" causality="parameter" variability="fixed" initial="exact" description="Nominal input gain a of mode 8 (a &gt; 0)">
+      <Real unit="rad/(N.m.s2)" start="2.5"/>
     </ScalarVariable>
     <!-- index 176 -->
-    <ScalarVariable name="controller.b4" valueReference="175" causality="parameter" variability="fixed" initial="exact" description="Nominal damping b of mode 4">
-      <Real unit="1/s" min="0" start="18"/>
+    <ScalarVariable name="controller.b3" valueReference="175" causality="parameter" variability="fixed" initial="exact" description="Nominal damping b of mode 3">
+      <Real unit="1/s" min="0" start="10"/>
     </ScalarVariable>
     <!-- index 177 -->
-    <ScalarVariable name="controller.b5" valueReference="176" causality="parameter" variability="fixed" initial="exact" description="Nominal damping b of mode 5">
-      <Real unit="1/s" min="0" start="9"/>
+    <ScalarVariable name="controller.b4" valueReference="176" causality="parameter" variability="fixed" initial="exact" description="Nominal damping b of mode 4">
+      <Real unit="1/s" min="0" start="18"/>
     </ScalarVariable>
     <!-- index 178 -->
-    <ScalarVariable name="controller.b6" valueReference="177" causality="parameter" variability="fixed" initial="exact" description="Nominal damping b of mode 6">
-      <Real unit="1/s" min="0" start="20"/>
+    <ScalarVariable name="controller.b5" valueReference="177" causality="parameter" variability="fixed" initial="exact" description="Nominal damping b of mode 5">
+      <Real unit="1/s" min="0" start="9"/>
     </ScalarVariable>
     <!-- index 179 -->
-    <ScalarVariable name="controller.b7" valueReference="178" causality="parameter" variability="fixed" initial="exact" description="Nominal damping b of mode 7">
-      <Real unit="1/s" min="0" start="12.5"/>
+    <ScalarVariable name="controller.b6" valueReference="178" causality="parameter" variability="fixed" initial="exact" description="Nominal damping b of mode 6">
+      <Real unit="1/s" min="0" start="20"/>
     </ScalarVariable>
     <!-- index 180 -->
-    <ScalarVariable name="controller.b8" valueReference="179" causality="parameter" variability="fixed" initial="exact" description="Nominal damping b of mode 8">
+    <ScalarVariable name="controller.b7" valueReference="179" causality="parameter" variability="fixed" initial="exact" description="Nominal damping b of mode 7">
+      <Real unit="1/s" min="0" start="12.5"/>
+    </ScalarVariable>
+    <!-- index 181 -->
+    <ScalarVariable name="controller.b8" valueReference="180" causality="parameter" variability="fixed" initial="exact" description="Nominal damping b of mode 8">
       <Real unit="1/s" min="0" start="6"/>
     </ScalarVariable>
   </ModelVariables>
@@ -820,35 +824,35 @@
       <Unknown index="4" dependencies=""/>
       <Unknown index="5" dependencies=""/>
       <Unknown index="6" dependencies="3"/>
-      <Unknown index="7" dependencies="3 128 129 130"/>
-      <Unknown index="131" dependencies="3 128 129 130"/>
-      <Unknown index="132" dependencies="128"/>
+      <Unknown index="7" dependencies="3 129 130 131"/>
+      <Unknown index="132" dependencies="3 129 130 131"/>
       <Unknown index="133" dependencies="129"/>
-      <Unknown index="134" dependencies="128 129"/>
-      <Unknown index="135" dependencies="3"/>
-      <Unknown index="136" dependencies=""/>
-      <Unknown index="162" dependencies="3 128 129 130"/>
-      <Unknown index="163" dependencies="3 128 129 130"/>
-      <Unknown index="165" dependencies="128"/>
-      <Unknown index="166" dependencies="128"/>
-      <Unknown index="167" dependencies="3 128 129 130"/>
+      <Unknown index="134" dependencies="130"/>
+      <Unknown index="135" dependencies="129 130"/>
+      <Unknown index="136" dependencies="3"/>
+      <Unknown index="137" dependencies=""/>
+      <Unknown index="163" dependencies="3 129 130 131"/>
+      <Unknown index="164" dependencies="3 129 130 131"/>
+      <Unknown index="166" dependencies="129"/>
+      <Unknown index="167" dependencies="129"/>
+      <Unknown index="168" dependencies="3 129 130 131"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="4" dependencies="17"/>
       <Unknown index="5" dependencies="18"/>
       <Unknown index="6" dependencies="3 19 20 25"/>
-      <Unknown index="7" dependencies="3 12 13 14 15 16 17 18 19 20 25 27 40 41 42 43 44 45 46 47 48 49 50 51 52 53 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 137 138 141 142 143 144 145 146 148 149 150 151 152 153 154 155 157 158 169 170 171 172 173 174 175 176 177 178 179 180"/>
-      <Unknown index="131" dependencies="3 17 18 19 20 25 128 129 130 137 138 141 142 143 144 145 146 148 149 150 151 152 153 154 155 157 158 169 170 171 172 173 174 175 176 177 178 179 180"/>
-      <Unknown index="132" dependencies="17 128 148 149 150 151"/>
-      <Unknown index="133" dependencies="18 129 148 149 150 151"/>
-      <Unknown index="134" dependencies="17 18 128 129 137 148 149 150 151"/>
-      <Unknown index="135" dependencies="146"/>
+      <Unknown index="7" dependencies="3 12 13 14 15 16 17 18 19 20 25 27 40 41 42 43 44 45 46 47 48 49 50 51 52 53 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 138 139 142 143 144 145 146 147 149 150 151 152 153 154 155 156 158 159 170 171 172 173 174 175 176 177 178 179 180 181"/>
+      <Unknown index="132" dependencies="3 17 18 19 20 25 129 130 131 138 139 142 143 144 145 146 147 149 150 151 152 153 154 155 156 158 159 170 171 172 173 174 175 176 177 178 179 180 181"/>
+      <Unknown index="133" dependencies="17 129 149 150 151 152"/>
+      <Unknown index="134" dependencies="18 130 149 150 151 152"/>
+      <Unknown index="135" dependencies="17 18 129 130 138 149 150 151 152"/>
       <Unknown index="136" dependencies="147"/>
-      <Unknown index="162" dependencies="3 17 18 19 20 25 128 129 130 137 138 141 142 143 144 145 146 148 149 150 151 152 153 154 155 169 170 171 172 173 174 175 176 177 178 179 180"/>
-      <Unknown index="163" dependencies="3 17 18 19 20 25 128 129 130 137 138 141 142 143 144 145 146 148 149 150 151 152 153 154 155 157 158 169 170 171 172 173 174 175 176 177 178 179 180"/>
-      <Unknown index="165" dependencies="17 128 148 149 150 151 164"/>
-      <Unknown index="166" dependencies="17 128 148 149 150 151 164"/>
-      <Unknown index="167" dependencies=""/>
+      <Unknown index="137" dependencies="148"/>
+      <Unknown index="163" dependencies="3 17 18 19 20 25 129 130 131 138 139 142 143 144 145 146 147 149 150 151 152 153 154 155 156 170 171 172 173 174 175 176 177 178 179 180 181"/>
+      <Unknown index="164" dependencies="3 17 18 19 20 25 129 130 131 138 139 142 143 144 145 146 147 149 150 151 152 153 154 155 156 158 159 170 171 172 173 174 175 176 177 178 179 180 181"/>
+      <Unknown index="166" dependencies="17 129 149 150 151 152 165"/>
+      <Unknown index="167" dependencies="17 129 149 150 151 152 165"/>
+      <Unknown index="168" dependencies=""/>
     </InitialUnknowns>
   </ModelStructure>
 

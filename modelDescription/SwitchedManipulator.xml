@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="SwitchedManipulator"
-  guid="{ffc5321a-da5f-7dba-f61b-0a94065f30b1}"
+  guid="{5c905251-f0a9-a461-5f23-e671fd3b5521}"
   description="Single-link robot joint as a switched plant of 1 to 8 modes, mode i chosen by a switching signal sigma(t): the lumped theta'' = -b_i theta' + a_i u - f_i(t) of eq. (3), or the manipulator of eq. (1)"
   author="smc-fmu contributors"
   version="0.1.0"
@@ -280,11 +280,11 @@
       <Real unit="rad/s" start="0.01"/>
     </ScalarVariable>
     <!-- index 54 -->
-    <ScalarVariable name="rtol" valueReference="53" causality="parameter" variability="fixed" initial="exact" description="Relative tolerance of the physical model's integrator (Dormand-Prince 5(4), error-controlled; rtol > 0)">
+    <ScalarVariable name="rtol" valueReference="53" causality="parameter" variability="fixed" initial="exact" description="Relative tolerance of the physical model's integrator (Dormand-Prince 5(4), error-controlled; 2.2e-14 &lt;= rtol &lt; 1)">
       <Real unit="1" start="1e-10"/>
     </ScalarVariable>
     <!-- index 55 -->
-    <ScalarVariable name="atol" valueReference="54" causality="parameter" variability="fixed" initial="exact" description="Absolute tolerance of the physical model's integrator, the same number for theta in rad and theta' in rad/s (atol > 0)">
+    <ScalarVariable name="atol" valueReference="54" causality="parameter" variability="fixed" initial="exact" description="Absolute tolerance of the physical model's integrator, the same number for theta in rad and theta' in rad/s (0 &lt; atol &lt; 1)">
       <Real unit="rad" start="1e-12"/>
     </ScalarVariable>
     <!-- index 56 -->
@@ -575,6 +575,10 @@
     <ScalarVariable name="F_c8" valueReference="126" causality="parameter" variability="fixed" initial="exact" description="Coulomb part F_c of the friction f_c of mode 8 (F_c >= 0; physical model)">
       <Real unit="N.m" min="0" start="0.1"/>
     </ScalarVariable>
+    <!-- index 128 -->
+    <ScalarVariable name="plant_model_code" valueReference="127" causality="parameter" variability="fixed" initial="exact" description="plant_model as a plain Integer, for tools that do not read Enumerations: 0 = as plant_model says (default), 1 = lumped, 2 = physical; any other value overrides plant_model">
+      <Integer start="0" min="0" max="2"/>
+    </ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>
@@ -588,7 +592,7 @@
       <Unknown index="4" dependencies="17"/>
       <Unknown index="5" dependencies="18"/>
       <Unknown index="6" dependencies="3 19 20 25"/>
-      <Unknown index="7" dependencies="2 3 12 13 14 15 16 17 18 19 20 25 27 40 41 42 43 44 45 46 47 48 49 50 51 52 53 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127"/>
+      <Unknown index="7" dependencies="2 3 12 13 14 15 16 17 18 19 20 25 27 40 41 42 43 44 45 46 47 48 49 50 51 52 53 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128"/>
     </InitialUnknowns>
   </ModelStructure>
 

@@ -278,6 +278,9 @@ def main(arguments: list[str] | None = None) -> None:
         except FMICallException:
             blamed = "--set" if overrides else "--scenario-file"
             command.error(f"{blamed}: the FMUs refused the run {label}: {errors.last()}")
+        except master.RunRefused as refusal:
+            blamed = "--set" if overrides else "--scenario-file"
+            command.error(f"{blamed}: the run {label} cannot go: {refusal}")
         directory = output / label
         directory.mkdir(parents=True, exist_ok=True)
         summary = metrics(result)

@@ -42,7 +42,7 @@ from fmpy.fmi3 import FMU3Slave, fmi3Boolean, fmi3Float64, fmi3True, fmi3Warning
 from .locations import DIST, FMI_VERSIONS, ROOT, archive
 from .topology import COMPONENTS, CONNECTIONS
 
-__all__ = ["DIST", "FMI_VERSIONS", "ROOT", "archive", "run", "Result", "Slave"]
+__all__ = ["DIST", "FMI_VERSIONS", "ROOT", "archive", "run", "Result", "RunRefused", "Slave"]
 
 COUPLINGS = ("gauss-seidel", "jacobi")
 
@@ -52,6 +52,10 @@ Logger = Callable[[str, str], None]
 # the loop checks statuses against one threshold for both standards
 assert fmi2Warning == fmi3Warning
 WARNING = fmi2Warning
+
+
+class RunRefused(ValueError):
+    """Settings the archives accept one by one but cannot run together."""
 
 
 class Fmi2:
@@ -342,6 +346,7 @@ def run(
                              + ", ".join(f"{name} is FMI {version}" for name, version in versions.items()))
         for name, slave in slaves.items():
             slave.initialize(start, stop, values[name])
+        _check_mode_counts(slaves)
         # every parameter in force, whether set here or left at the archive's start value
         effective = {
             name: {p: slave.get_readable(p) for p in slave.names("parameter")} for name, slave in slaves.items()
@@ -487,19 +492,24 @@ class _Exchange:
     def rereads(self, connections) -> list[tuple[str, Callable[[], int]]]:
         """The getters of the outputs that depend on inputs these connections set after the
         outputs were read (the physical plant's f depends on u), so that the record of a
-        point holds the outputs of that point's inputs."""
+        point holds the outputs of that point's inputs. A buffer whose connected outputs
+        depend on them is not read again: the record keeps the values the connections
+        carried (the Jacobi coupling's u of the previous measurements)."""
         fed: dict[str, set[str]] = {}
         for _, _, target, input_ in connections:
             fed.setdefault(target, set()).add(input_)
+        sources = {(source, output) for source, output, _, _ in CONNECTIONS}
         calls = []
         for (component, _), buffer in self.outputs.items():
             inputs = fed.get(component, set())
             dependent = {
                 unknown.variable.name
                 for unknown in buffer.slave.description.outputs
-                if any(dependency.name in inputs for dependency in unknown.dependencies or [])
-            }
-            if dependent & set(buffer.names):
+                # no dependencies attribute: the output may depend on every input
+                if unknown.dependencies is None or any(d.name in inputs for d in unknown.dependencies)
+            } & set(buffer.names) if inputs else set()
+            carried = {name for name in dependent if (component, name) in sources}
+            if dependent and not carried:
                 calls.append(self.getter(buffer))
         return calls
 
@@ -540,6 +550,15 @@ class _Exchange:
                 key = name if len(owners[name]) == 1 else f"{component}.{name}"
                 signals[key] = column.astype(float)
         return signals
+
+
+def _check_mode_counts(slaves: dict[str, Slave]) -> None:
+    """The controller needs the nominal model of every mode the plant can enter: refused
+    before the run, as ClosedLoop.fmu refuses it, rather than at the first switch beyond."""
+    counts = {name: slave.get("n_modes") for name, slave in slaves.items() if "n_modes" in slave.variables}
+    if {"plant", "controller"} <= counts.keys() and counts["controller"] < counts["plant"]:
+        raise RunRefused(f"controller.n_modes = {counts['controller']} is invalid: the plant has plant.n_modes = "
+                         f"{counts['plant']} modes, and the controller needs the nominal a_i, b_i of each")
 
 
 def _c_function(slave: Slave, name: str):

@@ -243,7 +243,7 @@ def fmpy_initial_exchange():
     its do_step pushes each input connector's value into the FMU before fmi2DoStep; the
     first exchange along the connections comes only after every FMU has taken its first
     step. So the controller's first step sees sigma = 0, which the controller refuses
-    (sigma is declared in [1, 2]). The SSD cannot change this: fmpy reads a connector's
+    (sigma is declared in [1, 8]). The SSD cannot change this: fmpy reads a connector's
     name and kind only, and ignores the SSD's parameter bindings.
 
     Inside this context, the first do_step of a run first copies every connected output, as

@@ -193,9 +193,14 @@ fn plant_parameters_are_checked_too() {
 #[test]
 fn fmu_state_round_trips_continue_bit_identically_across_switching_instants() {
     let host = Host::new();
-    for law in [1, 2] {
+    // (switching law, n_modes, plant_model): the paper's two laws, and the physical plant
+    // over 8 random and 3 periodic modes, whose state holds the solver's input too
+    for (law, modes, plant_model) in [(1, 2, 1), (2, 2, 1), (2, 8, 2), (1, 3, 2)] {
         let plant = host.instantiate(&Model::plant(), "plant");
         assert_eq!(plant.set_integer("switching_law", law), OK);
+        assert_eq!(plant.set_integer("n_modes", modes), OK);
+        assert_eq!(plant.set_integer("plant_model", plant_model), OK);
+        assert_eq!(plant.set_real("tau_D", 0.7), OK);
         plant.initialize(0.0, None);
         let h = 1e-3;
         run_plant(&plant, &vec![h; 1500], 0.4, 0.0);
@@ -210,18 +215,15 @@ fn fmu_state_round_trips_continue_bit_identically_across_switching_instants() {
 
         assert_eq!(plant.set_state(saved), OK);
         let again = run_plant(&plant, &vec![h; 4000], -0.3, t);
-        assert_eq!(bits(&again), bits(&reference), "law {law}: set state");
+        let case = format!("law {law}, {modes} modes, plant model {plant_model}");
+        assert_eq!(bits(&again), bits(&reference), "{case}: set state");
 
         let other = host.instantiate(&Model::plant(), "other");
         let (status, restored) = other.deserialize(&bytes);
         assert_eq!(status, OK, "{:?}", host.lines());
         assert_eq!(other.set_state(restored), OK);
         let elsewhere = run_plant(&other, &vec![h; 4000], -0.3, t);
-        assert_eq!(
-            bits(&elsewhere),
-            bits(&reference),
-            "law {law}: other instance"
-        );
+        assert_eq!(bits(&elsewhere), bits(&reference), "{case}: other instance");
         other.free_state(restored);
         plant.free_state(saved);
     }

@@ -17,6 +17,9 @@
 use super::plant::JointState;
 use ode_solvers::{Dopri5, OutputType, System, Vector2};
 
+/// The most steps one segment may take (the solver's default).
+const MAX_SOLVER_STEPS: u32 = 100_000;
+
 /// The link and its uncertainties in one mode, in SI units.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Link {
@@ -50,8 +53,8 @@ pub struct PhysicalMode {
     pub stiction_velocity: f64,
 }
 
-/// The integrator's error control: each step keeps its local error estimate within
-/// `absolute + relative |y|` per component.
+/// The integrator's error control: a step is kept when its local error estimate, scaled per
+/// component by `absolute + relative max(|y|, |y_next|)`, has an rms norm of at most 1.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Tolerances {
     pub relative: f64,
@@ -91,7 +94,8 @@ impl PhysicalMode {
             / link.inertia
     }
 
-    /// The state at the end of `duration` from `state` with the torque `u` held.
+    /// The state at the end of `duration` from `state` with the torque `u` held; an empty
+    /// segment (two switches within rounding of each other) leaves the state as it is.
     pub fn advance(
         &self,
         state: JointState,
@@ -99,9 +103,15 @@ impl PhysicalMode {
         duration: f64,
         tolerances: Tolerances,
     ) -> Result<JointState, String> {
+        if duration <= 0.0 {
+            return Ok(state);
+        }
         let start = Vector2::new(state.theta, state.omega);
         let held = HeldTorque { mode: self, u };
-        let mut solver = Dopri5::new(
+        // the solver's defaults, but for its stiffness test: near rest the tanh friction makes
+        // eq. (1) stiff for a while, which an explicit method crosses with small stable steps
+        // rather than a failure; a step that needs too many still fails
+        let mut solver = Dopri5::from_param(
             held,
             0.0,
             duration,
@@ -109,12 +119,23 @@ impl PhysicalMode {
             start,
             tolerances.relative,
             tolerances.absolute,
+            0.9,
+            0.04,
+            0.2,
+            10.0,
+            duration,
+            0.0,
+            MAX_SOLVER_STEPS,
+            u32::MAX,
+            // every accepted step is kept, the last one ending at `duration` exactly
+            OutputType::Sparse,
         );
-        // every accepted step is kept, the last one ending at `duration` exactly
-        solver.set_output(OutputType::Sparse);
-        solver
-            .integrate()
-            .map_err(|why| format!("the integration of eq. (1) over {duration:?} failed: {why}"))?;
+        solver.integrate().map_err(|why| {
+            format!(
+                "the integration of eq. (1) over {duration:?} failed: {why} (a small v_s makes \
+                 the friction stiff near rest, and tight rtol and atol take more steps)"
+            )
+        })?;
         let end = solver.y_out().last().copied().unwrap_or(start);
         Ok(JointState {
             theta: end[0],
@@ -144,6 +165,11 @@ mod tests {
     const TIGHT: Tolerances = Tolerances {
         relative: 1e-12,
         absolute: 1e-14,
+    };
+
+    const DEFAULTS: Tolerances = Tolerances {
+        relative: 1e-10,
+        absolute: 1e-12,
     };
 
     /// The defaults of mode 1: a = 6, b = 12 nominally, l = 0.5 m.
@@ -251,6 +277,33 @@ mod tests {
             (state.theta + std::f64::consts::FRAC_PI_2).abs() < 1e-6,
             "{state:?}"
         );
+    }
+
+    #[test]
+    fn an_empty_segment_leaves_the_state_as_it_is() {
+        let start = JointState {
+            theta: 0.1,
+            omega: 1.0,
+        };
+        assert_eq!(mode_one().advance(start, 1.0, 0.0, TIGHT), Ok(start));
+    }
+
+    /// With a tiny smoothing velocity the friction is stiff near rest; the explicit method
+    /// crosses that with small steps instead of stopping at its stiffness test.
+    #[test]
+    fn a_stiff_friction_near_rest_is_integrated_through() {
+        let stiff = PhysicalMode {
+            stiction_velocity: 1e-4,
+            ..mode_one()
+        };
+        let mut state = JointState {
+            theta: -1.0,
+            omega: 0.0,
+        };
+        for _ in 0..20 {
+            state = stiff.advance(state, 2.0, 10.0, DEFAULTS).unwrap();
+        }
+        assert!(state.is_finite());
     }
 
     #[test]

@@ -124,6 +124,11 @@ impl SwitchingSignal {
         self.law
     }
 
+    /// The number of modes the signal ranges over.
+    pub fn modes(&self) -> ModeCount {
+        self.modes
+    }
+
     /// The next switching instant (`+inf` for the external law).
     pub fn next_switch(&self) -> f64 {
         self.next_switch

@@ -14,6 +14,10 @@ mod variables {
 }
 pub use variables::{Boolean, Integer, Real};
 
+/// A hundred times a double's relative rounding: the tightest relative error a step can
+/// be asked for.
+const MIN_RELATIVE_TOLERANCE: f64 = 100.0 * f64::EPSILON;
+
 /// Stops a runaway step (a tiny average dwell time with a long step) with an error.
 const MAX_SWITCHES_PER_STEP: u32 = 100_000;
 
@@ -91,6 +95,7 @@ pub struct SwitchedManipulator {
     seed: i32,
     n_modes: i32,
     plant_model: i32,
+    plant_model_code: i32,
     gravity: f64,
     stiction_velocity: f64,
     rtol: f64,
@@ -130,8 +135,15 @@ impl SwitchedManipulator {
         ModeCount::new(self.n_modes).unwrap_or(ModeCount::TWO)
     }
 
+    /// Both are range-checked when set; a nonzero `plant_model_code` overrides the
+    /// enumeration, for tools that cannot set one.
     fn physical(&self) -> bool {
-        self.plant_model == variables::PlantModel::Physical as i32
+        let number = if self.plant_model_code != 0 {
+            self.plant_model_code
+        } else {
+            self.plant_model
+        };
+        number == variables::PlantModel::Physical as i32
     }
 
     fn dynamics(&self, mode: Mode) -> Dynamics {
@@ -377,6 +389,7 @@ impl Model for SwitchedManipulator {
             Seed => seed,
             NModes => n_modes,
             PlantModel => plant_model,
+            PlantModelCode => plant_model_code,
         }
         Boolean {}
     }
@@ -407,14 +420,17 @@ impl Model for SwitchedManipulator {
             require(
                 "rtol",
                 self.rtol,
-                self.rtol > 0.0,
-                "the relative tolerance must be > 0",
+                (MIN_RELATIVE_TOLERANCE..1.0).contains(&self.rtol),
+                &format!(
+                    "the relative tolerance must be in [{MIN_RELATIVE_TOLERANCE:e}, 1): below, \
+                     it asks for less than a double's rounding; at 1 or above, for no accuracy"
+                ),
             )?;
             require(
                 "atol",
                 self.atol,
-                self.atol > 0.0,
-                "the absolute tolerance must be > 0",
+                self.atol > 0.0 && self.atol < 1.0,
+                "the absolute tolerance must be in (0, 1) rad (or rad/s)",
             )?;
         }
         require(
@@ -447,12 +463,19 @@ impl Model for SwitchedManipulator {
                 self.joint.theta, self.joint.omega
             ));
         }
-        if !self.signal.is_consistent() || self.signal.mode().number() > self.n_modes {
+        if !self.signal.is_consistent() {
             return Err(
                 "the switching signal is inconsistent: its mode, next switching instant or \
                  dwell budget is out of range"
                     .to_owned(),
             );
+        }
+        if self.signal.modes() != self.modes() {
+            return Err(format!(
+                "the switching signal ranges over {} modes, not n_modes = {}",
+                self.signal.modes().get(),
+                self.n_modes
+            ));
         }
         Ok(())
     }

@@ -35,6 +35,7 @@ def the_run(results):
         (["--set", "plant.switching_law=7"], "--set plant.switching_law"),
         (["--set", "plant.mode_in=9"], "--set plant.mode_in"),
         (["--set", "plant.mode_in=3"], "not a mode in use"),
+        (["--set", "plant.n_modes=3"], "controller.n_modes = 2 is invalid"),
         (["--set", "plant.theta=1"], "--set plant.theta"),
         (["--set", "observer.c=1"], "--set"),
         (["--step", "0"], "--step"),

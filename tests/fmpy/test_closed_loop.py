@@ -270,3 +270,28 @@ def test_the_tracking_measures_are_the_exact_ones_of_the_record_and_one_long_ste
         assert loop.get("plant.theta") == result["theta"][-1]
     finally:
         loop.free()
+
+
+@pytest.mark.parametrize("coupling", master.COUPLINGS)
+@pytest.mark.parametrize("plant_values", [{}, {"plant_model": 2}], ids=["lumped", "physical"])
+def test_the_record_holds_the_torque_the_plant_was_driven_with(coupling, plant_values):
+    """The plant archive alone, driven by the recorded u, retraces the recorded theta bit for
+    bit: what the record shows as u is what went along the connection, in both couplings
+    (Jacobi's u of the previous measurements), although the physical plant's f is read
+    again after u is set."""
+    result = master.run(plant_values, {}, stop=2.0, coupling=coupling)
+    plant = master.Slave(master.archive("SwitchedManipulator", 2), "replay")
+    try:
+        plant.initialize(0.0, 2.0, plant_values)
+        theta, f = [plant.get("theta")], [plant.get("f")]
+        for k, u in enumerate(result["u"][:-1]):
+            plant.set("u", float(u))
+            f[-1] = plant.get("f")
+            plant.fmu.doStep(currentCommunicationPoint=k * 1e-3, communicationStepSize=1e-3)
+            theta.append(plant.get("theta"))
+            f.append(plant.get("f"))
+    finally:
+        plant.free()
+    assert np.array_equal(np.array(theta), result["theta"])
+    # f of a point is that of the point's u, but for the last point, whose u went nowhere
+    assert np.array_equal(np.array(f[:-1]), result["f"][:-1])

@@ -35,6 +35,9 @@ CASES = {
     "plant-u-as-start-value": ("SwitchedManipulator", {"u": 0.7}, {}),
     "plant-random-law": ("SwitchedManipulator", {"switching_law": 2}, {"u": 0.7}),
     "plant-random-law-code": ("SwitchedManipulator", {"switching_law_code": 2}, {"u": 0.7}),
+    # the physical plant and four modes, through the Integer twins of the Enumerations
+    "plant-physical-code": ("SwitchedManipulator", {"plant_model_code": 2}, {"u": 0.7}),
+    "plant-four-modes-random": ("SwitchedManipulator", {"n_modes": 4, "switching_law_code": 2}, {"u": 0.7}),
     "plant-external-law": ("SwitchedManipulator", {"switching_law": 3}, {"u": 0.7, "mode_in": 2}),
     "controller-defaults": ("SmcDoController", {}, {}),
     "controller-internal-reference": ("SmcDoController", {}, {"theta": 0.25, "omega": 0.5}),

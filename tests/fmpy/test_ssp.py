@@ -92,7 +92,7 @@ def test_an_enumeration_cannot_go_into_the_ssp():
 def test_fmpy_runner_alone_pushes_zero_into_sigma_before_the_first_exchange(capfd, monkeypatch, tmp_path):
     """Why run_fmpy needs fmpy_initial_exchange: simulate_ssp starts every connector at 0.0
     and sets the inputs from the connectors before the first fmi2DoStep, so the controller
-    is handed sigma = 0, outside its declared [1, 2], whatever the SSD says. If a later fmpy
+    is handed sigma = 0, outside its declared [1, 8], whatever the SSD says. If a later fmpy
     exchanges the initial outputs first, this test fails and run_fmpy can drop the shim."""
     import tempfile
 
@@ -102,4 +102,4 @@ def test_fmpy_runner_alone_pushes_zero_into_sigma_before_the_first_exchange(capf
     monkeypatch.setattr(tempfile, "tempdir", str(tmp_path))
     with pytest.raises(FMICallException, match="fmi2SetInteger"):
         simulate_ssp(str(ssp.SSP), stop_time=0.01, step_size=1e-3)
-    assert "refused sigma = 0 is outside its declared range [1, 2]" in capfd.readouterr().out
+    assert "refused sigma = 0 is outside its declared range [1, 8]" in capfd.readouterr().out
