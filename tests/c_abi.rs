@@ -878,7 +878,7 @@ fn set_as(instance: &Instance, variable: &Declared, value: f64) {
 fn perturbed(variable: &Declared, value: f64) -> Vec<f64> {
     match (variable.kind.as_str(), variable.max) {
         ("Boolean", _) => vec![1.0 - value],
-        ("Integer", Some(2.0)) => vec![3.0 - value],
+        ("Integer", Some(2.0)) => vec![if value == 2.0 { 1.0 } else { 2.0 }],
         ("Integer", Some(max)) if value >= max => vec![value - 1.0],
         ("Enumeration", _) => {
             let (low, high) = variable.items.expect("an Enumeration's items");
