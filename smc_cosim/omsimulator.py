@@ -59,7 +59,16 @@ class _Name(str):
     """A Lua identifier (one of OMSimulator's constants), written as is."""
 
 
+def _setter(value) -> str:
+    """The OMSimulator API function that sets a value of this Python type."""
+    if isinstance(value, bool):
+        return "oms_setBoolean"
+    return "oms_setInteger" if isinstance(value, int) else "oms_setReal"
+
+
 def _lua_value(value) -> str:
+    if isinstance(value, bool):
+        return "true" if value else "false"
     if isinstance(value, _Name):
         return str(value)
     if isinstance(value, (str, Path)):
@@ -75,10 +84,13 @@ def lua_script(
     stop: float = 20.0,
     components: dict[str, Path] = COMPONENTS,
     connections=CONNECTIONS,
+    parameters: dict[str, object] | None = None,
 ) -> str:
     """The loop as OMSimulator API calls; each call's status is checked, so that a refused
     call ends the script with an error (and OMSimulator with exit code 1). With
-    `components={"loop": ClosedLoop.fmu}` and no connections it runs the one-archive loop."""
+    `components={"loop": ClosedLoop.fmu}` and no connections it runs the one-archive loop.
+    `parameters` maps `<component>.<variable>` to a value, set after instantiation by
+    oms_setBoolean, oms_setInteger or oms_setReal after the value's type."""
 
     def call(function: str, *arguments) -> str:
         return f"call({_lua_value(function)}, {', '.join(_lua_value(a) for a in arguments)})"
@@ -100,6 +112,7 @@ def lua_script(
         call("oms_setLoggingInterval", MODEL, 0.0),
         call("oms_setResultFile", MODEL, result_file, 1),
         call("oms_instantiate", MODEL),
+        *(call(_setter(value), f"{SYSTEM}.{name}", value) for name, value in (parameters or {}).items()),
         call("oms_initialize", MODEL),
         call("oms_simulate", MODEL),
         call("oms_terminate", MODEL),
@@ -175,13 +188,15 @@ def run_lua(step: float = STEP, stop: float = 20.0, folder: Path = OMSIMULATOR) 
 
 
 def run_closed_loop_fmu(step: float = STEP, stop: float = 20.0, folder: Path = OMSIMULATOR,
-                        fmi: int = 2) -> Run:
+                        fmi: int = 2, parameters: dict[str, object] | None = None) -> Run:
     """ClosedLoop.fmu of FMI `fmi` alone, as the one submodel `loop`, through the same API
-    calls."""
+    calls, with `parameters` of ClosedLoop.fmu by its own names (`plant.n_modes`)."""
     fmu = _archives(fmi) / "ClosedLoop.fmu"
+    prefixed = {f"loop.{name}": value for name, value in (parameters or {}).items()}
 
     def script(work, result_file, step, stop):
-        return lua_script(work, result_file, step, stop, components={"loop": fmu}, connections=())
+        return lua_script(work, result_file, step, stop, components={"loop": fmu}, connections=(),
+                          parameters=prefixed)
 
     return _run_script(script, step, stop, folder, f"{SYSTEM}.loop.plant.theta")
 

@@ -91,3 +91,22 @@ def test_omsimulator_prints_only_information(way):
 
 def test_omsimulator_runs_the_fmi3_closed_loop_exactly_as_the_fmi2_one():
     assert np.array_equal(run("closed-loop-fmu-fmi3").theta, run("closed-loop-fmu").theta)
+
+
+# the physical plant of eq. (1) over four random modes, set through OMSimulator's API with
+# the Integer twin of plant_model (the Enumeration itself works too, but this is the route
+# for tools that cannot set one)
+PHYSICAL_FOUR_MODES = {"plant.plant_model_code": 2, "plant.n_modes": 4, "controller.n_modes": 4,
+                       "plant.switching_law_code": 2}
+
+
+def test_omsimulator_runs_the_physical_plant_over_four_random_modes_as_the_master_does():
+    if not (TOOL / "bin" / "OMSimulator").is_file():
+        pytest.fail(f"OMSimulator is not at {TOOL}: it is expected prebuilt in ../shared/tools/omsimulator")
+    run = omsimulator.run_closed_loop_fmu(folder=TOOL, parameters=PHYSICAL_FOUR_MODES)
+    plant = {name.removeprefix("plant."): value for name, value in PHYSICAL_FOUR_MODES.items()
+             if name.startswith("plant.")}
+    reference = master.run(plant, {"n_modes": 4})
+    assert set(np.unique(reference["sigma"])) == {1, 2, 3, 4}, "the run visits every mode"
+    assert np.max(np.abs(run.theta - reference["theta"])) < 1e-10
+    assert [line for line in run.lines if not line.startswith("info:")] == []
