@@ -4,7 +4,8 @@ Where the observer pays off: the paper's two designs (with the observer, c = 2.5
 without it, c = 2.85, k_f = 5) run as sweeps of ClosedLoop.fmu (smc_cosim.sweep), from the
 specifications in scenarios/analysis/, with the controller's tracking measures over t >= 2 s
 as the metrics; and, where every signal is needed, as runs of the fmpy master on the two
-archives (smc_cosim.master), measured as smc_cosim.metrics does.
+archives (smc_cosim.master), measured as smc_cosim.metrics does, but for the chattering
+index, which counts from t = 2 s here as in the sweeps (metrics' own is over the whole run).
 
 - dwell: the rms error and the chattering index (total variation of u per second) against
   the dwell time, periodic (tau_D) and random (tau_a, 20 seeds per point), from 0.05 s to

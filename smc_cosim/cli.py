@@ -376,7 +376,7 @@ def summary_table(summaries: dict[str, dict]) -> str:
         ("rms e, t>=2", "rms_e_after_2s", "{:.3g}"),
         ("max abs e, t>=2", "max_abs_e_after_2s", "{:.3g}"),
         ("max abs e, t>=10", "max_abs_e_after_10s", "{:.3g}"),
-        ("u variation /s", "u_total_variation_per_s", "{:.4g}"),
+        ("u variation /s, whole run", "u_total_variation_per_s", "{:.4g}"),
         ("max abs u", "max_abs_u", "{:.3g}"),
         ("rms (f - f_hat), t>=2", "rms_f_error_after_2s", "{:.3g}"),
         ("k_f <= abs(f - f_hat used), share of t>=2", "sliding_condition_failing_after_2s", "{:.1%}"),

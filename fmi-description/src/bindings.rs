@@ -358,7 +358,7 @@ fn generate_parts(code: &mut String, topology: &Topology, variables: &Variables)
         if let Some((component, name)) = v.name.split_once('.') {
             let _ = writeln!(
                 code,
-                "            Integer::{} => fmi_cosim::Model::input_refusal(&self.{component}, crate::models::{}::Integer::{}, value).map(|why| format!(\"{component}.{{why}}\")),",
+                "            Integer::{} => fmi_cosim::Model::input_refusal(&self.{component}, crate::models::{}::Integer::{}, value).map(|why| crate::models::qualify(\"{component}\", &why)),",
                 v.variant,
                 module_name(model_of(component)),
                 variant_name(name)

@@ -95,7 +95,8 @@ impl PhysicalMode {
     }
 
     /// The state at the end of `duration` from `state` with the torque `u` held; an empty
-    /// segment (two switches within rounding of each other) leaves the state as it is.
+    /// segment (two switches within rounding of each other) leaves the state as it is. On
+    /// failure, the solver's message, whose `x` counts from the segment's start.
     pub fn advance(
         &self,
         state: JointState,
@@ -130,12 +131,7 @@ impl PhysicalMode {
             // every accepted step is kept, the last one ending at `duration` exactly
             OutputType::Sparse,
         );
-        solver.integrate().map_err(|why| {
-            format!(
-                "the integration of eq. (1) over {duration:?} failed: {why} (a small v_s makes \
-                 the friction stiff near rest, and tight rtol and atol take more steps)"
-            )
-        })?;
+        solver.integrate().map_err(|why| why.to_string())?;
         let end = solver.y_out().last().copied().unwrap_or(start);
         Ok(JointState {
             theta: end[0],

@@ -57,8 +57,9 @@ impl ClosedLoop {
 /// A component's parameter message starts with the parameter's name, which the loop knows as
 /// `<component>.<name>`.
 fn qualified(component: &str, result: Result<(), String>) -> Result<(), String> {
-    result.map_err(|message| format!("{component}.{message}"))
+    result.map_err(|message| super::qualify(component, &message))
 }
+
 
 fn in_component(component: &str, result: Result<(), String>) -> Result<(), String> {
     result.map_err(|message| format!("{component}: {message}"))

@@ -16,3 +16,13 @@ fn require(name: &str, value: f64, ok: bool, rule: &str) -> Result<(), String> {
         Err(format!("{name} = {value:?} is invalid: {rule}"))
     }
 }
+
+/// A component's message in a composition's names (`plant.mode_in`): the variable it starts
+/// with, and the mode count that the mode refusals cite, are the component's. The generated
+/// `Parts` of a composition calls it too.
+pub fn qualify(component: &str, message: &str) -> String {
+    format!(
+        "{component}.{}",
+        message.replace("n_modes = ", &format!("{component}.n_modes = "))
+    )
+}

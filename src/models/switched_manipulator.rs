@@ -193,9 +193,16 @@ impl SwitchedManipulator {
     ) -> Result<JointState, String> {
         match self.dynamics(mode) {
             Dynamics::Lumped(lumped) => Ok(lumped.advance(joint, self.u, now, duration)),
-            Dynamics::Physical(physical, tolerances) => {
-                physical.advance(joint, self.u, duration, tolerances)
-            }
+            Dynamics::Physical(physical, tolerances) => physical
+                .advance(joint, self.u, duration, tolerances)
+                .map_err(|why| {
+                    format!(
+                        "the integration of eq. (1) from t = {now:?} over {duration:?} failed: \
+                         {why} (x counts from t = {now:?}; a small v_s = {:?} makes the \
+                         friction stiff near rest, and tight rtol and atol take more steps)",
+                        self.stiction_velocity
+                    )
+                }),
         }
     }
 

@@ -332,7 +332,7 @@ def test_the_plant_refuses_mode_in_beyond_n_modes_under_the_external_law(model, 
         with pytest.raises(FMICallException) as failure:
             slave.set(f"{prefix}mode_in", 5)
         assert failure.value.function == "fmi2SetInteger"
-        assert any("mode_in = 5 is not a mode in use: n_modes = 4 allows 1 to 4" in message
+        assert any(f"{prefix}mode_in = 5 is not a mode in use: {prefix}n_modes = 4 allows 1 to 4" in message
                    for message in errors(lines)), lines
         assert slave.get(f"{prefix}mode_in") == 1 and slave.get(f"{prefix}sigma") == 1
         slave.set(f"{prefix}mode_in", 4)
