@@ -113,16 +113,6 @@ impl SmcDoController {
         ModeCount::new(self.n_modes).unwrap_or(ModeCount::TWO)
     }
 
-    /// Why `sigma` cannot be `number`, if it cannot.
-    fn sigma_refusal(&self, number: i32) -> Option<String> {
-        (number > self.n_modes).then(|| {
-            format!(
-                "sigma = {number} is not a mode in use: n_modes = {} allows 1 to {}",
-                self.n_modes, self.n_modes
-            )
-        })
-    }
-
     /// The range-checked item of `reaching_law`, with its gains.
     fn reaching(&self) -> ReachingLaw {
         use variables::ReachingLaw as Item;
@@ -301,7 +291,7 @@ impl Model for SmcDoController {
                 "the nominal input gain must be > 0",
             )?;
         }
-        if let Some(why) = self.sigma_refusal(self.sigma) {
+        if let Some(why) = super::mode_refusal("sigma", self.sigma, self.n_modes) {
             return Err(why);
         }
         require(
@@ -373,7 +363,7 @@ impl Model for SmcDoController {
 
     fn input_refusal(&self, variable: Integer, value: i32) -> Option<String> {
         (variable == Integer::Sigma)
-            .then(|| self.sigma_refusal(value))
+            .then(|| super::mode_refusal("sigma", value, self.n_modes))
             .flatten()
     }
 

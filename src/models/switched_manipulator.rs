@@ -244,16 +244,6 @@ impl SwitchedManipulator {
             }
         }
     }
-
-    /// Why `number`, given for `name`, is not a mode in use, if it is not.
-    fn mode_refusal(&self, name: &str, number: i32) -> Option<String> {
-        (number > self.n_modes).then(|| {
-            format!(
-                "{name} = {number} is not a mode in use: n_modes = {} allows 1 to {}",
-                self.n_modes, self.n_modes
-            )
-        })
-    }
 }
 
 impl Model for SwitchedManipulator {
@@ -453,13 +443,13 @@ impl Model for SwitchedManipulator {
             "the average dwell time must be > 0",
         )?;
         // the input as the refusal when it is set later has it, under every law
-        if let Some(why) = self.mode_refusal("mode_in", self.mode_in) {
+        if let Some(why) = super::mode_refusal("mode_in", self.mode_in, self.n_modes) {
             return Err(why);
         }
         if self.law() == SwitchingLaw::External {
             return Ok(());
         }
-        self.mode_refusal("mode_start", self.mode_start)
+        super::mode_refusal("mode_start", self.mode_start, self.n_modes)
             .map_or(Ok(()), Err)
     }
 
@@ -494,7 +484,7 @@ impl Model for SwitchedManipulator {
 
     fn input_refusal(&self, variable: Integer, value: i32) -> Option<String> {
         (variable == Integer::ModeIn)
-            .then(|| self.mode_refusal("mode_in", value))
+            .then(|| super::mode_refusal("mode_in", value, self.n_modes))
             .flatten()
     }
 

@@ -273,16 +273,23 @@ def errors(lines) -> list[str]:
     return [message for category, message in lines if category == "logStatusError"]
 
 
-def test_the_closed_loop_refuses_a_controller_with_fewer_modes_than_the_plant():
-    slave, lines = logged("ClosedLoop")
+def initialization_errors(model: str, values: dict) -> list[str]:
+    """The error lines of an instance of `model` whose fmi2ExitInitializationMode refuses
+    `values` (it must)."""
+    slave, lines = logged(model)
     try:
         with pytest.raises(FMICallException) as failure:
-            slave.initialize(0.0, 1.0, {"plant.n_modes": 3, "controller.n_modes": 2})
+            slave.initialize(0.0, 1.0, values)
     finally:
         slave.free(terminate=False)
     assert failure.value.function == "fmi2ExitInitializationMode"
+    return errors(lines)
+
+
+def test_the_closed_loop_refuses_a_controller_with_fewer_modes_than_the_plant():
+    refused = initialization_errors("ClosedLoop", {"plant.n_modes": 3, "controller.n_modes": 2})
     assert any("controller.n_modes = 2 is invalid: the plant has plant.n_modes = 3 modes" in message
-               for message in errors(lines)), errors(lines)
+               for message in refused), refused
     # more nominal models than the plant uses is fine, and the ones beyond its modes unused
     loop = closed_loop_record(in_the_loop({"n_modes": 3, "tau_D": TAU_D}, {"n_modes": 8}), stop=2.0)
     assert set(loop["plant.sigma"]) == {1, 2, 3}
@@ -310,14 +317,8 @@ def test_the_controller_refuses_sigma_beyond_n_modes_after_initialization_and_ke
 
 
 def test_the_controller_refuses_a_sigma_start_beyond_n_modes_at_initialization():
-    slave, lines = logged("SmcDoController")
-    try:
-        with pytest.raises(FMICallException) as failure:
-            slave.initialize(0.0, 1.0, {"n_modes": 2, "sigma": 3})
-    finally:
-        slave.free(terminate=False)
-    assert failure.value.function == "fmi2ExitInitializationMode"
-    assert any("sigma = 3 is not a mode in use" in message for message in errors(lines)), lines
+    refused = initialization_errors("SmcDoController", {"n_modes": 2, "sigma": 3})
+    assert any("sigma = 3 is not a mode in use" in message for message in refused), refused
 
 
 @pytest.mark.parametrize("model, prefix", [("SwitchedManipulator", ""), ("ClosedLoop", "plant.")])
@@ -348,14 +349,8 @@ def test_the_plant_refuses_mode_in_beyond_n_modes_under_the_external_law(model, 
     ({"n_modes": 2, "switching_law": 3, "mode_in": 3}, "mode_in"),
 ])
 def test_a_first_mode_beyond_n_modes_fails_initialization(values, name):
-    slave, lines = logged("SwitchedManipulator")
-    try:
-        with pytest.raises(FMICallException) as failure:
-            slave.initialize(0.0, 1.0, values)
-    finally:
-        slave.free(terminate=False)
-    assert failure.value.function == "fmi2ExitInitializationMode"
-    assert any(f"{name} = 3 is not a mode in use: n_modes = 2" in message for message in errors(lines)), lines
+    refused = initialization_errors("SwitchedManipulator", values)
+    assert any(f"{name} = 3 is not a mode in use: n_modes = 2" in message for message in refused), refused
     # with three modes it is the mode the plant starts in
     slave, _ = logged("SwitchedManipulator")
     try:
