@@ -11,6 +11,7 @@
 //! there, so nothing is read out of bounds.
 
 use crate::model::Model;
+use crate::parameters;
 use crate::standard::Phase;
 use crate::variables::{Causality, Variable, VariableValue};
 use serde::{Deserialize, Serialize};
@@ -199,28 +200,7 @@ pub fn snapshot_problem<M: Model>(snapshot: &Snapshot<M>) -> Option<String> {
         Phase::Instantiated | Phase::InitializationMode
     );
     if initialized {
-        return parameter_problem(&snapshot.model);
+        return parameters::problem(&snapshot.model);
     }
     None
-}
-
-/// All declared-range and model conditions on the parameters; the first failure, named.
-pub fn parameter_problem<M: Model>(model: &M) -> Option<String> {
-    for &v in M::Real::ALL {
-        let info = v.info();
-        if info.causality == Causality::Parameter {
-            if let Some(problem) = model.real_value(v).parameter_problem(info) {
-                return Some(problem);
-            }
-        }
-    }
-    for &v in M::Integer::ALL {
-        let info = v.info();
-        if info.causality == Causality::Parameter {
-            if let Some(problem) = model.integer_value(v).parameter_problem(info) {
-                return Some(problem);
-            }
-        }
-    }
-    model.check_parameters().err()
 }

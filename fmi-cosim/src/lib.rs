@@ -19,24 +19,18 @@ pub mod fmu_state;
 mod instance;
 mod logging;
 mod model;
+mod names;
+mod parameters;
 mod standard;
+mod status;
 mod variables;
 
-pub use abi::Logger;
+pub use abi::{Exports, Logger};
 pub use fmu_state::FmuState;
 pub use instance::{CBoolean, Instance, ModelInstance};
-pub use logging::Category;
-pub use model::{model_with_start_values, Exports, Model};
+pub use logging::{Category, LogSink};
+pub use model::{model_with_start_values, Interface, Model};
+pub use names::qualified_names;
 pub use standard::{Call, Fmi2, Fmi3, Phase, Standard};
+pub use status::Status;
 pub use variables::{Causality, Variability, Variable, VariableInfo, VariableValue};
-
-/// `fmi2Status` and `fmi3Status`, which share their values.
-#[repr(i32)]
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
-pub enum Status {
-    Ok = 0,
-    Warning = 1,
-    Discard = 2,
-    Error = 3,
-    Fatal = 4,
-}

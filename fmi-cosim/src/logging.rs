@@ -1,7 +1,6 @@
-//! Log categories and the per-instance filter in front of the host's logger.
+//! Log categories, the sink a log line goes to, and the per-instance filter in front of it.
 
-use crate::abi::Logger;
-use crate::Status;
+use crate::status::Status;
 use std::ffi::CStr;
 use std::fmt;
 
@@ -48,15 +47,23 @@ impl Category {
     }
 }
 
+/// Where an instance's log lines go: the host's callback, bound to the instance (the C ABI's
+/// logger), or whatever a test or another host puts there.
+pub trait LogSink {
+    fn log(&self, status: Status, category: Category, message: &str);
+    /// The name the host gave the instance, for messages that must name it.
+    fn instance_name(&self) -> &str;
+}
+
 pub struct InstanceLog {
-    logger: Logger,
+    sink: Box<dyn LogSink>,
     enabled: [bool; Category::ALL.len()],
 }
 
 impl InstanceLog {
-    pub fn new(logger: Logger, logging_on: bool) -> Self {
+    pub fn new(sink: Box<dyn LogSink>, logging_on: bool) -> Self {
         let mut log = InstanceLog {
-            logger,
+            sink,
             enabled: [false; Category::ALL.len()],
         };
         log.enabled[Category::Events as usize] = logging_on;
@@ -84,7 +91,7 @@ impl InstanceLog {
     #[cold]
     #[inline(never)]
     fn send(&self, category: Category, status: Status, message: fmt::Arguments) {
-        self.logger.log(status, category, &message.to_string());
+        self.sink.log(status, category, &message.to_string());
     }
 
     pub fn error(&self, message: fmt::Arguments) -> Status {
@@ -93,6 +100,6 @@ impl InstanceLog {
     }
 
     pub fn instance_name(&self) -> &str {
-        self.logger.instance_name()
+        self.sink.instance_name()
     }
 }

@@ -1,15 +1,15 @@
-//! What a model supplies, and how a binary names the models it exports.
+//! What a model supplies: the interface its description declares, which its build script
+//! generates ([`Interface`]), and its physics behind that interface ([`Model`]).
 
-use crate::abi::Logger;
-use crate::instance::Instance;
 use crate::variables::Variable;
 use serde::de::DeserializeOwned;
 use serde::Serialize;
 use std::fmt;
 
-/// One FMU's model: its variables as fields, its physics in the cores it wraps. The build
-/// script generates the constants and the variable enums from the model description.
-pub trait Model: Default + Clone + Serialize + DeserializeOwned + 'static {
+/// What a model's description declares: its identity and its variables. The build script
+/// generates this implementation from the description (see `fmi-description`), so that no
+/// glue restates it.
+pub trait Interface: 'static {
     const MODEL_IDENTIFIER: &'static str;
     /// The FMI 2.0 description's `guid`.
     const GUID: &'static str;
@@ -20,6 +20,10 @@ pub trait Model: Default + Clone + Serialize + DeserializeOwned + 'static {
     type Real: Variable<Value = f64>;
     type Integer: Variable<Value = i32>;
     type Boolean: Variable<Value = bool>;
+}
+
+/// One FMU's model: its variables as fields, its physics in the cores it wraps.
+pub trait Model: Interface + Default + Clone + Serialize + DeserializeOwned {
 
     /// The variable's field, to set it. [`accessors!`](crate::accessors) writes these six
     /// methods from one table of variables and fields.
@@ -32,8 +36,10 @@ pub trait Model: Default + Clone + Serialize + DeserializeOwned + 'static {
     fn integer_value(&self, variable: Self::Integer) -> i32;
     fn boolean_value(&self, variable: Self::Boolean) -> bool;
 
-    /// Conditions on the parameters beyond their declared types (for instance `c > 0`).
-    /// The message names the parameter and its value.
+    /// Conditions on the parameters beyond what their declarations say (a declared `min` or
+    /// `max` is the layer's to check): for instance one parameter bounded by another, or a
+    /// bound that holds only for the modes in use. The message names the parameter and its
+    /// value.
     fn check_parameters(&self) -> Result<(), String>;
 
     /// Why an Integer input cannot take `value` now although its declared range admits it,
@@ -71,19 +77,6 @@ pub trait Model: Default + Clone + Serialize + DeserializeOwned + 'static {
         step: f64,
         events: &mut dyn FnMut(fmt::Arguments),
     ) -> Result<(), String>;
-}
-
-/// The models one binary exports, as seen by one standard's instantiate function. This is
-/// the instantiation policy: which token picks which model. [`export_fmus!`] implements it
-/// for the instance enum it declares.
-///
-/// [`export_fmus!`]: crate::export_fmus
-pub trait Exports: Instance + Sized {
-    /// How to make an instance of the model whose token (the FMI 2.0 GUID or the FMI 3.0
-    /// instantiationToken) is `token`, if one has it.
-    fn constructor(token: &str) -> Option<fn(Logger, bool) -> Self>;
-    /// The models and their tokens, for the message when no token matches.
-    fn describe() -> String;
 }
 
 /// A model with the start values of its description, initialized for a start at t = 0: what

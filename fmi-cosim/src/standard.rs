@@ -1,7 +1,7 @@
 //! The two co-simulation state machines: FMI 2.0's (section 4.2.4 of that standard) and FMI
 //! 3.0's (sections 2.3 and 4.2.1 of that one), each encoded once from its own table.
 
-use crate::model::Model;
+use crate::model::Interface;
 use serde::{Deserialize, Serialize};
 
 /// The states an instance can be in. Both standards use a subset: steps are synchronous, so
@@ -55,7 +55,7 @@ pub trait Standard: Copy + Default + 'static {
     fn phase_name(phase: Phase) -> &'static str;
 
     /// The string the importer passes to instantiate, from the model description.
-    fn token<M: Model>() -> &'static str;
+    fn token<M: Interface>() -> &'static str;
 }
 
 #[derive(Clone, Copy, Debug, Default)]
@@ -95,7 +95,7 @@ impl Standard for Fmi2 {
         }
     }
 
-    fn token<M: Model>() -> &'static str {
+    fn token<M: Interface>() -> &'static str {
         M::GUID
     }
 }
@@ -136,7 +136,7 @@ impl Standard for Fmi3 {
         }
     }
 
-    fn token<M: Model>() -> &'static str {
+    fn token<M: Interface>() -> &'static str {
         M::INSTANTIATION_TOKEN
     }
 }

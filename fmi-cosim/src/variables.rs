@@ -22,6 +22,8 @@ pub enum Variability {
 #[derive(Debug)]
 pub struct VariableInfo<T: 'static> {
     pub name: &'static str,
+    /// The description's text, which messages about the variable's value quote.
+    pub description: &'static str,
     pub value_reference: u32,
     pub causality: Causality,
     pub variability: Variability,
@@ -69,10 +71,11 @@ fn out_of_range<T: VariableValue>(value: T, info: &VariableInfo<T>) -> Option<St
     (!in_range(value, info)).then(|| {
         let bound = |b: Option<T>| b.map_or("..".to_owned(), |b| format!("{b:?}"));
         format!(
-            "{} = {value:?} is outside its declared range [{}, {}]",
+            "{} = {value:?} is outside its declared range [{}, {}] ({})",
             info.name,
             bound(info.min),
-            bound(info.max)
+            bound(info.max),
+            info.description
         )
     })
 }

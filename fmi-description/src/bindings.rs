@@ -1,125 +1,128 @@
 //! The Rust side of model descriptions, for a crate's build script.
 //!
-//! Finds every hand-reviewed `modelDescription/<modelIdentifier>.xml` (the contract; the
-//! FMI 3.0 description is derived from it) and generates the Rust side of it: one enum per
-//! variable type whose variants are the model's variables, with their value references,
-//! causality, variability, start values and ranges, and one Rust enum per Enumeration type.
-//! The model glue matches exhaustively on these enums, so a variable added to the XML and
-//! forgotten in Rust does not compile. The build also refuses a description whose GUID is not
-//! the one derived from its content.
+//! For every hand-reviewed description of the crate (see [`Layout`]; the FMI 3.0 description
+//! is derived from it) this generates `<Model>.rs`, which the model's glue includes:
 //!
-//! It also writes `exports.rs`, which `src/models/mod.rs` includes: one `mod` per model (its
-//! glue, `src/models/<model_identifier_in_snake_case>.rs`) and the `export_fmus!` line that
-//! exports them all. A model is registered by its description alone.
+//! - one enum per variable type whose variants are the model's variables, with their value
+//!   references, causality, variability, start values, ranges and descriptions, and one Rust
+//!   enum per Enumeration type. The glue matches exhaustively on these enums, so a variable
+//!   added to the XML and forgotten in Rust does not compile;
+//! - the model's [`fmi_cosim::Interface`]: its identifier, GUID, FMI 3.0 token, log categories
+//!   and variable types, so that no glue restates them.
 //!
-//! A model with a `modelDescription/<model>.toml` is a composition of other models: for it the
-//! build also generates `Parts`, a struct holding its components and its own variables, with
-//! the accessors that route each composed variable to the component it belongs to and one
-//! `feed_from_<component>` function per component that copies its outputs along the
-//! connections.
+//! The build refuses a description whose GUID is not the one derived from its content.
+//!
+//! It also writes `exports.rs`, which the crate's models module includes: one `mod` per model
+//! (its glue) and the `export_fmus!` line that exports them all. A model is registered by its
+//! description alone.
+//!
+//! A model with a topology (`<Model>.toml`, see [`Topology`]) is a composition of other
+//! models: for it the build also generates `Parts`, a struct holding its components and its
+//! own variables, with the accessors that route each composed variable to the component it
+//! belongs to, one `feed_from_<component>` function per component that copies its outputs
+//! along the connections, and `Parts::qualify`, which names a component's variables in a
+//! message as the composition does.
+//!
+//! [`fmi_cosim::Interface`]: https://docs.rs/fmi-cosim
 
-use std::collections::{BTreeMap, HashSet};
+use crate::layout::{module_name, Layout};
+use crate::model::{Causality, Description, FmiVersion, Kind, SimpleType, Variable};
+use crate::Topology;
+use std::collections::HashSet;
 use std::fmt::Write as _;
 use std::path::Path;
-
-#[derive(serde::Deserialize)]
-struct Topology {
-    connections: Vec<[String; 2]>,
-    components: Vec<ComponentSpec>,
-}
-
-#[derive(serde::Deserialize)]
-struct ComponentSpec {
-    name: String,
-    model: String,
-}
-
-struct Variable {
-    name: String,
-    variant: String,
-    value_reference: u32,
-    causality: String,
-    variability: String,
-    start: Option<String>,
-    min: Option<String>,
-    max: Option<String>,
-    /// Some output's ModelStructure dependencies list it.
-    affects_outputs: bool,
-    /// Declared as an Enumeration (kept among the Integers).
-    enumeration: bool,
-}
-
-#[derive(Default)]
-struct Variables {
-    real: Vec<Variable>,
-    integer: Vec<Variable>,
-    boolean: Vec<Variable>,
-    time_vr: Option<u32>,
-}
 
 /// Generates the bindings of every model of the crate being built (see the module); call it
 /// from the crate's build script.
 pub fn generate_bindings() {
     let out_dir = std::env::var("OUT_DIR").expect("cargo sets OUT_DIR");
     let root = std::env::var("CARGO_MANIFEST_DIR").expect("cargo sets CARGO_MANIFEST_DIR");
-    println!("cargo:rerun-if-changed=modelDescription");
-    let models = model_identifiers(Path::new(&root).join("modelDescription").as_path());
-    for model in &models {
-        let path = format!("modelDescription/{model}.xml");
-        println!("cargo:rerun-if-changed={path}");
-        let xml = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
-        let (mut code, variables) = generate(model, &path, &xml);
-        let topology_path = format!("modelDescription/{model}.toml");
-        if let Ok(text) = std::fs::read_to_string(&topology_path) {
-            // only for a file that exists: cargo reruns the script whenever a listed path is
-            // missing
-            println!("cargo:rerun-if-changed={topology_path}");
-            let topology: Topology =
-                toml::from_str(&text).unwrap_or_else(|e| panic!("{topology_path}: {e}"));
-            generate_parts(&mut code, &topology, &variables);
+    let layout = Layout::of_crate(Path::new(&root)).unwrap_or_else(|e| panic!("{e}"));
+    println!("cargo:rerun-if-changed=Cargo.toml");
+    println!("cargo:rerun-if-changed={}", layout.descriptions.display());
+    let models = layout.models().unwrap_or_else(|e| panic!("{e}"));
+    let checked: Vec<(Description, String)> = models
+        .iter()
+        .map(|model| checked(&layout, model))
+        .collect();
+    let descriptions: Vec<Description> = checked.iter().map(|(d, _)| d.clone()).collect();
+    for ((model, description), (_, token)) in models.iter().zip(&descriptions).zip(&checked) {
+        let mut code = generate(description, token);
+        // only for a file that exists: cargo reruns the script whenever a listed path is
+        // missing
+        if let Some(topology) = Topology::of(&layout.descriptions, model) {
+            let topology = topology.unwrap_or_else(|e| panic!("{e}"));
+            println!(
+                "cargo:rerun-if-changed={}",
+                layout.descriptions.join(format!("{model}.toml")).display()
+            );
+            let components: Vec<(&str, &Description)> = topology
+                .components
+                .iter()
+                .map(|c| {
+                    let position = models.iter().position(|m| *m == c.model).unwrap_or_else(|| {
+                        panic!("{model}.toml: no description of the component model {}", c.model)
+                    });
+                    (c.name.as_str(), &descriptions[position])
+                })
+                .collect();
+            generate_parts(&mut code, &topology, description, &components);
         }
         std::fs::write(Path::new(&out_dir).join(format!("{model}.rs")), code)
             .expect("write generated code");
     }
-    let exports = generate_exports(&root, &models);
+    let exports = generate_exports(&layout, &models);
     std::fs::write(Path::new(&out_dir).join("exports.rs"), exports).expect("write exports.rs");
 }
 
-/// The models: every description in `modelDescription/`, in name order.
-fn model_identifiers(directory: &Path) -> Vec<String> {
-    let mut models: Vec<String> = std::fs::read_dir(directory)
-        .unwrap_or_else(|e| panic!("{}: {e}", directory.display()))
-        .filter_map(|entry| entry.ok().map(|e| e.path()))
-        .filter(|path| path.extension().is_some_and(|ext| ext == "xml"))
-        .filter_map(|path| path.file_stem()?.to_str().map(str::to_owned))
-        .collect();
-    models.sort();
+/// The description of `model`, parsed, with the GUID its content gives, and the token of the
+/// FMI 3.0 description derived from it.
+fn checked(layout: &Layout, model: &str) -> (Description, String) {
+    let path = layout.description(model);
+    let shown = path.display();
+    println!("cargo:rerun-if-changed={shown}");
+    let xml = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{shown}: {e}"));
+    let expected_guid =
+        crate::interface_guid(&xml).unwrap_or_else(|| panic!("{shown}: no guid attribute"));
+    if crate::stated_guid(&xml) != Some(expected_guid.as_str()) {
+        panic!(
+            "{shown}: the interface changed and its GUID is stale; set guid=\"{expected_guid}\" \
+             (it is the SHA-256 of the description with the guid blanked)"
+        );
+    }
+    let description = crate::parse(&xml).unwrap_or_else(|e| panic!("{shown}: {e}"));
     assert!(
-        !models.is_empty(),
-        "{}: no model descriptions",
-        directory.display()
+        description.fmi_version == FmiVersion::Fmi2,
+        "{shown}: the committed description is FMI 2.0; the FMI 3.0 one is derived from it"
     );
-    models
+    assert_eq!(
+        description.co_simulation.model_identifier, model,
+        "{shown}: file name and modelIdentifier differ"
+    );
+    let token = crate::fmi3_description(&xml)
+        .ok()
+        .and_then(|fmi3| crate::stated_token(&fmi3).map(str::to_owned))
+        .unwrap_or_else(|| panic!("{shown}: no FMI 3.0 description derives from it"));
+    (description, token)
 }
 
 /// One glue module per model and the line that exports them.
-fn generate_exports(root: &str, models: &[String]) -> String {
+fn generate_exports(layout: &Layout, models: &[String]) -> String {
     let mut code = String::new();
     let _ = writeln!(
         code,
-        "// Generated by build.rs from the descriptions in modelDescription/. Do not edit."
+        "// Generated by the build script from the descriptions in {}. Do not edit.",
+        layout.descriptions.display()
     );
     for model in models {
-        let module = module_name(model);
-        let glue = Path::new(root)
-            .join("src/models")
-            .join(format!("{module}.rs"));
+        let glue = layout.glue_file(model);
         assert!(
             glue.is_file(),
-            "modelDescription/{model}.xml has no glue: add {} with `pub struct {model}` \
-             implementing fmi_cosim::Model (see README, Adding a model)",
+            "{model}.xml has no glue: add {} with `pub struct {model}` implementing \
+             fmi_cosim::Model (see README, Adding a model)",
             glue.display()
         );
+        let module = module_name(model);
         let _ = writeln!(code, "#[path = {:?}]", glue.display().to_string());
         let _ = writeln!(code, "pub mod {module};");
         let _ = writeln!(code, "pub use {module}::{model};");
@@ -128,201 +131,160 @@ fn generate_exports(root: &str, models: &[String]) -> String {
     code
 }
 
-fn generate(model: &str, path: &str, xml: &str) -> (String, Variables) {
-    let expected_guid =
-        crate::interface_guid(xml).unwrap_or_else(|| panic!("{path}: no guid attribute"));
-    let stated_guid = crate::stated_guid(xml).unwrap_or_default();
-    if stated_guid != expected_guid {
-        panic!(
-            "{path}: the interface changed and its GUID is stale; set guid=\"{expected_guid}\" \
-             (it is the SHA-256 of the description with the guid blanked)"
-        );
-    }
-
-    let fmi3 = crate::fmi3_description(xml)
-        .unwrap_or_else(|e| panic!("{path}: no FMI 3.0 description derives from it: {e}"));
-    let token = crate::stated_token(&fmi3)
-        .unwrap_or_else(|| panic!("{path}: the derived FMI 3.0 description has no token"))
-        .to_owned();
-
-    let doc = roxmltree::Document::parse(xml).unwrap_or_else(|e| panic!("{path}: {e}"));
-    let root = doc.root_element();
-    let identifier = root
-        .children()
-        .find(|n| n.has_tag_name("CoSimulation"))
-        .and_then(|n| n.attribute("modelIdentifier"))
-        .unwrap_or_else(|| panic!("{path}: no CoSimulation/@modelIdentifier"));
-    assert_eq!(
-        identifier, model,
-        "{path}: file name and modelIdentifier differ"
-    );
-
-    let enumerations = enumeration_types(&root);
-    let categories: Vec<&str> = root
-        .descendants()
-        .filter(|n| n.has_tag_name("Category"))
-        .filter_map(|n| n.attribute("name"))
-        .collect();
-
-    // ModelVariables indices (1-based) that some output depends on
-    let output_dependencies: HashSet<usize> = root
-        .descendants()
-        .filter(|n| n.has_tag_name("Outputs"))
-        .flat_map(|outputs| outputs.children().filter(|n| n.has_tag_name("Unknown")))
-        .flat_map(|unknown| {
-            unknown
-                .attribute("dependencies")
-                .unwrap_or_default()
-                .split_whitespace()
-                .map(|d| d.parse::<usize>().expect("dependency index"))
-                .collect::<Vec<_>>()
-        })
-        .collect();
-    let mut variables = Variables::default();
-    let mut value_references = HashSet::new();
-    let mut variants = HashSet::new();
-    for (index, scalar) in root
-        .descendants()
-        .filter(|n| n.has_tag_name("ScalarVariable"))
-        .enumerate()
-    {
-        let attr = |name: &str| scalar.attribute(name).map(str::to_owned);
-        let name = attr("name").expect("ScalarVariable/@name");
-        let value_reference: u32 = attr("valueReference")
-            .and_then(|v| v.parse().ok())
-            .unwrap_or_else(|| panic!("{path}: {name}: valueReference"));
-        assert!(
-            value_references.insert(value_reference),
-            "{path}: value reference {value_reference} used twice"
-        );
-        let causality = attr("causality").unwrap_or_else(|| "local".into());
-        let variability = attr("variability").unwrap_or_else(|| "continuous".into());
-        let type_node = scalar
-            .children()
-            .find(|n| n.is_element())
-            .unwrap_or_else(|| panic!("{path}: {name}: no type element"));
-        let type_attr = |n: &str| type_node.attribute(n).map(str::to_owned);
-        if causality == "independent" {
-            variables.time_vr = Some(value_reference);
-            continue;
-        }
-        let variant = variant_name(&name);
-        assert!(variants.insert(variant.clone()), "{path}: {variant} twice");
-        let mut variable = Variable {
-            name: name.clone(),
-            variant,
-            value_reference,
-            causality,
-            variability,
-            start: type_attr("start"),
-            min: type_attr("min"),
-            max: type_attr("max"),
-            affects_outputs: output_dependencies.contains(&(index + 1)),
-            enumeration: false,
-        };
-        match type_node.tag_name().name() {
-            "Real" => variables.real.push(variable),
-            "Integer" => variables.integer.push(variable),
-            "Enumeration" => {
-                let declared = type_attr("declaredType").expect("Enumeration/@declaredType");
-                let items = &enumerations[&declared];
-                let low = items.iter().map(|(_, value)| *value).min().expect("items");
-                let high = items.iter().map(|(_, value)| *value).max().expect("items");
-                variable.min = variable.min.or(Some(low.to_string()));
-                variable.max = variable.max.or(Some(high.to_string()));
-                variable.enumeration = true;
-                variables.integer.push(variable)
-            }
-            "Boolean" => variables.boolean.push(variable),
-            other => panic!("{path}: {name}: type {other} is not supported"),
-        }
-    }
-    let time_vr = variables
-        .time_vr
-        .unwrap_or_else(|| panic!("{path}: no independent variable"));
-
+/// The generated file of one model (see the module).
+fn generate(description: &Description, token: &str) -> String {
+    let model = &description.co_simulation.model_identifier;
+    let time = description
+        .time()
+        .unwrap_or_else(|| panic!("{model}: no independent variable"));
     let mut code = String::new();
-    let _ = writeln!(code, "// Generated by build.rs from {path}. Do not edit.");
-    let _ = writeln!(code, "pub const MODEL_IDENTIFIER: &str = {identifier:?};");
-    let _ = writeln!(code, "pub const GUID: &str = {expected_guid:?};");
-    let _ = writeln!(code, "pub const INSTANTIATION_TOKEN: &str = {token:?};");
-    let _ = writeln!(code, "pub const TIME_VR: u32 = {time_vr};");
-    let _ = writeln!(code, "pub const LOG_CATEGORIES: &[&str] = &{categories:?};");
-    for (name, items) in &enumerations {
-        emit_enumeration_type(&mut code, name, items);
-    }
-    emit_enum(&mut code, "Real", "f64", &variables.real, |v| {
-        format!("{}_f64", float_literal(v))
-    });
-    emit_enum(&mut code, "Integer", "i32", &variables.integer, |v| {
-        format!("{}_i32", v.parse::<i32>().expect("integer value"))
-    });
-    emit_enum(&mut code, "Boolean", "bool", &variables.boolean, |v| {
-        match v {
-            "true" | "1" => "true",
-            "false" | "0" => "false",
-            other => panic!("boolean value {other}"),
-        }
-        .to_owned()
-    });
-    (code, variables)
-}
-
-/// `Parts` of a composition (see the crate comment), from its variables' names: a variable
-/// `<component>.<name>` lives in that component, any other in `Parts` itself.
-fn generate_parts(code: &mut String, topology: &Topology, variables: &Variables) {
-    let model_of = |component: &str| {
-        topology
-            .components
-            .iter()
-            .find(|c| c.name == component)
-            .map(|c| c.model.as_str())
-            .unwrap_or_else(|| panic!("no component {component}"))
-    };
-    let typed = [
-        ("Real", "f64", "real", &variables.real),
-        ("Integer", "i32", "integer", &variables.integer),
-        ("Boolean", "bool", "boolean", &variables.boolean),
-    ];
     let _ = writeln!(
         code,
-        "/// The components and the composition's own variables."
+        "// Generated by the build script from {model}.xml. Do not edit."
     );
+    for simple in description
+        .types
+        .iter()
+        .filter(|t| t.kind == Kind::Enumeration)
+    {
+        emit_enumeration_type(&mut code, simple);
+    }
+    let of = |kind: &[Kind]| -> Vec<&Variable> {
+        description
+            .variables
+            .iter()
+            .filter(|v| v.causality != Causality::Independent && kind.contains(&v.kind))
+            .collect()
+    };
+    let (reals, integers, booleans) = (
+        of(&[Kind::Real]),
+        of(&[Kind::Integer, Kind::Enumeration]),
+        of(&[Kind::Boolean]),
+    );
+    let mut variants = HashSet::new();
+    for v in reals.iter().chain(&integers).chain(&booleans) {
+        assert!(
+            variants.insert(variant_name(&v.name)),
+            "{model}: two variables are both {}",
+            variant_name(&v.name)
+        );
+    }
+    let affecting = output_dependencies(description);
+    emit_enum(&mut code, description, "Real", "f64", &reals, &affecting);
+    emit_enum(&mut code, description, "Integer", "i32", &integers, &affecting);
+    emit_enum(&mut code, description, "Boolean", "bool", &booleans, &affecting);
+    let categories: Vec<&str> = description
+        .log_categories
+        .iter()
+        .map(|c| c.name.as_str())
+        .collect();
+    let _ = write!(
+        code,
+        "impl fmi_cosim::Interface for super::{model} {{\n    \
+         const MODEL_IDENTIFIER: &'static str = {model:?};\n    \
+         const GUID: &'static str = {guid:?};\n    \
+         const INSTANTIATION_TOKEN: &'static str = {token:?};\n    \
+         const TIME_VALUE_REFERENCE: u32 = {time};\n    \
+         const LOG_CATEGORIES: &'static [&'static str] = &{categories:?};\n    \
+         type Real = Real;\n    type Integer = Integer;\n    type Boolean = Boolean;\n}}\n",
+        guid = description.token,
+        time = time.value_reference,
+    );
+    code
+}
+
+/// The positions of the variables some output's dependencies list; an output whose
+/// `dependencies` is absent depends on every input and parameter.
+fn output_dependencies(description: &Description) -> HashSet<usize> {
+    let mut found = HashSet::new();
+    for output in &description.outputs {
+        match &output.dependencies {
+            Some(list) => found.extend(list.iter().copied()),
+            None => found.extend((0..description.variables.len()).filter(|&i| {
+                matches!(
+                    description.variables[i].causality,
+                    Causality::Input | Causality::Parameter
+                )
+            })),
+        }
+    }
+    found
+}
+
+/// `Parts` of a composition (see the module), from its variables' names: a variable
+/// `<component>.<name>` lives in that component, any other in `Parts` itself.
+fn generate_parts(
+    code: &mut String,
+    topology: &Topology,
+    composition: &Description,
+    components: &[(&str, &Description)],
+) {
+    let model_of = |component: &str| {
+        topology
+            .model_of(component)
+            .unwrap_or_else(|| panic!("no component {component}"))
+    };
+    // the components' glue modules are the siblings of the composition's
+    let path = |component: &str, type_name: &str, name: &str| {
+        format!(
+            "super::super::{}::{type_name}::{}",
+            module_name(model_of(component)),
+            variant_name(name)
+        )
+    };
+    let typed = [
+        ("Real", "f64", "real", vec![Kind::Real]),
+        (
+            "Integer",
+            "i32",
+            "integer",
+            vec![Kind::Integer, Kind::Enumeration],
+        ),
+        ("Boolean", "bool", "boolean", vec![Kind::Boolean]),
+    ];
+    let variables = |kinds: &[Kind]| -> Vec<&Variable> {
+        composition
+            .variables
+            .iter()
+            .filter(|v| v.causality != Causality::Independent && kinds.contains(&v.kind))
+            .collect()
+    };
+    let _ = writeln!(code, "/// The components and the composition's own variables.");
     let _ = writeln!(
         code,
         "#[derive(Clone, Debug, Default, serde::Serialize, serde::Deserialize)]"
     );
     let _ = writeln!(code, "pub struct Parts {{");
-    for (_, value_type, _, list) in typed {
-        for v in list.iter().filter(|v| !v.name.contains('.')) {
+    for (_, value_type, _, kinds) in &typed {
+        for v in variables(kinds).iter().filter(|v| !v.name.contains('.')) {
             let _ = writeln!(code, "    pub {}: {value_type},", v.name);
         }
     }
     for component in &topology.components {
         let _ = writeln!(
             code,
-            "    pub {}: crate::models::{},",
+            "    pub {}: super::super::{},",
             component.name, component.model
         );
     }
     let _ = writeln!(code, "}}");
     let _ = writeln!(code, "impl Parts {{");
-    for (type_name, value_type, accessor, list) in typed {
+    for (type_name, value_type, accessor, kinds) in &typed {
+        let list = variables(kinds);
         let _ = writeln!(
             code,
             "    pub fn {accessor}(&mut self, variable: {type_name}) -> &mut {value_type} {{"
         );
         let _ = writeln!(code, "        match variable {{");
-        for v in list.iter() {
+        for v in &list {
             let target = match v.name.split_once('.') {
                 None => format!("&mut self.{}", v.name),
                 Some((component, name)) => format!(
-                    "fmi_cosim::Model::{accessor}(&mut self.{component}, crate::models::{}::{type_name}::{})",
-                    module_name(model_of(component)),
-                    variant_name(name)
+                    "fmi_cosim::Model::{accessor}(&mut self.{component}, {})",
+                    path(component, type_name, name)
                 ),
             };
-            let _ = writeln!(code, "            {type_name}::{} => {target},", v.variant);
+            let _ = writeln!(code, "            {type_name}::{} => {target},", variant_name(&v.name));
         }
         let _ = writeln!(code, "        }}");
         let _ = writeln!(code, "    }}");
@@ -331,79 +293,77 @@ fn generate_parts(code: &mut String, topology: &Topology, variables: &Variables)
             "    pub fn {accessor}_value(&self, variable: {type_name}) -> {value_type} {{"
         );
         let _ = writeln!(code, "        match variable {{");
-        for v in list.iter() {
+        for v in &list {
             let source = match v.name.split_once('.') {
                 None => format!("self.{}", v.name),
                 Some((component, name)) => format!(
-                    "fmi_cosim::Model::{accessor}_value(&self.{component}, crate::models::{}::{type_name}::{})",
-                    module_name(model_of(component)),
-                    variant_name(name)
+                    "fmi_cosim::Model::{accessor}_value(&self.{component}, {})",
+                    path(component, type_name, name)
                 ),
             };
-            let _ = writeln!(code, "            {type_name}::{} => {source},", v.variant);
+            let _ = writeln!(code, "            {type_name}::{} => {source},", variant_name(&v.name));
         }
         let _ = writeln!(code, "        }}");
         let _ = writeln!(code, "    }}");
     }
     let _ = writeln!(
         code,
-        "    /// The component's own refusal of an Integer input, its name qualified."
+        "    /// The component's own refusal of an Integer input, its names qualified."
     );
     let _ = writeln!(
         code,
         "    pub fn input_refusal(&self, variable: Integer, value: i32) -> Option<String> {{"
     );
     let _ = writeln!(code, "        match variable {{");
-    for v in &variables.integer {
+    let integers = variables(&[Kind::Integer, Kind::Enumeration]);
+    for v in &integers {
         if let Some((component, name)) = v.name.split_once('.') {
             let _ = writeln!(
                 code,
-                "            Integer::{} => fmi_cosim::Model::input_refusal(&self.{component}, crate::models::{}::Integer::{}, value).map(|why| crate::models::qualify(\"{component}\", &why)),",
-                v.variant,
-                module_name(model_of(component)),
-                variant_name(name)
+                "            Integer::{} => fmi_cosim::Model::input_refusal(&self.{component}, {}, value).map(|why| Self::qualify({component:?}, &why)),",
+                variant_name(&v.name),
+                path(component, "Integer", name)
             );
         }
     }
-    if variables.integer.iter().any(|v| !v.name.contains('.')) {
+    if integers.iter().any(|v| !v.name.contains('.')) {
         let _ = writeln!(code, "            _ => None,");
     }
     let _ = writeln!(code, "        }}");
     let _ = writeln!(code, "    }}");
+    emit_qualify(code, components);
     for component in &topology.components {
         let _ = writeln!(
             code,
             "    /// Copies the outputs of `{0}` along the connections that start there.",
             component.name
         );
-        let _ = writeln!(
-            code,
-            "    pub fn feed_from_{}(&mut self) {{",
-            component.name
-        );
+        let _ = writeln!(code, "    pub fn feed_from_{}(&mut self) {{", component.name);
         for [output, input] in &topology.connections {
             let (source, output_name) = output.split_once('.').expect("<component>.<output>");
             if source != component.name {
                 continue;
             }
             let (target, input_name) = input.split_once('.').expect("<component>.<input>");
-            let (type_name, accessor) = typed
+            let source_description = components
                 .iter()
-                .find(|(_, _, _, list)| list.iter().any(|v| v.name == *output))
-                .map(|(type_name, _, accessor, _)| (*type_name, *accessor))
-                .unwrap_or_else(|| panic!("{output} is not a variable of the composition"));
-            let path = |component: &str, name: &str| {
-                format!(
-                    "crate::models::{}::{type_name}::{}",
-                    module_name(model_of(component)),
-                    variant_name(name)
-                )
-            };
+                .find(|(name, _)| *name == source)
+                .map(|(_, d)| *d)
+                .unwrap_or_else(|| panic!("no component {source}"));
+            let kind = source_description
+                .variable(output_name)
+                .unwrap_or_else(|| panic!("{output} is not a variable of {source}"))
+                .kind;
+            let (type_name, _, accessor, _) = typed
+                .iter()
+                .find(|(_, _, _, kinds)| kinds.contains(&kind))
+                .expect("a supported kind");
             let _ = writeln!(
                 code,
-                "        *fmi_cosim::Model::{accessor}(&mut self.{target}, {}) =                  *fmi_cosim::Model::{accessor}(&mut self.{source}, {});",
-                path(target, input_name),
-                path(source, output_name)
+                "        *fmi_cosim::Model::{accessor}(&mut self.{target}, {}) = \
+                 *fmi_cosim::Model::{accessor}(&mut self.{source}, {});",
+                path(target, type_name, input_name),
+                path(source, type_name, output_name)
             );
         }
         let _ = writeln!(code, "    }}");
@@ -411,57 +371,48 @@ fn generate_parts(code: &mut String, topology: &Topology, variables: &Variables)
     let _ = writeln!(code, "}}");
 }
 
-/// `SwitchedManipulator` -> `switched_manipulator`, the glue module of a model.
-fn module_name(model: &str) -> String {
-    let mut name = String::new();
-    for (i, c) in model.chars().enumerate() {
-        if c.is_ascii_uppercase() && i > 0 {
-            name.push('_');
-        }
-        name.push(c.to_ascii_lowercase());
-    }
-    name
-}
-
-/// The items (name, value) of every enumeration type in TypeDefinitions.
-fn enumeration_types(root: &roxmltree::Node) -> BTreeMap<String, Vec<(String, i32)>> {
-    let mut types = BTreeMap::new();
-    for simple_type in root.descendants().filter(|n| n.has_tag_name("SimpleType")) {
-        let Some(enumeration) = simple_type
-            .children()
-            .find(|n| n.has_tag_name("Enumeration"))
-        else {
-            continue;
-        };
-        let items: Vec<(String, i32)> = enumeration
-            .children()
-            .filter(|n| n.has_tag_name("Item"))
-            .map(|n| {
-                let name = n.attribute("name").expect("Item/@name").to_owned();
-                let value = n
-                    .attribute("value")
-                    .and_then(|v| v.parse().ok())
-                    .expect("Item/@value");
-                (name, value)
-            })
+/// `Parts::qualify`: a component's message in the composition's names. Each of the
+/// component's variables named in it as `name = value` becomes `<component>.name`, as the
+/// composition knows it.
+fn emit_qualify(code: &mut String, components: &[(&str, &Description)]) {
+    let _ = writeln!(
+        code,
+        "    /// A message of `component` with each of its variables named as `name = value` \
+         in\n    /// it qualified: `mode_in = 3` of the plant becomes `plant.mode_in = 3`."
+    );
+    let _ = writeln!(
+        code,
+        "    pub fn qualify(component: &str, message: &str) -> String {{"
+    );
+    let _ = writeln!(code, "        let names: &[&str] = match component {{");
+    for (name, description) in components {
+        let names: Vec<&str> = description
+            .variables
+            .iter()
+            .filter(|v| v.causality != Causality::Independent)
+            .map(|v| v.name.as_str())
             .collect();
-        assert!(!items.is_empty(), "an enumeration type without items");
-        let name = simple_type.attribute("name").expect("SimpleType/@name");
-        types.insert(name.to_owned(), items);
+        let _ = writeln!(code, "            {name:?} => &{names:?},");
     }
-    types
+    let _ = writeln!(code, "            _ => &[],");
+    let _ = writeln!(code, "        }};");
+    let _ = writeln!(
+        code,
+        "        fmi_cosim::qualified_names(component, names, message)"
+    );
+    let _ = writeln!(code, "    }}");
 }
 
 /// A Rust enum for an Enumeration type, so that the glue matches on its items by name.
-fn emit_enumeration_type(code: &mut String, name: &str, items: &[(String, i32)]) {
-    let type_name = variant_name(name);
-    let _ = writeln!(code, "/// The items of the Enumeration type `{name}`.");
+fn emit_enumeration_type(code: &mut String, simple: &SimpleType) {
+    let type_name = variant_name(&simple.name);
+    let _ = writeln!(code, "/// The items of the Enumeration type `{}`.", simple.name);
     // a composition declares its components' types again, and its glue need not use them
     let _ = writeln!(code, "#[allow(dead_code)]");
     let _ = writeln!(code, "#[derive(Clone, Copy, Debug, PartialEq, Eq)]");
     let _ = writeln!(code, "pub enum {type_name} {{");
-    for (item, value) in items {
-        let _ = writeln!(code, "    {} = {value},", variant_name(item));
+    for item in &simple.items {
+        let _ = writeln!(code, "    {} = {},", variant_name(&item.name), item.value);
     }
     let _ = writeln!(code, "}}");
     let _ = writeln!(code, "#[allow(dead_code)]");
@@ -472,11 +423,12 @@ fn emit_enumeration_type(code: &mut String, name: &str, items: &[(String, i32)])
     );
     let _ = writeln!(code, "    pub fn from_value(value: i32) -> Option<Self> {{");
     let _ = writeln!(code, "        match value {{");
-    for (item, value) in items {
+    for item in &simple.items {
         let _ = writeln!(
             code,
-            "            {value} => Some({type_name}::{}),",
-            variant_name(item)
+            "            {} => Some({type_name}::{}),",
+            item.value,
+            variant_name(&item.name)
         );
     }
     let _ = writeln!(code, "            _ => None,");
@@ -485,43 +437,62 @@ fn emit_enumeration_type(code: &mut String, name: &str, items: &[(String, i32)])
     let _ = writeln!(code, "}}");
 }
 
-fn float_literal(text: &str) -> String {
-    let value: f64 = text.parse().expect("real value");
-    format!("{value:?}")
+/// A literal of the value type for a start or bound's text.
+fn literal(value_type: &str, text: &str) -> String {
+    match value_type {
+        "f64" => {
+            let value: f64 = text.parse().expect("real value");
+            format!("{value:?}_f64")
+        }
+        "i32" => format!("{}_i32", text.parse::<i32>().expect("integer value")),
+        _ => match text {
+            "true" | "1" => "true".to_owned(),
+            "false" | "0" => "false".to_owned(),
+            other => panic!("boolean value {other}"),
+        },
+    }
 }
 
 fn emit_enum(
     code: &mut String,
+    description: &Description,
     type_name: &str,
     value_type: &str,
-    variables: &[Variable],
-    literal: impl Fn(&str) -> String,
+    variables: &[&Variable],
+    affecting: &HashSet<usize>,
 ) {
-    let option = |v: &Option<String>| match v {
-        Some(text) => format!("Some({})", literal(text)),
+    let option = |text: Option<String>| match text {
+        Some(text) => format!("Some({})", literal(value_type, &text)),
         None => "None".to_owned(),
+    };
+    // an Enumeration's range is its items' unless the variable narrows it
+    let bound = |v: &Variable, stated: Option<&str>, pick: fn(i64, i64) -> i64| {
+        stated.map(str::to_owned).or_else(|| {
+            let items = description.items(v);
+            items
+                .iter()
+                .map(|item| item.value)
+                .reduce(pick)
+                .map(|value| value.to_string())
+        })
     };
     let _ = writeln!(code, "#[derive(Clone, Copy, Debug, PartialEq, Eq)]");
     let _ = writeln!(code, "pub enum {type_name} {{");
     for v in variables {
-        let _ = writeln!(code, "    {},", v.variant);
+        let _ = writeln!(code, "    {},", variant_name(&v.name));
     }
     let _ = writeln!(code, "}}");
     let _ = writeln!(code, "impl fmi_cosim::Variable for {type_name} {{");
     let _ = writeln!(code, "    type Value = {value_type};");
     let all: Vec<String> = variables
         .iter()
-        .map(|v| format!("{type_name}::{}", v.variant))
+        .map(|v| format!("{type_name}::{}", variant_name(&v.name)))
         .collect();
-    let _ = writeln!(
-        code,
-        "    const ALL: &'static [Self] = &[{}];",
-        all.join(", ")
-    );
+    let _ = writeln!(code, "    const ALL: &'static [Self] = &[{}];", all.join(", "));
     let outputs: Vec<String> = variables
         .iter()
-        .filter(|v| v.causality == "output")
-        .map(|v| format!("{type_name}::{}", v.variant))
+        .filter(|v| v.causality == Causality::Output)
+        .map(|v| format!("{type_name}::{}", variant_name(&v.name)))
         .collect();
     let _ = writeln!(
         code,
@@ -546,7 +517,8 @@ fn emit_enum(
             let _ = writeln!(
                 code,
                 "            {} => Some({type_name}::{}),",
-                v.value_reference, v.variant
+                v.value_reference,
+                variant_name(&v.name)
             );
         }
         let _ = writeln!(code, "            _ => None,");
@@ -560,21 +532,37 @@ fn emit_enum(
     );
     let _ = writeln!(code, "        match self {{");
     for v in variables {
+        let position = description
+            .position(&v.name)
+            .expect("a variable of the description");
+        let enumeration = v.kind == Kind::Enumeration;
+        let (min, max) = if enumeration {
+            (
+                bound(v, description.min(v), i64::min),
+                bound(v, description.max(v), i64::max),
+            )
+        } else {
+            (
+                description.min(v).map(str::to_owned),
+                description.max(v).map(str::to_owned),
+            )
+        };
         let _ = writeln!(
             code,
-            "            {type_name}::{} => &fmi_cosim::VariableInfo {{ name: {:?}, value_reference: {}, \
-             causality: fmi_cosim::Causality::{}, variability: fmi_cosim::Variability::{}, \
-             start: {}, min: {}, max: {}, affects_outputs: {}, enumeration: {} }},",
-            v.variant,
+            "            {type_name}::{} => &fmi_cosim::VariableInfo {{ name: {:?}, description: {:?}, \
+             value_reference: {}, causality: fmi_cosim::Causality::{}, \
+             variability: fmi_cosim::Variability::{}, start: {}, min: {}, max: {}, \
+             affects_outputs: {}, enumeration: {enumeration} }},",
+            variant_name(&v.name),
             v.name,
+            v.description.as_deref().unwrap_or_default(),
             v.value_reference,
-            capitalized(&v.causality),
-            capitalized(&v.variability),
-            option(&v.start),
-            option(&v.min),
-            option(&v.max),
-            v.affects_outputs,
-            v.enumeration,
+            capitalized(v.causality.text()),
+            capitalized(v.variability(FmiVersion::Fmi2).text()),
+            option(v.start.clone()),
+            option(min),
+            option(max),
+            affecting.contains(&position),
         );
     }
     let _ = writeln!(code, "        }}");

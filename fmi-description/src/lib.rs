@@ -1,4 +1,7 @@
-//! The model descriptions of the FMUs, and what is derived from them.
+//! The model descriptions of the FMUs, and what is derived from them: the one parser of a
+//! description ([`parse`], FMI 2.0 and 3.0, into [`Description`]) and of a composition's
+//! topology ([`Topology`]), which the build script's bindings, the FMI 3.0 derivation, the
+//! composition, the documentation and the conformance host all read through.
 //!
 //! The GUID of an FMI 2.0 description and the instantiation token of an FMI 3.0 one are
 //! derived from the description's own text, so that any change of the interface (a variable,
@@ -13,8 +16,18 @@ use sha2::{Digest, Sha256};
 
 pub mod bindings;
 mod fmi3;
+mod layout;
+pub mod model;
+mod parse;
+mod topology;
+mod write;
 
 pub use fmi3::fmi3_description;
+pub use layout::{module_name, Layout};
+pub use model::{Causality, Description, FmiVersion, Kind, Variability, Variable};
+pub use parse::parse;
+pub use topology::Topology;
+pub use write::{escape, write};
 
 /// The byte range of the value of the first `name="..."` in `xml`.
 fn value_range(xml: &str, name: &str) -> Option<std::ops::Range<usize>> {

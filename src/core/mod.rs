@@ -11,6 +11,7 @@ pub mod observer;
 pub mod plant;
 pub mod reaching_law;
 pub mod reference;
+pub mod sign;
 pub mod sliding_mode;
 pub mod switching;
 pub mod time;

@@ -7,7 +7,7 @@
 //! `|d/dt f| <= L`, the usual gain condition of the continuous-time algorithm is
 //! `beta > L` and `alpha > 1.5 sqrt(L)` (one common sufficient form); it is not enforced.
 
-use super::sliding_mode::sgn;
+use super::sign::sgn;
 
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum ReachingLaw {

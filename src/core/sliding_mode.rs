@@ -26,17 +26,6 @@ pub struct ControlAction {
     pub s: f64,
 }
 
-/// `sgn` with `sgn(0) = 0`, as in the paper's Lyapunov argument (`s sgn(s) = |s|`).
-pub fn sgn(x: f64) -> f64 {
-    if x > 0.0 {
-        1.0
-    } else if x < 0.0 {
-        -1.0
-    } else {
-        0.0
-    }
-}
-
 impl SlidingModeLaw {
     /// The torque the law demands for the measured state, the reference, the disturbance
     /// estimate (`f_hat = 0` gives the law without observer) and the super-twisting
@@ -98,7 +87,6 @@ mod tests {
         );
         let by_hand = (2.5 * -0.1 - 0.5 + 12.0 * 0.9 - 0.25) / 6.0;
         assert!((negative.u - by_hand).abs() < 1e-15);
-        assert_eq!(sgn(0.0), 0.0);
     }
 
     /// With a perfect disturbance estimate the closed loop reaches s = 0 and stays near it:

@@ -54,27 +54,17 @@ impl ClosedLoop {
     }
 }
 
-/// A component's parameter message starts with the parameter's name, which the loop knows as
+/// A component's parameter message names its variables, which the loop knows as
 /// `<component>.<name>`.
 fn qualified(component: &str, result: Result<(), String>) -> Result<(), String> {
-    result.map_err(|message| super::qualify(component, &message))
+    result.map_err(|message| Parts::qualify(component, &message))
 }
-
 
 fn in_component(component: &str, result: Result<(), String>) -> Result<(), String> {
     result.map_err(|message| format!("{component}: {message}"))
 }
 
 impl Model for ClosedLoop {
-    const MODEL_IDENTIFIER: &'static str = variables::MODEL_IDENTIFIER;
-    const GUID: &'static str = variables::GUID;
-    const INSTANTIATION_TOKEN: &'static str = variables::INSTANTIATION_TOKEN;
-    const TIME_VALUE_REFERENCE: u32 = variables::TIME_VR;
-    const LOG_CATEGORIES: &'static [&'static str] = variables::LOG_CATEGORIES;
-    type Real = Real;
-    type Integer = Integer;
-    type Boolean = Boolean;
-
     fn real(&mut self, variable: Real) -> &mut f64 {
         self.parts.real(variable)
     }
@@ -100,7 +90,7 @@ impl Model for ClosedLoop {
     }
 
     fn check_parameters(&self) -> Result<(), String> {
-        super::require(
+        super::checks::require(
             "fixed_step",
             self.parts.fixed_step,
             self.parts.fixed_step > 0.0,

@@ -8,29 +8,4 @@
 
 include!(concat!(env!("OUT_DIR"), "/exports.rs"));
 
-/// `x = value` unless it satisfies `ok`, for parameter checks that name what is wrong.
-fn require(name: &str, value: f64, ok: bool, rule: &str) -> Result<(), String> {
-    if ok {
-        Ok(())
-    } else {
-        Err(format!("{name} = {value:?} is invalid: {rule}"))
-    }
-}
-
-/// Why `number`, given for the mode variable `name`, is not one of the `n_modes` in use, if
-/// it is not. Both models word it alike, and [`qualify`] relies on that wording.
-fn mode_refusal(name: &str, number: i32, n_modes: i32) -> Option<String> {
-    (number > n_modes).then(|| {
-        format!("{name} = {number} is not a mode in use: n_modes = {n_modes} allows 1 to {n_modes}")
-    })
-}
-
-/// A component's message in a composition's names (`plant.mode_in`): the variable it starts
-/// with, and the mode count that the mode refusals cite, are the component's. The generated
-/// `Parts` of a composition calls it too.
-pub fn qualify(component: &str, message: &str) -> String {
-    format!(
-        "{component}.{}",
-        message.replace("n_modes = ", &format!("{component}.n_modes = "))
-    )
-}
+mod checks;

@@ -11,7 +11,7 @@
 //! is held and the one of the mode entered resumes (from `f_hat_start` the first time), while
 //! `x_hat`, an estimate of the continuous `e'`, carries on.
 
-use super::require;
+use super::checks::require;
 use crate::core::actuator::ActuatorLimits;
 use crate::core::monitor::TrackingMonitor;
 use crate::core::observer::{DisturbanceObserver, ObserverGains, ObserverInputs, MAX_SCALED_ENTRY};
@@ -184,15 +184,6 @@ fn mode_index(sigma: i32) -> usize {
 }
 
 impl Model for SmcDoController {
-    const MODEL_IDENTIFIER: &'static str = variables::MODEL_IDENTIFIER;
-    const GUID: &'static str = variables::GUID;
-    const INSTANTIATION_TOKEN: &'static str = variables::INSTANTIATION_TOKEN;
-    const TIME_VALUE_REFERENCE: u32 = variables::TIME_VR;
-    const LOG_CATEGORIES: &'static [&'static str] = variables::LOG_CATEGORIES;
-    type Real = Real;
-    type Integer = Integer;
-    type Boolean = Boolean;
-
     fmi_cosim::accessors! {
         Real {
             Theta => theta,
@@ -291,7 +282,7 @@ impl Model for SmcDoController {
                 "the nominal input gain must be > 0",
             )?;
         }
-        if let Some(why) = super::mode_refusal("sigma", self.sigma, self.n_modes) {
+        if let Some(why) = super::checks::mode_refusal("sigma", self.sigma, self.n_modes) {
             return Err(why);
         }
         require(
@@ -363,7 +354,7 @@ impl Model for SmcDoController {
 
     fn input_refusal(&self, variable: Integer, value: i32) -> Option<String> {
         (variable == Integer::Sigma)
-            .then(|| super::mode_refusal("sigma", value, self.n_modes))
+            .then(|| super::checks::mode_refusal("sigma", value, self.n_modes))
             .flatten()
     }
 

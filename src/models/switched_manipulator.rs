@@ -1,6 +1,6 @@
 //! Glue of the SwitchedManipulator FMU: its variables onto the plant and switching cores.
 
-use super::require;
+use super::checks::require;
 use crate::core::manipulator::{Link, PhysicalMode, Tolerances};
 use crate::core::plant::{Disturbance, JointState, ModeDynamics};
 use crate::core::switching::{Mode, ModeCount, SwitchingLaw, SwitchingSignal, MAX_MODES};
@@ -247,15 +247,6 @@ impl SwitchedManipulator {
 }
 
 impl Model for SwitchedManipulator {
-    const MODEL_IDENTIFIER: &'static str = variables::MODEL_IDENTIFIER;
-    const GUID: &'static str = variables::GUID;
-    const INSTANTIATION_TOKEN: &'static str = variables::INSTANTIATION_TOKEN;
-    const TIME_VALUE_REFERENCE: u32 = variables::TIME_VR;
-    const LOG_CATEGORIES: &'static [&'static str] = variables::LOG_CATEGORIES;
-    type Real = Real;
-    type Integer = Integer;
-    type Boolean = Boolean;
-
     fmi_cosim::accessors! {
         Real {
             U => u,
@@ -443,13 +434,13 @@ impl Model for SwitchedManipulator {
             "the average dwell time must be > 0",
         )?;
         // the input as the refusal when it is set later has it, under every law
-        if let Some(why) = super::mode_refusal("mode_in", self.mode_in, self.n_modes) {
+        if let Some(why) = super::checks::mode_refusal("mode_in", self.mode_in, self.n_modes) {
             return Err(why);
         }
         if self.law() == SwitchingLaw::External {
             return Ok(());
         }
-        super::mode_refusal("mode_start", self.mode_start, self.n_modes)
+        super::checks::mode_refusal("mode_start", self.mode_start, self.n_modes)
             .map_or(Ok(()), Err)
     }
 
@@ -484,7 +475,7 @@ impl Model for SwitchedManipulator {
 
     fn input_refusal(&self, variable: Integer, value: i32) -> Option<String> {
         (variable == Integer::ModeIn)
-            .then(|| super::mode_refusal("mode_in", value, self.n_modes))
+            .then(|| super::checks::mode_refusal("mode_in", value, self.n_modes))
             .flatten()
     }
 

@@ -2,35 +2,19 @@
 //! binary's instance type. [`export_fmus!`](crate::export_fmus) exports each under its C
 //! name; the `# Safety` of each is the standard's contract on its arguments.
 
-use super::logger::{Fmi2LoggerCallback, Logger};
+use super::exports::Exports;
+use super::headers::fmi2::*;
+use super::logger::Logger;
 use super::shared;
-use super::{free, guarded, trace};
+use super::{free, guarded, trace, CStatus};
 use crate::instance::Instance;
-use crate::model::Exports;
 use crate::standard::Call;
-use crate::Status;
-use std::ffi::{c_char, c_int, c_void};
+use crate::status::Status;
+use std::ffi::c_char;
 
-pub type Component = *mut c_void;
-pub type FmuStateHandle = *mut c_void;
-pub type Boolean = c_int;
-
-/// `fmi2CallbackFunctions`. Memory management is the FMU's own
-/// (`canNotUseMemoryManagementFunctions="true"`), so only the logger and environment are used.
-#[repr(C)]
-pub struct CallbackFunctions {
-    pub logger: Option<Fmi2LoggerCallback>,
-    pub allocate_memory: Option<unsafe extern "C" fn(usize, usize) -> *mut c_void>,
-    pub free_memory: Option<unsafe extern "C" fn(*mut c_void)>,
-    pub step_finished: Option<unsafe extern "C" fn(*mut c_void, c_int)>,
-    pub component_environment: *mut c_void,
-}
-
-const CO_SIMULATION: c_int = 1;
-/// `fmi2StatusKind` values.
-const DO_STEP_STATUS: c_int = 0;
-const LAST_SUCCESSFUL_TIME: c_int = 2;
-const TERMINATED: c_int = 3;
+type Component = fmi2Component;
+type FmuStateHandle = fmi2FMUstate;
+type Boolean = fmi2Boolean;
 
 pub fn fmi2GetTypesPlatform() -> *const c_char {
     c"default".as_ptr()
@@ -40,15 +24,18 @@ pub fn fmi2GetVersion() -> *const c_char {
     c"2.0".as_ptr()
 }
 
+/// Memory management is the FMU's own (`canNotUseMemoryManagementFunctions="true"`), so of
+/// `functions` only the logger and the environment are used.
+///
 /// # Safety
 /// `functions` is NULL or points to an `fmi2CallbackFunctions`; the strings are NULL or
 /// NUL-terminated.
 pub unsafe fn fmi2Instantiate<I: Exports>(
-    instance_name: *const c_char,
-    fmu_type: c_int,
-    fmu_guid: *const c_char,
-    fmu_resource_location: *const c_char,
-    functions: *const CallbackFunctions,
+    instance_name: fmi2String,
+    fmu_type: fmi2Type,
+    fmu_guid: fmi2String,
+    fmu_resource_location: fmi2String,
+    functions: *const fmi2CallbackFunctions,
     _visible: Boolean,
     logging_on: Boolean,
 ) -> Component {
@@ -56,11 +43,11 @@ pub unsafe fn fmi2Instantiate<I: Exports>(
     let Some(functions) = (unsafe { functions.as_ref() }) else {
         return std::ptr::null_mut();
     };
-    let Some(callback) = functions.logger else {
+    if functions.logger.is_none() {
         return std::ptr::null_mut();
-    };
-    let environment = functions.component_environment;
-    let refusal = (fmu_type != CO_SIMULATION).then(|| {
+    }
+    let (callback, environment) = (functions.logger, functions.componentEnvironment);
+    let refusal = (fmu_type != fmi2CoSimulation).then(|| {
         format!(
             "fmuType = {fmu_type}: this FMU implements co-simulation (fmi2CoSimulation = 1) only"
         )
@@ -99,8 +86,8 @@ pub unsafe fn fmi2SetDebugLogging<I: Instance>(
     c: Component,
     logging_on: Boolean,
     n_categories: usize,
-    categories: *const *const c_char,
-) -> c_int {
+    categories: *const fmi2String,
+) -> CStatus {
     // SAFETY: as the host promises.
     unsafe {
         shared::set_debug_logging::<I>(
@@ -122,7 +109,7 @@ pub unsafe fn fmi2SetupExperiment<I: Instance>(
     start_time: f64,
     stop_time_defined: Boolean,
     stop_time: f64,
-) -> c_int {
+) -> CStatus {
     let function = "fmi2SetupExperiment";
     // SAFETY: as the host promises.
     unsafe {
@@ -148,7 +135,7 @@ unsafe fn plain<I: Instance>(
     c: Component,
     function: &'static str,
     call: impl FnOnce(&mut I, &'static str) -> Result<(), Status>,
-) -> c_int {
+) -> CStatus {
     // SAFETY: as the host promises.
     unsafe {
         guarded::<I>(c, function, |component| {
@@ -160,7 +147,7 @@ unsafe fn plain<I: Instance>(
 
 /// # Safety
 /// `c` is NULL or a live component.
-pub unsafe fn fmi2EnterInitializationMode<I: Instance>(c: Component) -> c_int {
+pub unsafe fn fmi2EnterInitializationMode<I: Instance>(c: Component) -> CStatus {
     // SAFETY: as the host promises.
     unsafe {
         plain::<I>(c, "fmi2EnterInitializationMode", |i, f| {
@@ -171,21 +158,21 @@ pub unsafe fn fmi2EnterInitializationMode<I: Instance>(c: Component) -> c_int {
 
 /// # Safety
 /// `c` is NULL or a live component.
-pub unsafe fn fmi2ExitInitializationMode<I: Instance>(c: Component) -> c_int {
+pub unsafe fn fmi2ExitInitializationMode<I: Instance>(c: Component) -> CStatus {
     // SAFETY: as the host promises.
     unsafe { plain::<I>(c, "fmi2ExitInitializationMode", I::exit_initialization_mode) }
 }
 
 /// # Safety
 /// `c` is NULL or a live component.
-pub unsafe fn fmi2Terminate<I: Instance>(c: Component) -> c_int {
+pub unsafe fn fmi2Terminate<I: Instance>(c: Component) -> CStatus {
     // SAFETY: as the host promises.
     unsafe { plain::<I>(c, "fmi2Terminate", I::terminate) }
 }
 
 /// # Safety
 /// `c` is NULL or a live component.
-pub unsafe fn fmi2Reset<I: Instance>(c: Component) -> c_int {
+pub unsafe fn fmi2Reset<I: Instance>(c: Component) -> CStatus {
     // SAFETY: as the host promises.
     unsafe { plain::<I>(c, "fmi2Reset", I::reset) }
 }
@@ -198,7 +185,7 @@ pub unsafe fn fmi2GetReal<I: Instance>(
     vr: *const u32,
     nvr: usize,
     value: *mut f64,
-) -> c_int {
+) -> CStatus {
     let function = "fmi2GetReal";
     // SAFETY: as the host promises.
     unsafe {
@@ -215,8 +202,8 @@ pub unsafe fn fmi2GetInteger<I: Instance>(
     c: Component,
     vr: *const u32,
     nvr: usize,
-    value: *mut c_int,
-) -> c_int {
+    value: *mut fmi2Integer,
+) -> CStatus {
     let function = "fmi2GetInteger";
     // SAFETY: as the host promises.
     unsafe {
@@ -234,7 +221,7 @@ pub unsafe fn fmi2GetBoolean<I: Instance>(
     vr: *const u32,
     nvr: usize,
     value: *mut Boolean,
-) -> c_int {
+) -> CStatus {
     let function = "fmi2GetBoolean";
     // SAFETY: as the host promises.
     unsafe {
@@ -250,8 +237,8 @@ pub unsafe fn fmi2GetString<I: Instance>(
     c: Component,
     vr: *const u32,
     nvr: usize,
-    value: *mut *const c_char,
-) -> c_int {
+    value: *mut fmi2String,
+) -> CStatus {
     let function = "fmi2GetString";
     // SAFETY: as the host promises.
     unsafe {
@@ -269,7 +256,7 @@ pub unsafe fn fmi2SetReal<I: Instance>(
     vr: *const u32,
     nvr: usize,
     value: *const f64,
-) -> c_int {
+) -> CStatus {
     let function = "fmi2SetReal";
     // SAFETY: as the host promises.
     unsafe {
@@ -286,8 +273,8 @@ pub unsafe fn fmi2SetInteger<I: Instance>(
     c: Component,
     vr: *const u32,
     nvr: usize,
-    value: *const c_int,
-) -> c_int {
+    value: *const fmi2Integer,
+) -> CStatus {
     let function = "fmi2SetInteger";
     // SAFETY: as the host promises.
     unsafe {
@@ -305,7 +292,7 @@ pub unsafe fn fmi2SetBoolean<I: Instance>(
     vr: *const u32,
     nvr: usize,
     value: *const Boolean,
-) -> c_int {
+) -> CStatus {
     let function = "fmi2SetBoolean";
     // SAFETY: as the host promises.
     unsafe {
@@ -321,8 +308,8 @@ pub unsafe fn fmi2SetString<I: Instance>(
     c: Component,
     vr: *const u32,
     nvr: usize,
-    value: *const *const c_char,
-) -> c_int {
+    value: *const fmi2String,
+) -> CStatus {
     let function = "fmi2SetString";
     // SAFETY: as the host promises.
     unsafe {
@@ -335,7 +322,7 @@ pub unsafe fn fmi2SetString<I: Instance>(
 /// # Safety
 /// `c` is NULL or a live component; `state` is NULL or points to NULL or to a state of this
 /// library not yet freed.
-pub unsafe fn fmi2GetFMUstate<I: Instance>(c: Component, state: *mut FmuStateHandle) -> c_int {
+pub unsafe fn fmi2GetFMUstate<I: Instance>(c: Component, state: *mut FmuStateHandle) -> CStatus {
     // SAFETY: as the host promises.
     unsafe { shared::get_fmu_state::<I>(c, "fmi2GetFMUstate", state) }
 }
@@ -343,14 +330,14 @@ pub unsafe fn fmi2GetFMUstate<I: Instance>(c: Component, state: *mut FmuStateHan
 /// # Safety
 /// `c` is NULL or a live component; `state` is NULL or a state of this library not yet
 /// freed.
-pub unsafe fn fmi2SetFMUstate<I: Instance>(c: Component, state: FmuStateHandle) -> c_int {
+pub unsafe fn fmi2SetFMUstate<I: Instance>(c: Component, state: FmuStateHandle) -> CStatus {
     // SAFETY: as the host promises.
     unsafe { shared::set_fmu_state::<I>(c, "fmi2SetFMUstate", state) }
 }
 
 /// # Safety
 /// As for [`fmi2GetFMUstate`].
-pub unsafe fn fmi2FreeFMUstate<I: Instance>(c: Component, state: *mut FmuStateHandle) -> c_int {
+pub unsafe fn fmi2FreeFMUstate<I: Instance>(c: Component, state: *mut FmuStateHandle) -> CStatus {
     // SAFETY: as the host promises.
     unsafe { shared::free_fmu_state::<I>(c, "fmi2FreeFMUstate", state) }
 }
@@ -361,7 +348,7 @@ pub unsafe fn fmi2SerializedFMUstateSize<I: Instance>(
     c: Component,
     state: FmuStateHandle,
     size: *mut usize,
-) -> c_int {
+) -> CStatus {
     // SAFETY: as the host promises.
     unsafe { shared::serialized_fmu_state_size::<I>(c, "fmi2SerializedFMUstateSize", state, size) }
 }
@@ -371,9 +358,10 @@ pub unsafe fn fmi2SerializedFMUstateSize<I: Instance>(
 pub unsafe fn fmi2SerializeFMUstate<I: Instance>(
     c: Component,
     state: FmuStateHandle,
-    buffer: *mut u8,
+    buffer: *mut fmi2Byte,
     size: usize,
-) -> c_int {
+) -> CStatus {
+    let buffer = buffer.cast::<u8>();
     // SAFETY: as the host promises.
     unsafe { shared::serialize_fmu_state::<I>(c, "fmi2SerializeFMUstate", state, buffer, size) }
 }
@@ -383,10 +371,11 @@ pub unsafe fn fmi2SerializeFMUstate<I: Instance>(
 /// or writable.
 pub unsafe fn fmi2DeSerializeFMUstate<I: Instance>(
     c: Component,
-    buffer: *const u8,
+    buffer: *const fmi2Byte,
     size: usize,
     state: *mut FmuStateHandle,
-) -> c_int {
+) -> CStatus {
+    let buffer = buffer.cast::<u8>();
     // SAFETY: as the host promises.
     unsafe { shared::deserialize_fmu_state::<I>(c, "fmi2DeSerializeFMUstate", buffer, size, state) }
 }
@@ -401,7 +390,7 @@ pub unsafe fn fmi2GetDirectionalDerivative<I: Instance>(
     _n_knowns: usize,
     _known_seed: *const f64,
     _unknown_sensitivity: *mut f64,
-) -> c_int {
+) -> CStatus {
     // SAFETY: as the host promises.
     unsafe {
         shared::unsupported::<I>(
@@ -418,9 +407,9 @@ pub unsafe fn fmi2SetRealInputDerivatives<I: Instance>(
     c: Component,
     _vr: *const u32,
     _nvr: usize,
-    _order: *const c_int,
+    _order: *const fmi2Integer,
     _value: *const f64,
-) -> c_int {
+) -> CStatus {
     // SAFETY: as the host promises.
     unsafe {
         shared::unsupported::<I>(
@@ -437,9 +426,9 @@ pub unsafe fn fmi2GetRealOutputDerivatives<I: Instance>(
     c: Component,
     _vr: *const u32,
     _nvr: usize,
-    _order: *const c_int,
+    _order: *const fmi2Integer,
     _value: *mut f64,
-) -> c_int {
+) -> CStatus {
     // SAFETY: as the host promises.
     unsafe {
         shared::unsupported::<I>(
@@ -458,7 +447,7 @@ pub unsafe fn fmi2DoStep<I: Instance>(
     current_communication_point: f64,
     communication_step_size: f64,
     _no_set_fmu_state_prior_to_current_point: Boolean,
-) -> c_int {
+) -> CStatus {
     let function = "fmi2DoStep";
     // SAFETY: as the host promises.
     unsafe {
@@ -479,7 +468,7 @@ pub unsafe fn fmi2DoStep<I: Instance>(
 
 /// # Safety
 /// `c` is NULL or a live component.
-pub unsafe fn fmi2CancelStep<I: Instance>(c: Component) -> c_int {
+pub unsafe fn fmi2CancelStep<I: Instance>(c: Component) -> CStatus {
     let function = "fmi2CancelStep";
     // SAFETY: as the host promises.
     unsafe {
@@ -498,10 +487,10 @@ pub unsafe fn fmi2CancelStep<I: Instance>(c: Component) -> c_int {
 unsafe fn status<I: Instance, T>(
     c: Component,
     function: &'static str,
-    kind: c_int,
+    kind: fmi2StatusKind,
     value: *mut T,
     answer: impl FnOnce(&mut I) -> Result<T, Status>,
-) -> c_int {
+) -> CStatus {
     // SAFETY: as the host promises.
     unsafe {
         guarded::<I>(c, function, |component| {
@@ -518,7 +507,7 @@ unsafe fn status<I: Instance, T>(
 }
 
 /// The answer to a status kind this function does not provide.
-fn not_provided<I: Instance>(instance: &mut I, function: &str, kind: c_int) -> Status {
+fn not_provided<I: Instance>(instance: &mut I, function: &str, kind: fmi2StatusKind) -> Status {
     instance.discard(format_args!(
         "{function}: status kind {kind} is not provided by this function (steps are \
          synchronous)"
@@ -527,12 +516,16 @@ fn not_provided<I: Instance>(instance: &mut I, function: &str, kind: c_int) -> S
 
 /// # Safety
 /// `c` is NULL or a live component; `value` is NULL or writable.
-pub unsafe fn fmi2GetStatus<I: Instance>(c: Component, kind: c_int, value: *mut c_int) -> c_int {
+pub unsafe fn fmi2GetStatus<I: Instance>(
+    c: Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Status,
+) -> CStatus {
     let function = "fmi2GetStatus";
     // SAFETY: as the host promises.
     unsafe {
         status::<I, _>(c, function, kind, value, |instance| match kind {
-            DO_STEP_STATUS => Ok(Status::Ok as c_int),
+            fmi2DoStepStatus => Ok(fmi2OK),
             _ => Err(not_provided(instance, function, kind)),
         })
     }
@@ -540,12 +533,16 @@ pub unsafe fn fmi2GetStatus<I: Instance>(c: Component, kind: c_int, value: *mut 
 
 /// # Safety
 /// `c` is NULL or a live component; `value` is NULL or writable.
-pub unsafe fn fmi2GetRealStatus<I: Instance>(c: Component, kind: c_int, value: *mut f64) -> c_int {
+pub unsafe fn fmi2GetRealStatus<I: Instance>(
+    c: Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Real,
+) -> CStatus {
     let function = "fmi2GetRealStatus";
     // SAFETY: as the host promises.
     unsafe {
         status::<I, _>(c, function, kind, value, |instance| match kind {
-            LAST_SUCCESSFUL_TIME => Ok(instance.time()),
+            fmi2LastSuccessfulTime => Ok(instance.time()),
             _ => Err(not_provided(instance, function, kind)),
         })
     }
@@ -555,13 +552,13 @@ pub unsafe fn fmi2GetRealStatus<I: Instance>(c: Component, kind: c_int, value: *
 /// `c` is NULL or a live component; `value` is NULL or writable.
 pub unsafe fn fmi2GetIntegerStatus<I: Instance>(
     c: Component,
-    kind: c_int,
-    value: *mut c_int,
-) -> c_int {
+    kind: fmi2StatusKind,
+    value: *mut fmi2Integer,
+) -> CStatus {
     let function = "fmi2GetIntegerStatus";
     // SAFETY: as the host promises; no integer status exists, nothing is written.
     unsafe {
-        status::<I, c_int>(c, function, kind, value, |instance| {
+        status::<I, fmi2Integer>(c, function, kind, value, |instance| {
             Err(not_provided(instance, function, kind))
         })
     }
@@ -571,14 +568,14 @@ pub unsafe fn fmi2GetIntegerStatus<I: Instance>(
 /// `c` is NULL or a live component; `value` is NULL or writable.
 pub unsafe fn fmi2GetBooleanStatus<I: Instance>(
     c: Component,
-    kind: c_int,
+    kind: fmi2StatusKind,
     value: *mut Boolean,
-) -> c_int {
+) -> CStatus {
     let function = "fmi2GetBooleanStatus";
     // SAFETY: as the host promises.
     unsafe {
         status::<I, _>(c, function, kind, value, |instance| match kind {
-            TERMINATED => Ok(Boolean::from(false)),
+            fmi2Terminated => Ok(Boolean::from(false)),
             _ => Err(not_provided(instance, function, kind)),
         })
     }
@@ -588,13 +585,13 @@ pub unsafe fn fmi2GetBooleanStatus<I: Instance>(
 /// `c` is NULL or a live component; `value` is NULL or writable.
 pub unsafe fn fmi2GetStringStatus<I: Instance>(
     c: Component,
-    kind: c_int,
-    value: *mut *const c_char,
-) -> c_int {
+    kind: fmi2StatusKind,
+    value: *mut fmi2String,
+) -> CStatus {
     let function = "fmi2GetStringStatus";
     // SAFETY: as the host promises; no string status exists, nothing is written.
     unsafe {
-        status::<I, *const c_char>(c, function, kind, value, |instance| {
+        status::<I, fmi2String>(c, function, kind, value, |instance| {
             Err(not_provided(instance, function, kind))
         })
     }

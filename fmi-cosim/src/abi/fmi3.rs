@@ -7,17 +7,18 @@
 //! or a live instance of this binary, arrays hold the counts given with them, strings are
 //! NULL or NUL-terminated.
 
-pub use super::logger::Fmi3LogMessageCallback;
+use super::exports::Exports;
+use super::headers::fmi3::*;
 use super::logger::Logger;
 use super::shared;
-use super::{free, guarded, trace};
+use super::{free, guarded, trace, CStatus};
 use crate::instance::Instance;
-use crate::model::Exports;
 use crate::standard::Call;
-use std::ffi::{c_char, c_int, c_void};
+use crate::status::Status;
+use std::ffi::c_char;
 
-pub type Instance3 = *mut c_void;
-pub type FmuStateHandle = *mut c_void;
+type Instance3 = fmi3Instance;
+type FmuStateHandle = fmi3FMUState;
 
 pub fn fmi3GetVersion() -> *const c_char {
     c"3.0".as_ptr()
@@ -34,11 +35,11 @@ pub unsafe fn fmi3InstantiateCoSimulation<I: Exports>(
     logging_on: bool,
     event_mode_used: bool,
     _early_return_allowed: bool,
-    _required_intermediate_variables: *const u32,
+    _required_intermediate_variables: *const fmi3ValueReference,
     _n_required_intermediate_variables: usize,
-    instance_environment: *mut c_void,
-    log_message: Option<Fmi3LogMessageCallback>,
-    _intermediate_update: *mut c_void,
+    instance_environment: fmi3InstanceEnvironment,
+    log_message: fmi3LogMessageCallback,
+    _intermediate_update: fmi3IntermediateUpdateCallback,
 ) -> Instance3 {
     // no intermediate update ever happens (providesIntermediateUpdate="false"), so the list
     // of intermediate variables constrains nothing; steps never return early
@@ -68,8 +69,8 @@ unsafe fn other_interface<I: Exports>(
     function: &'static str,
     instance_name: *const c_char,
     instantiation_token: *const c_char,
-    instance_environment: *mut c_void,
-    log_message: Option<Fmi3LogMessageCallback>,
+    instance_environment: fmi3InstanceEnvironment,
+    log_message: fmi3LogMessageCallback,
 ) -> Instance3 {
     let refusal = Some(
         "this FMU implements co-simulation only (its description has no <ModelExchange> or \
@@ -99,8 +100,8 @@ pub unsafe fn fmi3InstantiateModelExchange<I: Exports>(
     _resource_path: *const c_char,
     _visible: bool,
     _logging_on: bool,
-    instance_environment: *mut c_void,
-    log_message: Option<Fmi3LogMessageCallback>,
+    instance_environment: fmi3InstanceEnvironment,
+    log_message: fmi3LogMessageCallback,
 ) -> Instance3 {
     // SAFETY: as the host promises.
     unsafe {
@@ -123,11 +124,11 @@ pub unsafe fn fmi3InstantiateScheduledExecution<I: Exports>(
     _resource_path: *const c_char,
     _visible: bool,
     _logging_on: bool,
-    instance_environment: *mut c_void,
-    log_message: Option<Fmi3LogMessageCallback>,
-    _clock_update: *mut c_void,
-    _lock_preemption: *mut c_void,
-    _unlock_preemption: *mut c_void,
+    instance_environment: fmi3InstanceEnvironment,
+    log_message: fmi3LogMessageCallback,
+    _clock_update: fmi3ClockUpdateCallback,
+    _lock_preemption: fmi3LockPreemptionCallback,
+    _unlock_preemption: fmi3UnlockPreemptionCallback,
 ) -> Instance3 {
     // SAFETY: as the host promises.
     unsafe {
@@ -154,8 +155,8 @@ pub unsafe fn fmi3SetDebugLogging<I: Instance>(
     instance: Instance3,
     logging_on: bool,
     n_categories: usize,
-    categories: *const *const c_char,
-) -> c_int {
+    categories: *const fmi3String,
+) -> CStatus {
     // SAFETY: as the host promises.
     unsafe {
         shared::set_debug_logging::<I>(
@@ -177,7 +178,7 @@ pub unsafe fn fmi3EnterInitializationMode<I: Instance>(
     start_time: f64,
     stop_time_defined: bool,
     stop_time: f64,
-) -> c_int {
+) -> CStatus {
     let function = "fmi3EnterInitializationMode";
     // SAFETY: as the host promises.
     unsafe {
@@ -200,8 +201,8 @@ pub unsafe fn fmi3EnterInitializationMode<I: Instance>(
 unsafe fn plain<I: Instance>(
     instance: Instance3,
     function: &'static str,
-    call: impl FnOnce(&mut I, &'static str) -> Result<(), crate::Status>,
-) -> c_int {
+    call: impl FnOnce(&mut I, &'static str) -> Result<(), Status>,
+) -> CStatus {
     // SAFETY: as the host promises.
     unsafe {
         guarded::<I>(instance, function, |component| {
@@ -213,7 +214,7 @@ unsafe fn plain<I: Instance>(
 
 /// # Safety
 /// See the module.
-pub unsafe fn fmi3ExitInitializationMode<I: Instance>(instance: Instance3) -> c_int {
+pub unsafe fn fmi3ExitInitializationMode<I: Instance>(instance: Instance3) -> CStatus {
     // SAFETY: as the host promises.
     unsafe {
         plain::<I>(
@@ -226,14 +227,14 @@ pub unsafe fn fmi3ExitInitializationMode<I: Instance>(instance: Instance3) -> c_
 
 /// # Safety
 /// See the module.
-pub unsafe fn fmi3Terminate<I: Instance>(instance: Instance3) -> c_int {
+pub unsafe fn fmi3Terminate<I: Instance>(instance: Instance3) -> CStatus {
     // SAFETY: as the host promises.
     unsafe { plain::<I>(instance, "fmi3Terminate", I::terminate) }
 }
 
 /// # Safety
 /// See the module.
-pub unsafe fn fmi3Reset<I: Instance>(instance: Instance3) -> c_int {
+pub unsafe fn fmi3Reset<I: Instance>(instance: Instance3) -> CStatus {
     // SAFETY: as the host promises.
     unsafe { plain::<I>(instance, "fmi3Reset", I::reset) }
 }
@@ -247,7 +248,7 @@ pub unsafe fn fmi3GetFloat64<I: Instance>(
     nvr: usize,
     values: *mut f64,
     n_values: usize,
-) -> c_int {
+) -> CStatus {
     let function = "fmi3GetFloat64";
     // SAFETY: as the host promises.
     unsafe {
@@ -266,7 +267,7 @@ pub unsafe fn fmi3GetInt32<I: Instance>(
     nvr: usize,
     values: *mut i32,
     n_values: usize,
-) -> c_int {
+) -> CStatus {
     let function = "fmi3GetInt32";
     // SAFETY: as the host promises.
     unsafe {
@@ -287,7 +288,7 @@ pub unsafe fn fmi3GetInt64<I: Instance>(
     nvr: usize,
     values: *mut i64,
     n_values: usize,
-) -> c_int {
+) -> CStatus {
     let function = "fmi3GetInt64";
     // SAFETY: as the host promises.
     unsafe {
@@ -304,10 +305,12 @@ pub unsafe fn fmi3GetBoolean<I: Instance>(
     instance: Instance3,
     vr: *const u32,
     nvr: usize,
-    values: *mut u8,
+    values: *mut fmi3Boolean,
     n_values: usize,
-) -> c_int {
+) -> CStatus {
     let function = "fmi3GetBoolean";
+    // written as bytes of 0 and 1, the two values of C's bool
+    let values = values.cast::<u8>();
     // SAFETY: as the host promises.
     unsafe {
         shared::get_values::<I, _>(instance, function, vr, nvr, values, n_values, |i, v, x| {
@@ -325,7 +328,7 @@ pub unsafe fn fmi3SetFloat64<I: Instance>(
     nvr: usize,
     values: *const f64,
     n_values: usize,
-) -> c_int {
+) -> CStatus {
     let function = "fmi3SetFloat64";
     // SAFETY: as the host promises.
     unsafe {
@@ -344,7 +347,7 @@ pub unsafe fn fmi3SetInt32<I: Instance>(
     nvr: usize,
     values: *const i32,
     n_values: usize,
-) -> c_int {
+) -> CStatus {
     let function = "fmi3SetInt32";
     // SAFETY: as the host promises.
     unsafe {
@@ -363,7 +366,7 @@ pub unsafe fn fmi3SetInt64<I: Instance>(
     nvr: usize,
     values: *const i64,
     n_values: usize,
-) -> c_int {
+) -> CStatus {
     let function = "fmi3SetInt64";
     // SAFETY: as the host promises.
     unsafe {
@@ -380,10 +383,12 @@ pub unsafe fn fmi3SetBoolean<I: Instance>(
     instance: Instance3,
     vr: *const u32,
     nvr: usize,
-    values: *const u8,
+    values: *const fmi3Boolean,
     n_values: usize,
-) -> c_int {
+) -> CStatus {
     let function = "fmi3SetBoolean";
+    // a byte a host wrote as anything but 0 or 1 would be undefined behaviour as a Rust bool
+    let values = values.cast::<u8>();
     // SAFETY: as the host promises.
     unsafe {
         shared::set_values::<I, _>(instance, function, vr, nvr, values, n_values, |i, v, x| {
@@ -403,7 +408,7 @@ macro_rules! no_variables_of_type {
                 vr: *const u32,
                 nvr: usize,
                 $($argument: $type),*
-            ) -> c_int {
+            ) -> CStatus {
                 let _ = ($($argument),*);
                 // SAFETY: as the host promises; only `vr` is read.
                 unsafe { shared::no_variables::<I>(instance, stringify!($function), $call, vr, nvr) }
@@ -422,8 +427,8 @@ no_variables_of_type! {
     fmi3GetUInt64: Call::GetValues, (_values: *mut u64, _n_values: usize);
     fmi3GetString: Call::GetValues, (_values: *mut *const c_char, _n_values: usize);
     fmi3GetBinary: Call::GetValues,
-        (_value_sizes: *mut usize, _values: *mut *const u8, _n_values: usize);
-    fmi3GetClock: Call::GetValues, (_values: *mut u8);
+        (_value_sizes: *mut usize, _values: *mut fmi3Binary, _n_values: usize);
+    fmi3GetClock: Call::GetValues, (_values: *mut fmi3Clock);
     fmi3SetFloat32: Call::SetValues, (_values: *const f32, _n_values: usize);
     fmi3SetInt8: Call::SetValues, (_values: *const i8, _n_values: usize);
     fmi3SetUInt8: Call::SetValues, (_values: *const u8, _n_values: usize);
@@ -433,8 +438,8 @@ no_variables_of_type! {
     fmi3SetUInt64: Call::SetValues, (_values: *const u64, _n_values: usize);
     fmi3SetString: Call::SetValues, (_values: *const *const c_char, _n_values: usize);
     fmi3SetBinary: Call::SetValues,
-        (_value_sizes: *const usize, _values: *const *const u8, _n_values: usize);
-    fmi3SetClock: Call::SetValues, (_values: *const u8);
+        (_value_sizes: *const usize, _values: *const fmi3Binary, _n_values: usize);
+    fmi3SetClock: Call::SetValues, (_values: *const fmi3Clock);
 }
 
 /// # Safety
@@ -442,14 +447,14 @@ no_variables_of_type! {
 pub unsafe fn fmi3GetFMUState<I: Instance>(
     instance: Instance3,
     state: *mut FmuStateHandle,
-) -> c_int {
+) -> CStatus {
     // SAFETY: as the host promises.
     unsafe { shared::get_fmu_state::<I>(instance, "fmi3GetFMUState", state) }
 }
 
 /// # Safety
 /// See the module.
-pub unsafe fn fmi3SetFMUState<I: Instance>(instance: Instance3, state: FmuStateHandle) -> c_int {
+pub unsafe fn fmi3SetFMUState<I: Instance>(instance: Instance3, state: FmuStateHandle) -> CStatus {
     // SAFETY: as the host promises.
     unsafe { shared::set_fmu_state::<I>(instance, "fmi3SetFMUState", state) }
 }
@@ -459,7 +464,7 @@ pub unsafe fn fmi3SetFMUState<I: Instance>(instance: Instance3, state: FmuStateH
 pub unsafe fn fmi3FreeFMUState<I: Instance>(
     instance: Instance3,
     state: *mut FmuStateHandle,
-) -> c_int {
+) -> CStatus {
     // SAFETY: as the host promises.
     unsafe { shared::free_fmu_state::<I>(instance, "fmi3FreeFMUState", state) }
 }
@@ -470,7 +475,7 @@ pub unsafe fn fmi3SerializedFMUStateSize<I: Instance>(
     instance: Instance3,
     state: FmuStateHandle,
     size: *mut usize,
-) -> c_int {
+) -> CStatus {
     // SAFETY: as the host promises.
     unsafe {
         shared::serialized_fmu_state_size::<I>(instance, "fmi3SerializedFMUStateSize", state, size)
@@ -484,7 +489,7 @@ pub unsafe fn fmi3SerializeFMUState<I: Instance>(
     state: FmuStateHandle,
     buffer: *mut u8,
     size: usize,
-) -> c_int {
+) -> CStatus {
     // SAFETY: as the host promises.
     unsafe {
         shared::serialize_fmu_state::<I>(instance, "fmi3SerializeFMUState", state, buffer, size)
@@ -498,7 +503,7 @@ pub unsafe fn fmi3DeserializeFMUState<I: Instance>(
     buffer: *const u8,
     size: usize,
     state: *mut FmuStateHandle,
-) -> c_int {
+) -> CStatus {
     // SAFETY: as the host promises.
     unsafe {
         shared::deserialize_fmu_state::<I>(instance, "fmi3DeserializeFMUState", buffer, size, state)
@@ -518,7 +523,7 @@ pub unsafe fn fmi3DoStep<I: Instance>(
     terminate_simulation: *mut bool,
     early_return: *mut bool,
     last_successful_time: *mut f64,
-) -> c_int {
+) -> CStatus {
     let function = "fmi3DoStep";
     // SAFETY: as the host promises.
     unsafe {
@@ -556,7 +561,7 @@ pub unsafe fn fmi3DoStep<I: Instance>(
 
 /// # Safety
 /// See the module.
-pub unsafe fn fmi3EnterStepMode<I: Instance>(instance: Instance3) -> c_int {
+pub unsafe fn fmi3EnterStepMode<I: Instance>(instance: Instance3) -> CStatus {
     let function = "fmi3EnterStepMode";
     // SAFETY: as the host promises.
     unsafe {
@@ -578,7 +583,7 @@ macro_rules! unsupported {
             /// See the module.
             #[allow(clippy::too_many_arguments)]
             pub unsafe fn $function<I: Instance>(instance: Instance3, $($argument: $type),*)
-                -> c_int
+                -> CStatus
             {
                 let _ = ($($argument),*);
                 // SAFETY: as the host promises; no argument but the instance is read.
@@ -614,7 +619,7 @@ unsupported! {
         _element_indices_of_dependent: *mut usize,
         _independents: *mut u32,
         _element_indices_of_independents: *mut usize,
-        _dependency_kinds: *mut c_int,
+        _dependency_kinds: *mut fmi3DependencyKind,
         _n_dependencies: usize
     ) => "providesPerElementDependencies=\"false\"; the dependencies are in the \
           ModelStructure of modelDescription.xml";
@@ -646,14 +651,14 @@ unsupported! {
         _n_values: usize
     ) => "maxOutputDerivativeOrder=\"0\"";
     fmi3GetIntervalDecimal(
-        _vr: *const u32, _nvr: usize, _intervals: *mut f64, _qualifiers: *mut c_int
+        _vr: *const u32, _nvr: usize, _intervals: *mut f64, _qualifiers: *mut fmi3IntervalQualifier
     ) => NO_CLOCKS;
     fmi3GetIntervalFraction(
         _vr: *const u32,
         _nvr: usize,
         _counters: *mut u64,
         _resolutions: *mut u64,
-        _qualifiers: *mut c_int
+        _qualifiers: *mut fmi3IntervalQualifier
     ) => NO_CLOCKS;
     fmi3GetShiftDecimal(_vr: *const u32, _nvr: usize, _shifts: *mut f64) => NO_CLOCKS;
     fmi3GetShiftFraction(

@@ -1,32 +1,20 @@
-//! The host's logging callback, of either standard, bound to one instance.
+//! The host's logging callback, of either standard, bound to one instance: the log sink of
+//! every instance the C ABI makes.
 
-use crate::logging::Category;
-use crate::Status;
-use std::ffi::{c_char, c_int, c_void, CString};
-
-/// `fmi2CallbackLogger`: printf-style, with the instance name.
-pub type Fmi2LoggerCallback = unsafe extern "C" fn(
-    environment: *mut c_void,
-    instance_name: *const c_char,
-    status: c_int,
-    category: *const c_char,
-    message: *const c_char,
-    ...
-);
-
-/// `fmi3LogMessageCallback`: the finished message, no formatting.
-pub type Fmi3LogMessageCallback = unsafe extern "C" fn(
-    instance_environment: *mut c_void,
-    status: c_int,
-    category: *const c_char,
-    message: *const c_char,
-);
+use super::headers::fmi2::{fmi2CallbackLogger, fmi2Status};
+use super::headers::fmi3::{fmi3LogMessageCallback, fmi3Status};
+use crate::logging::{Category, LogSink};
+use crate::status::Status;
+use std::ffi::{c_void, CString};
 
 #[derive(Clone, Copy)]
 enum Callback {
-    Fmi2(Fmi2LoggerCallback),
-    /// FMI 3.0 lets the host pass NULL, and then nothing is logged.
-    Fmi3(Option<Fmi3LogMessageCallback>),
+    /// `fmi2CallbackLogger`, printf-style, with the instance name; never NULL here, since
+    /// FMI 2.0 requires it and instantiation refuses a NULL one.
+    Fmi2(fmi2CallbackLogger),
+    /// `fmi3LogMessageCallback`, the finished message; FMI 3.0 lets the host pass NULL, and
+    /// then nothing is logged.
+    Fmi3(fmi3LogMessageCallback),
 }
 
 /// The host's logger, bound to one instance's name and the host's environment pointer.
@@ -38,12 +26,12 @@ pub struct Logger {
 }
 
 impl Logger {
-    pub(super) fn fmi2(callback: Fmi2LoggerCallback, environment: *mut c_void, name: &str) -> Self {
+    pub(super) fn fmi2(callback: fmi2CallbackLogger, environment: *mut c_void, name: &str) -> Self {
         Logger::with(Callback::Fmi2(callback), environment, name)
     }
 
     pub(super) fn fmi3(
-        callback: Option<Fmi3LogMessageCallback>,
+        callback: fmi3LogMessageCallback,
         environment: *mut c_void,
         name: &str,
     ) -> Self {
@@ -58,14 +46,16 @@ impl Logger {
             name: name.to_owned(),
         }
     }
+}
 
-    pub fn instance_name(&self) -> &str {
+impl LogSink for Logger {
+    fn instance_name(&self) -> &str {
         &self.name
     }
 
-    pub fn log(&self, status: Status, category: Category, message: &str) {
+    fn log(&self, status: Status, category: Category, message: &str) {
         match self.callback {
-            Callback::Fmi2(callback) => {
+            Callback::Fmi2(Some(callback)) => {
                 // the finished text goes as the format argument with every `%` doubled: C
                 // hosts run it through printf, ctypes hosts (fmpy) cannot read varargs
                 let text = c_text(&message.replace('%', "%%"));
@@ -76,7 +66,7 @@ impl Logger {
                     callback(
                         self.environment,
                         self.instance_name.as_ptr(),
-                        status as c_int,
+                        status as fmi2Status,
                         category.c_name().as_ptr(),
                         text.as_ptr(),
                     )
@@ -89,13 +79,13 @@ impl Logger {
                 unsafe {
                     callback(
                         self.environment,
-                        status as c_int,
+                        status as fmi3Status,
                         category.c_name().as_ptr(),
                         text.as_ptr(),
                     )
                 }
             }
-            Callback::Fmi3(None) => {}
+            Callback::Fmi2(None) | Callback::Fmi3(None) => {}
         }
     }
 }

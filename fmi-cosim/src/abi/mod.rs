@@ -5,28 +5,44 @@
 //! runs inside `catch_unwind`, so a panic becomes a `Fatal` status and a log line, never an
 //! abort of the host. Everything else is decided by the [`Instance`] behind the handle.
 //!
-//! The functions here are generic over the binary's instance type; [`export_fmus!`]
-//! (in `export`) declares that type and exports one `extern "C"` function per standard
-//! function, each forwarding to its namesake here.
+//! The functions here are generic over the binary's instance type, and written in the types of
+//! the official headers ([`headers`]); [`export_fmus!`] (in `exports`) declares that type and
+//! exports one `extern "C"` function per standard function, each forwarding to its namesake
+//! here and checked against the header's type of it.
 //!
 //! [`export_fmus!`]: crate::export_fmus
 
 #![allow(unsafe_code)]
 #![allow(non_snake_case)]
+// the standards' own names for their constants, as the headers spell them
+#![allow(non_upper_case_globals)]
 
-mod export;
+mod exports;
 pub mod fmi2;
 pub mod fmi3;
+pub mod headers;
 mod logger;
 mod pointers;
 mod shared;
 
+pub use exports::Exports;
 pub use logger::Logger;
 
 use crate::instance::Instance;
-use crate::Status;
-use std::ffi::{c_int, c_void};
+use crate::status::Status;
+use std::ffi::c_void;
 use std::panic::{catch_unwind, AssertUnwindSafe};
+
+/// `fmi2Status` and `fmi3Status`: one C enum type in both headers, which every function
+/// here returns.
+pub type CStatus = headers::fmi2::fmi2Status;
+const _: fn(headers::fmi3::fmi3Status) -> CStatus = |status| status;
+
+impl Status {
+    fn to_c(self) -> CStatus {
+        self as CStatus
+    }
+}
 
 /// What an `fmi2Component` or `fmi3Instance` points to: the instance, and whether it traces
 /// calls (`logCalls`). The switch is kept here, beside the instance, so that with tracing
@@ -95,19 +111,19 @@ unsafe fn guarded<I: Instance>(
     handle: *mut c_void,
     function: &'static str,
     body: impl FnOnce(&mut Component<I>) -> Result<(), Status>,
-) -> c_int {
+) -> CStatus {
     // SAFETY: as the caller promises.
     let Some(component) = (unsafe { component::<I>(handle) }) else {
-        return Status::Error as c_int;
+        return Status::Error.to_c();
     };
     match catch_unwind(AssertUnwindSafe(|| body(&mut *component))) {
-        Ok(Ok(())) => Status::Ok as c_int,
-        Ok(Err(status)) => status as c_int,
+        Ok(Ok(())) => Status::Ok.to_c(),
+        Ok(Err(status)) => status.to_c(),
         Err(payload) => {
             let _ = catch_unwind(AssertUnwindSafe(|| {
                 component.instance.report_panic(function, &*payload)
             }));
-            Status::Fatal as c_int
+            Status::Fatal.to_c()
         }
     }
 }

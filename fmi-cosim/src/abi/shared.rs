@@ -3,14 +3,14 @@
 //! for its messages.
 
 use super::pointers::{getter_arrays, input_slice, output_slice, setter_arrays, text};
-use super::{guarded, trace, Component, Logger};
+use super::exports::Exports;
+use super::{guarded, trace, CStatus, Component, Logger};
 use crate::fmu_state::FmuState;
 use crate::instance::Instance;
-use crate::logging::Category;
-use crate::model::Exports;
+use crate::logging::{Category, LogSink};
 use crate::standard::Call;
-use crate::Status;
-use std::ffi::{c_char, c_int, c_void};
+use crate::status::Status;
+use std::ffi::{c_char, c_void};
 use std::panic::catch_unwind;
 
 /// A new instance of the model `token` names, or NULL with the reason logged.
@@ -64,7 +64,7 @@ pub(super) unsafe fn instantiate<I: Exports>(
                 ),
             );
         };
-        let component = Component::new(new(logger, logging_on));
+        let component = Component::new(new(Box::new(logger), logging_on));
         trace!(
             component,
             "{function}(instanceName = {name:?}, {})",
@@ -84,7 +84,7 @@ pub(super) unsafe fn set_debug_logging<I: Instance>(
     logging_on: bool,
     n_categories: usize,
     categories: *const *const c_char,
-) -> c_int {
+) -> CStatus {
     // SAFETY: as the caller promises.
     unsafe {
         guarded::<I>(handle, function, |component| {
@@ -127,7 +127,7 @@ pub(super) unsafe fn get_values<I: Instance, T>(
     value: *mut T,
     n_values: usize,
     get: impl FnOnce(&mut I, &[u32], &mut [T]) -> Result<(), Status>,
-) -> c_int {
+) -> CStatus {
     // SAFETY: as the caller promises.
     unsafe {
         guarded::<I>(handle, function, move |component| {
@@ -161,7 +161,7 @@ pub(super) unsafe fn set_values<I: Instance, T>(
     value: *const T,
     n_values: usize,
     set: impl FnOnce(&mut I, &[u32], &[T]) -> Result<(), Status>,
-) -> c_int {
+) -> CStatus {
     // SAFETY: as the caller promises.
     unsafe {
         guarded::<I>(handle, function, move |component| {
@@ -217,7 +217,7 @@ pub(super) unsafe fn no_variables<I: Instance>(
     call: Call,
     vr: *const u32,
     nvr: usize,
-) -> c_int {
+) -> CStatus {
     // SAFETY: as the caller promises.
     unsafe {
         guarded::<I>(handle, function, |component| {
@@ -238,7 +238,7 @@ pub(super) unsafe fn unsupported<I: Instance>(
     handle: *mut c_void,
     function: &'static str,
     why: &'static str,
-) -> c_int {
+) -> CStatus {
     // SAFETY: as the caller promises.
     unsafe {
         guarded::<I>(handle, function, |component| {
@@ -288,7 +288,7 @@ pub(super) unsafe fn get_fmu_state<I: Instance>(
     handle: *mut c_void,
     function: &'static str,
     state: *mut *mut c_void,
-) -> c_int {
+) -> CStatus {
     // SAFETY: as the caller promises.
     unsafe {
         guarded::<I>(handle, function, |component| {
@@ -313,7 +313,7 @@ pub(super) unsafe fn set_fmu_state<I: Instance>(
     handle: *mut c_void,
     function: &'static str,
     state: *mut c_void,
-) -> c_int {
+) -> CStatus {
     // SAFETY: as the caller promises.
     unsafe {
         guarded::<I>(handle, function, |component| {
@@ -336,7 +336,7 @@ pub(super) unsafe fn free_fmu_state<I: Instance>(
     handle: *mut c_void,
     function: &'static str,
     state: *mut *mut c_void,
-) -> c_int {
+) -> CStatus {
     // SAFETY: as the caller promises.
     unsafe {
         guarded::<I>(handle, function, |component| {
@@ -365,7 +365,7 @@ pub(super) unsafe fn serialized_fmu_state_size<I: Instance>(
     function: &'static str,
     state: *mut c_void,
     size: *mut usize,
-) -> c_int {
+) -> CStatus {
     // SAFETY: as the caller promises.
     unsafe {
         guarded::<I>(handle, function, |component| {
@@ -394,7 +394,7 @@ pub(super) unsafe fn serialize_fmu_state<I: Instance>(
     state: *mut c_void,
     buffer: *mut u8,
     size: usize,
-) -> c_int {
+) -> CStatus {
     // SAFETY: as the caller promises.
     unsafe {
         guarded::<I>(handle, function, |component| {
@@ -428,7 +428,7 @@ pub(super) unsafe fn deserialize_fmu_state<I: Instance>(
     buffer: *const u8,
     size: usize,
     state: *mut *mut c_void,
-) -> c_int {
+) -> CStatus {
     // SAFETY: as the caller promises.
     unsafe {
         guarded::<I>(handle, function, |component| {

@@ -8,13 +8,13 @@ mod variables;
 pub use variables::CBoolean;
 use variables::{Booleans, Integers, Reals};
 
-use crate::abi::Logger;
 use crate::fmu_state::{self, FmuState, Snapshot};
-use crate::logging::{Category, InstanceLog};
+use crate::logging::{Category, InstanceLog, LogSink};
 use crate::model::{model_with_start_values, Model};
+use crate::parameters;
 use crate::standard::{Call, Phase, Standard};
 use crate::variables::Variable;
-use crate::Status;
+use crate::status::Status;
 use std::any::Any;
 use std::fmt;
 use std::marker::PhantomData;
@@ -151,9 +151,11 @@ pub struct ModelInstance<M: Model, S: Standard> {
 }
 
 impl<M: Model, S: Standard> ModelInstance<M, S> {
-    pub fn new(logger: Logger, logging_on: bool) -> Self {
+    /// A new instance whose log lines go to `sink`; `logging_on` is the host's
+    /// `loggingOn`, which turns on the events' category.
+    pub fn new(sink: Box<dyn LogSink>, logging_on: bool) -> Self {
         let instance = ModelInstance {
-            log: InstanceLog::new(logger, logging_on),
+            log: InstanceLog::new(sink, logging_on),
             phase: Phase::Instantiated,
             time: 0.0,
             start_time: 0.0,
@@ -348,7 +350,7 @@ impl<M: Model, S: Standard> Instance for ModelInstance<M, S> {
 
     fn exit_initialization_mode(&mut self, function: &'static str) -> Result<(), Status> {
         self.check(Call::ExitInitializationMode, function)?;
-        if let Some(problem) = fmu_state::parameter_problem(&self.model) {
+        if let Some(problem) = parameters::problem(&self.model) {
             return Err(self.log.error(format_args!(
                 "{function}: invalid parameter: {problem}; set a valid value and call \
                  {function} again"

@@ -5,7 +5,7 @@ use super::ModelInstance;
 use crate::logging::Category;
 use crate::model::Model;
 use crate::standard::{Call, Standard};
-use crate::Status;
+use crate::status::Status;
 use std::fmt;
 
 /// Why a step is refused before it is taken.

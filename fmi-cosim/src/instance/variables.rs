@@ -2,10 +2,11 @@
 //! the description checked; the master's every-step calls take a fast path.
 
 use super::ModelInstance;
+use crate::parameters;
 use crate::model::Model;
 use crate::standard::{Call, Phase, Standard};
 use crate::variables::{Causality, Variability, Variable, VariableInfo, VariableValue};
-use crate::Status;
+use crate::status::Status;
 
 /// How a standard passes Booleans: FMI 2.0 as `int`, FMI 3.0 as C's one-byte `bool`, read
 /// as a byte so that a host's stray value is a `true` rather than undefined behaviour.
@@ -309,7 +310,7 @@ impl<M: Model, S: Standard> ModelInstance<M, S> {
             }
         }
         if let Some(before) = before {
-            if let Err(why) = self.model.check_parameters() {
+            if let Some(why) = parameters::problem(&self.model) {
                 self.model = before;
                 return Err(self.log.error(format_args!(
                     "{function}: refused: {why}; the parameters keep their previous values"

@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="FirstOrderLag"
-  guid="{89e1a965-93e4-d355-0bbe-ae915f9db454}"
+  guid="{2723ec93-cab8-6b24-b0f2-e9dcc924c6da}"
   description="First-order lag T y' = K u - y: the test model of the fmi-cosim layer"
   author="smc-fmu contributors"
   version="0.1.0"
@@ -64,8 +64,8 @@
       <Real start="1"/>
     </ScalarVariable>
     <!-- index 5 -->
-    <ScalarVariable name="T" valueReference="4" causality="parameter" variability="fixed" description="Time constant, &gt; 0">
-      <Real unit="s" start="1"/>
+    <ScalarVariable name="T" valueReference="4" causality="parameter" variability="fixed" description="Time constant (T &gt; 0: its minimum is Modelica's Constants.small)">
+      <Real unit="s" min="1e-60" start="1"/>
     </ScalarVariable>
     <!-- index 6 -->
     <ScalarVariable name="y_start" valueReference="5" causality="parameter" variability="fixed" description="y at the start time">

@@ -33,15 +33,6 @@ impl FirstOrderLag {
 }
 
 impl Model for FirstOrderLag {
-    const MODEL_IDENTIFIER: &'static str = variables::MODEL_IDENTIFIER;
-    const GUID: &'static str = variables::GUID;
-    const INSTANTIATION_TOKEN: &'static str = variables::INSTANTIATION_TOKEN;
-    const TIME_VALUE_REFERENCE: u32 = variables::TIME_VR;
-    const LOG_CATEGORIES: &'static [&'static str] = variables::LOG_CATEGORIES;
-    type Real = Real;
-    type Integer = Integer;
-    type Boolean = Boolean;
-
     fmi_cosim::accessors! {
         Real {
             U => u,
@@ -58,12 +49,9 @@ impl Model for FirstOrderLag {
         }
     }
 
+    /// `T > 0` is its declared minimum, which the layer checks.
     fn check_parameters(&self) -> Result<(), String> {
-        if self.time_constant > 0.0 {
-            Ok(())
-        } else {
-            Err(format!("T = {:?} is invalid: the time constant must be > 0", self.time_constant))
-        }
+        Ok(())
     }
 
     fn check_states(&self) -> Result<(), String> {
