@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="SmcDoController"
-  guid="{dbc5ff84-223e-a863-e083-1ca479b5aa72}"
+  guid="{66c827aa-5242-061f-b24d-6b50966dcd38}"
   description="Sliding-mode switching controller u = (c e' + r'' + b_i theta' + f_hat + k_f sgn(s)) / a_i, s = c e + e', with a disturbance observer that estimates the lumped disturbance f"
   author="smc-fmu contributors"
   version="0.1.0"
@@ -127,19 +127,19 @@
     </ScalarVariable>
     <!-- index 14 -->
     <ScalarVariable name="c" valueReference="13" causality="parameter" variability="tunable" initial="exact" description="Slope of the sliding surface (c > 0)">
-      <Real unit="1/s" start="2.5"/>
+      <Real unit="1/s" min="1e-60" start="2.5"/>
     </ScalarVariable>
     <!-- index 15 -->
     <ScalarVariable name="k_f" valueReference="14" causality="parameter" variability="tunable" initial="exact" description="Switching gain of the sgn(s) term (k_f >= 0), also of the saturation, tanh and exponential laws; the sliding condition needs k_f > |f - f_hat|">
-      <Real unit="rad/s2" start="0.25"/>
+      <Real unit="rad/s2" min="0" start="0.25"/>
     </ScalarVariable>
     <!-- index 16 -->
     <ScalarVariable name="k1" valueReference="15" causality="parameter" variability="fixed" initial="exact" description="Observer gain k1 (k1 > 0); observer error poles are the roots of s^2 + k2 s + k1">
-      <Real unit="1/s2" start="1200"/>
+      <Real unit="1/s2" min="1e-60" start="1200"/>
     </ScalarVariable>
     <!-- index 17 -->
     <ScalarVariable name="k2" valueReference="16" causality="parameter" variability="fixed" initial="exact" description="Observer gain k2 (k2 > 0)">
-      <Real unit="1/s" start="250"/>
+      <Real unit="1/s" min="1e-60" start="250"/>
     </ScalarVariable>
     <!-- index 18 -->
     <ScalarVariable name="use_observer" valueReference="17" causality="parameter" variability="tunable" initial="exact" description="Feed the observer estimate f_hat into the law (false reproduces the controller without observer; the observer still runs)">
@@ -191,19 +191,19 @@
     </ScalarVariable>
     <!-- index 30 -->
     <ScalarVariable name="phi" valueReference="29" causality="parameter" variability="tunable" initial="exact" description="Boundary layer of the saturation and tanh laws (phi > 0)">
-      <Real unit="rad/s" start="0.05"/>
+      <Real unit="rad/s" min="1e-60" start="0.05"/>
     </ScalarVariable>
     <!-- index 31 -->
     <ScalarVariable name="q" valueReference="30" causality="parameter" variability="tunable" initial="exact" description="Proportional rate of the exponential law (q >= 0)">
-      <Real unit="1/s" start="0"/>
+      <Real unit="1/s" min="0" start="0"/>
     </ScalarVariable>
     <!-- index 32 -->
     <ScalarVariable name="st_alpha" valueReference="31" causality="parameter" variability="tunable" initial="exact" description="Super-twisting gain alpha of alpha sqrt(|s|) sgn(s) (>= 0)">
-      <Real unit="rad^0.5/s^1.5" start="1.5"/>
+      <Real unit="rad^0.5/s^1.5" min="0" start="1.5"/>
     </ScalarVariable>
     <!-- index 33 -->
     <ScalarVariable name="st_beta" valueReference="32" causality="parameter" variability="tunable" initial="exact" description="Super-twisting gain beta of v' = beta sgn(s) (>= 0), integrated over each step as v_(k+1) = v_k + h beta sgn(s_k); for |df/dt| &lt;= L the usual sufficient condition is beta &gt; L and st_alpha &gt; 1.5 sqrt(L), not enforced">
-      <Real unit="rad/s3" start="1.1"/>
+      <Real unit="rad/s3" min="0" start="1.1"/>
     </ScalarVariable>
     <!-- index 34 -->
     <ScalarVariable name="u_min" valueReference="33" causality="parameter" variability="tunable" initial="exact" description="Lowest torque the actuator applies (u_min &lt;= u_max; the default is no limit)">
@@ -215,7 +215,7 @@
     </ScalarVariable>
     <!-- index 36 -->
     <ScalarVariable name="du_max" valueReference="35" causality="parameter" variability="tunable" initial="exact" description="Largest rate of change of the applied torque between communication points (du_max > 0; the default is no limit)">
-      <Real unit="N.m/s" start="1.7976931348623157e308"/>
+      <Real unit="N.m/s" min="1e-60" start="1.7976931348623157e308"/>
     </ScalarVariable>
     <!-- index 37 -->
     <ScalarVariable name="observer_init" valueReference="36" causality="parameter" variability="fixed" initial="exact" description="Where the observer's x_hat starts">

@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="SwitchedManipulator"
-  guid="{5c905251-f0a9-a461-5f23-e671fd3b5521}"
+  guid="{5e992ba0-9739-198e-2d71-ca7a322cd83e}"
   description="Single-link robot joint as a switched plant of 1 to 8 modes, mode i chosen by a switching signal sigma(t): the lumped theta'' = -b_i theta' + a_i u - f_i(t) of eq. (3), or the manipulator of eq. (1)"
   author="smc-fmu contributors"
   version="0.1.0"
@@ -149,11 +149,11 @@
     </ScalarVariable>
     <!-- index 21 -->
     <ScalarVariable name="tau_D" valueReference="20" causality="parameter" variability="fixed" initial="exact" description="Dwell time of the periodic law (tau_D > 0)">
-      <Real unit="s" start="2"/>
+      <Real unit="s" min="1e-60" start="2"/>
     </ScalarVariable>
     <!-- index 22 -->
     <ScalarVariable name="tau_a" valueReference="21" causality="parameter" variability="fixed" initial="exact" description="Average dwell time of the random law (tau_a > 0)">
-      <Real unit="s" start="0.5"/>
+      <Real unit="s" min="1e-60" start="0.5"/>
     </ScalarVariable>
     <!-- index 23 -->
     <ScalarVariable name="N0" valueReference="22" causality="parameter" variability="fixed" initial="exact" description="Chatter bound of the random law: N(t0, t) &lt;= N0 + (t - t0)/tau_a on every interval">

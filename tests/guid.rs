@@ -2,9 +2,10 @@
 //! the binary answers to it and to the FMI 3.0 token derived beside it, and any change of the
 //! description changes it.
 
-mod common;
+mod subject;
 
-use fmi_description::{fmi3_description, interface_guid, stated_guid, stated_token};
+use fmi_conformance::Standard;
+use fmi_description::{interface_guid, stated_guid};
 
 fn description(model: &str) -> String {
     let path = format!(
@@ -16,23 +17,16 @@ fn description(model: &str) -> String {
 
 #[test]
 fn committed_descriptions_carry_their_derived_guid_and_the_binary_answers_to_it() {
-    let host = common::Host::new();
-    for model in common::Model::all() {
-        let xml = description(model.identifier);
+    let host = subject::subject().host();
+    for model in &subject::subject().models {
+        let xml = description(&model.identifier);
         let derived = interface_guid(&xml).unwrap();
         assert_eq!(stated_guid(&xml), Some(derived.as_str()));
-        let token = fmi3_description(&xml).unwrap();
-        let token = stated_token(&token).unwrap();
-        for (standard, token) in [
-            (common::Standard::Fmi2, derived.as_str()),
-            (common::Standard::Fmi3, token),
-        ] {
+        assert_eq!(model.guid(), derived);
+        for standard in Standard::BOTH {
+            let token = model.token(standard);
             let instance = host.instantiate_raw(standard, Some("guid"), token, false);
-            assert!(
-                !instance.is_null(),
-                "{} through {standard:?}",
-                model.identifier
-            );
+            assert!(!instance.is_null(), "{} through {standard:?}", model.identifier);
             host.free_raw(standard, instance);
         }
     }
@@ -41,13 +35,12 @@ fn committed_descriptions_carry_their_derived_guid_and_the_binary_answers_to_it(
 #[test]
 fn every_description_declares_the_categories_the_fmi_layer_logs_under() {
     let logged: Vec<&str> = fmi_cosim::Category::ALL.iter().map(|c| c.name()).collect();
-    for model in common::Model::all() {
-        let xml = description(model.identifier);
-        let doc = roxmltree::Document::parse(&xml).unwrap();
-        let declared: Vec<&str> = doc
-            .descendants()
-            .filter(|n| n.has_tag_name("Category"))
-            .filter_map(|n| n.attribute("name"))
+    for model in &subject::subject().models {
+        let declared: Vec<&str> = model
+            .fmi2
+            .log_categories
+            .iter()
+            .map(|c| c.name.as_str())
             .collect();
         assert_eq!(declared, logged, "{}", model.identifier);
     }
@@ -60,7 +53,7 @@ fn any_change_of_the_interface_changes_the_guid() {
     let changes = [
         // a start value
         xml.replacen("start=\"2.5\"", "start=\"2.6\"", 1),
-        // a variable's causality
+        // a variable's variability
         xml.replacen("variability=\"tunable\"", "variability=\"fixed\"", 1),
         // a new variable
         xml.replacen(

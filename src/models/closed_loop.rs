@@ -89,13 +89,9 @@ impl Model for ClosedLoop {
         self.parts.boolean_value(variable)
     }
 
+    /// `fixed_step > 0` is declared; the components check theirs, and the loop that the
+    /// controller knows every mode of the plant.
     fn check_parameters(&self) -> Result<(), String> {
-        super::checks::require(
-            "fixed_step",
-            self.parts.fixed_step,
-            self.parts.fixed_step > 0.0,
-            "the internal step must be > 0",
-        )?;
         qualified("plant", self.parts.plant.check_parameters())?;
         qualified("controller", self.parts.controller.check_parameters())?;
         let plant_modes = self.parts.plant.integer_value(PlantInteger::NModes);

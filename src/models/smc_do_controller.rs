@@ -249,31 +249,10 @@ impl Model for SmcDoController {
         }
     }
 
+    /// The declared ranges (`c > 0`, `k_f >= 0`, the observer's and the reaching laws'
+    /// gains, the rate limit) are the layer's to check; these are the conditions no
+    /// declaration states: the modes in use, and one bound below the other.
     fn check_parameters(&self) -> Result<(), String> {
-        require(
-            "c",
-            self.c,
-            self.c > 0.0,
-            "the sliding surface slope must be > 0",
-        )?;
-        require(
-            "k_f",
-            self.k_f,
-            self.k_f >= 0.0,
-            "the switching gain must be >= 0",
-        )?;
-        require(
-            "k1",
-            self.k1,
-            self.k1 > 0.0,
-            "the observer gain must be > 0",
-        )?;
-        require(
-            "k2",
-            self.k2,
-            self.k2 > 0.0,
-            "the observer gain must be > 0",
-        )?;
         for (index, &a) in self.a.iter().enumerate().take(self.modes().get() as usize) {
             require(
                 &format!("a{}", index + 1),
@@ -285,37 +264,6 @@ impl Model for SmcDoController {
         if let Some(why) = super::checks::mode_refusal("sigma", self.sigma, self.n_modes) {
             return Err(why);
         }
-        require(
-            "phi",
-            self.phi,
-            self.phi > 0.0,
-            "the boundary layer must be > 0",
-        )?;
-        require("q", self.q, self.q >= 0.0, "the proportional rate must be >= 0")?;
-        require(
-            "st_alpha",
-            self.st_alpha,
-            self.st_alpha >= 0.0,
-            "the super-twisting gain must be >= 0",
-        )?;
-        require(
-            "st_beta",
-            self.st_beta,
-            self.st_beta >= 0.0,
-            "the super-twisting gain must be >= 0",
-        )?;
-        require(
-            "du_max",
-            self.du_max,
-            self.du_max > 0.0,
-            "the rate limit must be > 0",
-        )?;
-        require(
-            "monitor_start",
-            self.monitor_start,
-            self.monitor_start >= 0.0,
-            "the settle time of the tracking measures must be >= 0",
-        )?;
         if self.u_min > self.u_max {
             return Err(format!(
                 "u_min = {:?} is invalid: it is above u_max = {:?}",

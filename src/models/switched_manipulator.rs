@@ -382,7 +382,8 @@ impl Model for SwitchedManipulator {
         Boolean {}
     }
 
-    /// Only what is in force is checked: the modes in use, and of them the model chosen.
+    /// Only what is in force is checked: the modes in use, and of them the model chosen. The
+    /// declared ranges (the dwell times, the dampings) are the layer's to check.
     fn check_parameters(&self) -> Result<(), String> {
         for number in 1..=self.modes().get() as usize {
             let parameters = self.parameters(mode(number as i32));
@@ -421,18 +422,6 @@ impl Model for SwitchedManipulator {
                 "the absolute tolerance must be in (0, 1) rad (or rad/s)",
             )?;
         }
-        require(
-            "tau_D",
-            self.tau_d,
-            self.tau_d > 0.0,
-            "the dwell time must be > 0",
-        )?;
-        require(
-            "tau_a",
-            self.tau_a,
-            self.tau_a > 0.0,
-            "the average dwell time must be > 0",
-        )?;
         // the input as the refusal when it is set later has it, under every law
         if let Some(why) = super::checks::mode_refusal("mode_in", self.mode_in, self.n_modes) {
             return Err(why);
