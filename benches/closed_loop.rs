@@ -1,152 +1,94 @@
 //! The paper's closed loop (20 s at h = 1 ms, with observer, periodic switching), native:
-//! through the FMI 2.0 and the FMI 3.0 C ABI of the two binaries loaded from the archives in
-//! dist/ and dist/fmi3/, and through the model glue called directly (the same arithmetic with
-//! no FMI layer: the limit). Also how the cost grows with steps and with instances on
-//! threads, and memory per instance.
+//! through the FMI 2.0 and the FMI 3.0 C ABI of the binary the archives in dist/ and
+//! dist/fmi3/ carry, loaded by the FMI layer's conformance host, and through the model glue
+//! called directly (the same arithmetic with no FMI layer: the limit). Also how the cost
+//! grows with steps and with instances on threads, and memory per instance.
 //!
 //! `cargo bench --bench closed_loop` (after `scripts/main.sh` or the packager); medians of
-//! several runs, side by side in one run. With `SMC_BENCH_KEEP=1` the binaries extracted
-//! from the archives stay in the temporary folder, for profilers.
+//! several runs, side by side in one run.
 
 // This benchmark plays the host: its unsafe blocks call the C ABI with arguments it owns.
 #![allow(unsafe_code, clippy::undocumented_unsafe_blocks)]
 
+use fmi_conformance::binary::{Binary, Fmi2Functions, Fmi3Functions};
+use fmi_conformance::{Standard, Subject};
+use fmi_cosim::abi::headers::fmi2::{fmi2CallbackFunctions, fmi2Status};
 use fmi_cosim::{model_with_start_values, Model};
 use smc_fmu::models::{SmcDoController, SwitchedManipulator};
 use std::ffi::{c_char, c_int, c_void, CString};
-use std::io::Read;
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 use std::time::Instant;
 
 type Component = *mut c_void;
 
-#[repr(C)]
-struct Callbacks {
-    logger: unsafe extern "C" fn(),
-    allocate: *mut c_void,
-    free: *mut c_void,
-    step_finished: *mut c_void,
-    environment: *mut c_void,
-}
-
 unsafe extern "C" fn discard(
     _: *mut c_void,
     _: *const c_char,
-    _: c_int,
+    _: fmi2Status,
     _: *const c_char,
     _: *const c_char,
 ) {
 }
 
-/// Where one standard's archives keep what a master needs.
-struct Packaging {
-    folder: &'static str,
-    platform: &'static str,
-    token_attribute: &'static str,
+/// The packaged binary of `dist/` and `dist/fmi3/`, loaded by the FMI layer's conformance
+/// host, and the two models' tokens in both standards.
+fn packaged() -> Subject {
+    let dist = root().join("dist");
+    let pairs: Vec<(PathBuf, PathBuf)> = ["SwitchedManipulator", "SmcDoController"]
+        .iter()
+        .map(|model| {
+            let file = format!("{model}.fmu");
+            (dist.join(&file), dist.join("fmi3").join(&file))
+        })
+        .collect();
+    Subject::of_archives(&pairs, None).unwrap_or_else(|e| panic!("{e}; run the packager first"))
 }
 
-const FMI2: Packaging = Packaging {
-    folder: "dist",
-    platform: "linux64",
-    token_attribute: "guid",
-};
-
-const FMI3: Packaging = Packaging {
-    folder: "dist/fmi3",
-    platform: "x86_64-linux",
-    token_attribute: "instantiationToken",
-};
-
-/// Extracts `<model>.so` for this platform from the model's archive, into a folder of its
-/// own per platform: overwriting a binary that is already loaded would corrupt it. Returns
-/// its path and the token from the archive's description.
-fn unpack(model: &str, packaging: &Packaging, scratch: &Path) -> (PathBuf, CString) {
-    let archive = root().join(packaging.folder).join(format!("{model}.fmu"));
-    let file = std::fs::File::open(&archive)
-        .unwrap_or_else(|e| panic!("{}: {e}; run the packager first", archive.display()));
-    let mut zip = zip::ZipArchive::new(file).unwrap();
-    let mut entry = |name: &str| {
-        let mut bytes = Vec::new();
-        zip.by_name(name).unwrap().read_to_end(&mut bytes).unwrap();
-        bytes
-    };
-    let description = String::from_utf8(entry("modelDescription.xml")).unwrap();
-    let token = root_attribute(&description, packaging.token_attribute)
-        .unwrap_or_else(|| panic!("{}: no {}", archive.display(), packaging.token_attribute));
-    let binary = entry(&format!("binaries/{}/{model}.so", packaging.platform));
-    let folder = scratch.join(packaging.platform);
-    std::fs::create_dir_all(&folder).unwrap();
-    let path = folder.join(format!("{model}.so"));
-    std::fs::write(&path, binary).unwrap();
-    (path, CString::new(token).unwrap())
-}
-
-/// An attribute of a model description's root element: the GUID or instantiation token.
-fn root_attribute(description: &str, name: &str) -> Option<String> {
-    let doc = roxmltree::Document::parse(description).ok()?;
-    doc.root_element().attribute(name).map(str::to_owned)
-}
-
-/// # Safety
-/// `T` is the type of the C function `name`.
-unsafe fn symbol<T: Copy>(library: &libloading::Library, name: &[u8]) -> T {
-    *unsafe { library.get::<T>(name) }
-        .unwrap_or_else(|e| panic!("{}: {e}", String::from_utf8_lossy(name)))
-}
-
-/// The FMI 2.0 functions a co-simulation master needs, from one loaded binary.
+/// The FMI 2.0 functions a co-simulation master needs, from one loaded binary, and the
+/// model's GUID.
 struct Fmi2Binary {
-    _library: libloading::Library,
-    instantiate: unsafe extern "C" fn(
-        *const c_char,
-        c_int,
-        *const c_char,
-        *const c_char,
-        *const Callbacks,
-        c_int,
-        c_int,
-    ) -> Component,
-    setup: unsafe extern "C" fn(Component, c_int, f64, f64, c_int, f64) -> c_int,
-    enter: unsafe extern "C" fn(Component) -> c_int,
-    exit: unsafe extern "C" fn(Component) -> c_int,
-    get_real: unsafe extern "C" fn(Component, *const u32, usize, *mut f64) -> c_int,
-    get_integer: unsafe extern "C" fn(Component, *const u32, usize, *mut c_int) -> c_int,
-    set_real: unsafe extern "C" fn(Component, *const u32, usize, *const f64) -> c_int,
-    set_integer: unsafe extern "C" fn(Component, *const u32, usize, *const c_int) -> c_int,
-    do_step: unsafe extern "C" fn(Component, f64, f64, c_int) -> c_int,
+    _binary: Arc<Binary>,
+    instantiate: <fmi_cosim::abi::headers::fmi2::fmi2InstantiateTYPE as fmi_conformance::binary::FunctionType>::Pointer,
+    setup: unsafe extern "C" fn(Component, c_int, f64, f64, c_int, f64) -> u32,
+    enter: unsafe extern "C" fn(Component) -> u32,
+    exit: unsafe extern "C" fn(Component) -> u32,
+    get_real: unsafe extern "C" fn(Component, *const u32, usize, *mut f64) -> u32,
+    get_integer: unsafe extern "C" fn(Component, *const u32, usize, *mut c_int) -> u32,
+    set_real: unsafe extern "C" fn(Component, *const u32, usize, *const f64) -> u32,
+    set_integer: unsafe extern "C" fn(Component, *const u32, usize, *const c_int) -> u32,
+    do_step: unsafe extern "C" fn(Component, f64, f64, c_int) -> u32,
     free: unsafe extern "C" fn(Component),
     guid: CString,
 }
 
 impl Fmi2Binary {
-    fn load(model: &str, scratch: &Path) -> Self {
-        let (path, guid) = unpack(model, &FMI2, scratch);
-        Self::open(&path, guid)
+    fn of(subject: &Subject, model: &str) -> Self {
+        let token = subject.model(model).token(Standard::Fmi2);
+        Self::from(subject.binary.clone(), token)
     }
 
-    fn open(path: &Path, guid: CString) -> Self {
-        unsafe {
-            let library = libloading::Library::new(path).unwrap();
-            Self {
-                instantiate: symbol(&library, b"fmi2Instantiate"),
-                setup: symbol(&library, b"fmi2SetupExperiment"),
-                enter: symbol(&library, b"fmi2EnterInitializationMode"),
-                exit: symbol(&library, b"fmi2ExitInitializationMode"),
-                get_real: symbol(&library, b"fmi2GetReal"),
-                get_integer: symbol(&library, b"fmi2GetInteger"),
-                set_real: symbol(&library, b"fmi2SetReal"),
-                set_integer: symbol(&library, b"fmi2SetInteger"),
-                do_step: symbol(&library, b"fmi2DoStep"),
-                free: symbol(&library, b"fmi2FreeInstance"),
-                guid,
-                _library: library,
-            }
+    fn from(binary: Arc<Binary>, guid: &str) -> Self {
+        let f: &Fmi2Functions = binary.fmi2();
+        Self {
+            instantiate: f.fmi2Instantiate,
+            setup: f.fmi2SetupExperiment,
+            enter: f.fmi2EnterInitializationMode,
+            exit: f.fmi2ExitInitializationMode,
+            get_real: f.fmi2GetReal,
+            get_integer: f.fmi2GetInteger,
+            set_real: f.fmi2SetReal,
+            set_integer: f.fmi2SetInteger,
+            do_step: f.fmi2DoStep,
+            free: f.fmi2FreeInstance,
+            guid: CString::new(guid).unwrap(),
+            _binary: binary,
         }
     }
 
     /// An instance ready to step. FMI 2.0 keeps the pointer to `callbacks`: they must outlive
     /// the instance.
-    fn start(&self, callbacks: &Callbacks, stop: f64) -> Component {
+    fn start(&self, callbacks: &fmi2CallbackFunctions, stop: f64) -> Component {
         unsafe {
             let c = (self.instantiate)(
                 c"bench".as_ptr(),
@@ -166,31 +108,17 @@ impl Fmi2Binary {
     }
 }
 
-type Fmi3LogMessage = unsafe extern "C" fn(*mut c_void, c_int, *const c_char, *const c_char);
-
-/// The FMI 3.0 functions a co-simulation master needs, from one loaded binary.
+/// The FMI 3.0 functions a co-simulation master needs, from one loaded binary, and the
+/// model's instantiation token.
 struct Fmi3Binary {
-    _library: libloading::Library,
-    instantiate: unsafe extern "C" fn(
-        *const c_char,
-        *const c_char,
-        *const c_char,
-        bool,
-        bool,
-        bool,
-        bool,
-        *const u32,
-        usize,
-        *mut c_void,
-        Option<Fmi3LogMessage>,
-        *mut c_void,
-    ) -> Component,
-    enter: unsafe extern "C" fn(Component, bool, f64, f64, bool, f64) -> c_int,
-    exit: unsafe extern "C" fn(Component) -> c_int,
-    get_float64: unsafe extern "C" fn(Component, *const u32, usize, *mut f64, usize) -> c_int,
-    get_int32: unsafe extern "C" fn(Component, *const u32, usize, *mut i32, usize) -> c_int,
-    set_float64: unsafe extern "C" fn(Component, *const u32, usize, *const f64, usize) -> c_int,
-    set_int32: unsafe extern "C" fn(Component, *const u32, usize, *const i32, usize) -> c_int,
+    _binary: Arc<Binary>,
+    instantiate: <fmi_cosim::abi::headers::fmi3::fmi3InstantiateCoSimulationTYPE as fmi_conformance::binary::FunctionType>::Pointer,
+    enter: unsafe extern "C" fn(Component, bool, f64, f64, bool, f64) -> u32,
+    exit: unsafe extern "C" fn(Component) -> u32,
+    get_float64: unsafe extern "C" fn(Component, *const u32, usize, *mut f64, usize) -> u32,
+    get_int32: unsafe extern "C" fn(Component, *const u32, usize, *mut i32, usize) -> u32,
+    set_float64: unsafe extern "C" fn(Component, *const u32, usize, *const f64, usize) -> u32,
+    set_int32: unsafe extern "C" fn(Component, *const u32, usize, *const i32, usize) -> u32,
     do_step: unsafe extern "C" fn(
         Component,
         f64,
@@ -200,29 +128,27 @@ struct Fmi3Binary {
         *mut bool,
         *mut bool,
         *mut f64,
-    ) -> c_int,
+    ) -> u32,
     free: unsafe extern "C" fn(Component),
     token: CString,
 }
 
 impl Fmi3Binary {
-    fn load(model: &str, scratch: &Path) -> Self {
-        let (path, token) = unpack(model, &FMI3, scratch);
-        unsafe {
-            let library = libloading::Library::new(path).unwrap();
-            Self {
-                instantiate: symbol(&library, b"fmi3InstantiateCoSimulation"),
-                enter: symbol(&library, b"fmi3EnterInitializationMode"),
-                exit: symbol(&library, b"fmi3ExitInitializationMode"),
-                get_float64: symbol(&library, b"fmi3GetFloat64"),
-                get_int32: symbol(&library, b"fmi3GetInt32"),
-                set_float64: symbol(&library, b"fmi3SetFloat64"),
-                set_int32: symbol(&library, b"fmi3SetInt32"),
-                do_step: symbol(&library, b"fmi3DoStep"),
-                free: symbol(&library, b"fmi3FreeInstance"),
-                token,
-                _library: library,
-            }
+    fn of(subject: &Subject, model: &str) -> Self {
+        let binary = subject.binary.clone();
+        let f: &Fmi3Functions = binary.fmi3();
+        Self {
+            instantiate: f.fmi3InstantiateCoSimulation,
+            enter: f.fmi3EnterInitializationMode,
+            exit: f.fmi3ExitInitializationMode,
+            get_float64: f.fmi3GetFloat64,
+            get_int32: f.fmi3GetInt32,
+            set_float64: f.fmi3SetFloat64,
+            set_int32: f.fmi3SetInt32,
+            do_step: f.fmi3DoStep,
+            free: f.fmi3FreeInstance,
+            token: CString::new(subject.model(model).token(Standard::Fmi3)).unwrap(),
+            _binary: binary.clone(),
         }
     }
 
@@ -241,7 +167,7 @@ impl Fmi3Binary {
                 0,
                 std::ptr::null_mut(),
                 None,
-                std::ptr::null_mut(),
+                None,
             );
             assert!(!c.is_null());
             assert_eq!((self.enter)(c, false, 0.0, 0.0, true, stop), 0);
@@ -255,15 +181,33 @@ fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
 
-fn callbacks() -> Callbacks {
-    Callbacks {
-        logger: unsafe {
-            std::mem::transmute::<*const (), unsafe extern "C" fn()>(discard as *const ())
-        },
-        allocate: std::ptr::null_mut(),
-        free: std::ptr::null_mut(),
-        step_finished: std::ptr::null_mut(),
-        environment: std::ptr::null_mut(),
+fn callbacks() -> fmi2CallbackFunctions {
+    // a function with the fixed arguments only, as the variadic callback's pointer
+    let logger = unsafe {
+        std::mem::transmute::<
+            unsafe extern "C" fn(
+                *mut c_void,
+                *const c_char,
+                fmi2Status,
+                *const c_char,
+                *const c_char,
+            ),
+            unsafe extern "C" fn(
+                *mut c_void,
+                *const c_char,
+                fmi2Status,
+                *const c_char,
+                *const c_char,
+                ...
+            ),
+        >(discard)
+    };
+    fmi2CallbackFunctions {
+        logger: Some(logger),
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: std::ptr::null_mut(),
     }
 }
 
@@ -385,14 +329,12 @@ fn direct_loop(steps: usize) -> f64 {
 }
 
 /// The value references of `names` in a model description.
-fn references(description: &str, names: [&str; 3]) -> [u32; 3] {
-    let doc = roxmltree::Document::parse(description).unwrap();
+fn references(description: &fmi_description::Description, names: [&str; 3]) -> [u32; 3] {
     names.map(|name| {
-        doc.descendants()
-            .find(|n| n.has_tag_name("ScalarVariable") && n.attribute("name") == Some(name))
-            .and_then(|n| n.attribute("valueReference"))
-            .and_then(|vr| vr.parse().ok())
+        description
+            .variable(name)
             .unwrap_or_else(|| panic!("no variable {name}"))
+            .value_reference
     })
 }
 
@@ -439,7 +381,11 @@ fn do_step_cost(
 /// scripts/bench.sh), both driven natively: set the measurements, get u, step. The peer's
 /// binary embeds Python, so libpython (SMC_LIBPYTHON) is loaded globally first.
 #[allow(non_snake_case)]
-fn peer_doStep_comparison(ours: &Fmi2Binary, scratch: &Path) -> Result<String, String> {
+fn peer_doStep_comparison(
+    subject: &Subject,
+    ours: &Fmi2Binary,
+    scratch: &Path,
+) -> Result<String, String> {
     let archive = root().join("dist/peer/SmcDoControllerPeer.fmu");
     let libpython = std::env::var("SMC_LIBPYTHON").map_err(|_| "SMC_LIBPYTHON is not set")?;
     if !archive.is_file() {
@@ -458,21 +404,15 @@ fn peer_doStep_comparison(ours: &Fmi2Binary, scratch: &Path) -> Result<String, S
     zip.extract(&folder).map_err(|e| e.to_string())?;
     let description =
         std::fs::read_to_string(folder.join("modelDescription.xml")).map_err(|e| e.to_string())?;
-    let guid = root_attribute(&description, "guid").ok_or("no guid in the peer's description")?;
-    let peer = Fmi2Binary::open(
-        &folder.join("binaries/linux64/SmcDoControllerPeer.so"),
-        CString::new(guid).map_err(|e| e.to_string())?,
-    );
+    let description = fmi_description::parse(&description)?;
+    let binary = Binary::load(&folder.join("binaries/linux64/SmcDoControllerPeer.so"))?;
+    let peer = Fmi2Binary::from(Arc::new(binary), &description.token);
     let location = format!("file://{}", folder.join("resources").display());
     let resources = CString::new(location).map_err(|e| e.to_string())?;
     let steps = STEPS;
     let names = ["theta", "omega", "u"];
-    let our_description =
-        std::fs::read_to_string(root().join("modelDescription/SmcDoController.xml")).unwrap();
-    let (our_vrs, peer_vrs) = (
-        references(&our_description, names),
-        references(&description, names),
-    );
+    let our_vrs = references(&subject.model("SmcDoController").fmi2, names);
+    let peer_vrs = references(&description, names);
     let mine = median(
         (0..5)
             .map(|_| do_step_cost(ours, our_vrs, None, steps))
@@ -553,10 +493,11 @@ fn main() {
         |name: &str| (chosen.is_empty() && name != "once") || chosen.iter().any(|c| c == name);
     let scratch = std::env::temp_dir().join(format!("smc-fmu-bench-{}", std::process::id()));
     std::fs::create_dir_all(&scratch).unwrap();
-    let plant = Fmi2Binary::load("SwitchedManipulator", &scratch);
-    let controller = Fmi2Binary::load("SmcDoController", &scratch);
-    let plant3 = Fmi3Binary::load("SwitchedManipulator", &scratch);
-    let controller3 = Fmi3Binary::load("SmcDoController", &scratch);
+    let subject = packaged();
+    let plant = Fmi2Binary::of(&subject, "SwitchedManipulator");
+    let controller = Fmi2Binary::of(&subject, "SmcDoController");
+    let plant3 = Fmi3Binary::of(&subject, "SwitchedManipulator");
+    let controller3 = Fmi3Binary::of(&subject, "SmcDoController");
 
     println!("| measurement | value |");
     println!("|---|---|");
@@ -585,13 +526,13 @@ fn main() {
     if runs_section("scaling") {
         scaling(&plant, &controller);
     }
-    let plant = std::sync::Arc::new(plant);
-    let controller = std::sync::Arc::new(controller);
+    let plant = Arc::new(plant);
+    let controller = Arc::new(controller);
     if runs_section("threads") {
         threads(&plant, &controller);
     }
     if runs_section("peer") {
-        match peer_doStep_comparison(&controller, &scratch) {
+        match peer_doStep_comparison(&subject, &controller, &scratch) {
             Ok(line) => println!("{line}"),
             Err(why) => {
                 println!("| controller alone against the PythonFMU peer | not measured: {why} |")
@@ -599,10 +540,7 @@ fn main() {
         }
     }
 
-    // SMC_BENCH_KEEP keeps the extracted binaries, so that a profiler can resolve symbols
-    if std::env::var_os("SMC_BENCH_KEEP").is_none() {
-        std::fs::remove_dir_all(&scratch).ok();
-    }
+    std::fs::remove_dir_all(&scratch).ok();
 }
 
 const STEPS: usize = 20_000;
@@ -709,7 +647,7 @@ fn scaling(plant: &Fmi2Binary, controller: &Fmi2Binary) {
     }
 }
 
-fn threads(plant: &std::sync::Arc<Fmi2Binary>, controller: &std::sync::Arc<Fmi2Binary>) {
+fn threads(plant: &Arc<Fmi2Binary>, controller: &Arc<Fmi2Binary>) {
     for threads in [1usize, 2, 4, 8, 16] {
         let (seconds, _) = time(3, || {
             let handles: Vec<_> = (0..threads)

@@ -94,8 +94,26 @@ fn the_closed_loop_through_fmi3_with_the_controller_options_allocates_nothing_pe
                     (f.fmi3SetInt32)(c, &controller_sigma, 1, &sigma, 1),
                     (f.fmi3GetFloat64)(c, &controller_u, 1, &mut u, 1),
                     (f.fmi3SetFloat64)(p, &plant_u, 1, &u, 1),
-                    (f.fmi3DoStep)(p, t, h, true, &mut event, &mut terminate, &mut early, &mut last),
-                    (f.fmi3DoStep)(c, t, h, true, &mut event, &mut terminate, &mut early, &mut last),
+                    (f.fmi3DoStep)(
+                        p,
+                        t,
+                        h,
+                        true,
+                        &mut event,
+                        &mut terminate,
+                        &mut early,
+                        &mut last,
+                    ),
+                    (f.fmi3DoStep)(
+                        c,
+                        t,
+                        h,
+                        true,
+                        &mut event,
+                        &mut terminate,
+                        &mut early,
+                        &mut last,
+                    ),
                 ]
             };
             assert!(statuses.iter().all(|&s| s == OK), "step {k}: {statuses:?}");

@@ -26,7 +26,11 @@ fn committed_descriptions_carry_their_derived_guid_and_the_binary_answers_to_it(
         for standard in Standard::BOTH {
             let token = model.token(standard);
             let instance = host.instantiate_raw(standard, Some("guid"), token, false);
-            assert!(!instance.is_null(), "{} through {standard:?}", model.identifier);
+            assert!(
+                !instance.is_null(),
+                "{} through {standard:?}",
+                model.identifier
+            );
             host.free_raw(standard, instance);
         }
     }

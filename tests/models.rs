@@ -285,7 +285,11 @@ fn the_plant_logs_its_mode_switches_as_events() {
     let plant = host.instantiate(FMI2, subject::plant(), "plant");
     plant.initialize(0.0, None);
     run_plant(&plant, &[1.0; 3], 0.0, 0.0);
-    assert!(host.lines().is_empty(), "logging is off: {:?}", host.lines());
+    assert!(
+        host.lines().is_empty(),
+        "logging is off: {:?}",
+        host.lines()
+    );
     assert_eq!(plant.set_debug_logging(true), OK);
     run_plant(&plant, &[1.0; 2], 0.0, 3.0);
     assert!(host.lines().iter().any(|l| {
@@ -307,7 +311,11 @@ fn output_moves(model: &Model, output: &str, input: &Variable) -> bool {
         "ClosedLoop" => Some("plant.plant_model"),
         _ => None,
     };
-    let plant_models: &[f64] = if plant_model.is_some() { &[1.0, 2.0] } else { &[1.0] };
+    let plant_models: &[f64] = if plant_model.is_some() {
+        &[1.0, 2.0]
+    } else {
+        &[1.0]
+    };
     let host = subject::subject().host();
     trials.iter().any(|&value| {
         plant_models.iter().any(|&equations| {
@@ -607,7 +615,9 @@ fn initial_unknowns_depend_on_exactly_the_knowns_their_description_declares() {
                     .iter()
                     .rev()
                     .find(|(index, _)| *index == known)
-                    .map_or(number(variables[known].start.as_deref()), |&(_, value)| value);
+                    .map_or(number(variables[known].start.as_deref()), |&(_, value)| {
+                        value
+                    });
                 for value in perturbed(model, &variables[known], current) {
                     let mut settings = base.clone();
                     settings.push((known, value));

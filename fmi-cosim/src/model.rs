@@ -24,7 +24,6 @@ pub trait Interface: 'static {
 
 /// One FMU's model: its variables as fields, its physics in the cores it wraps.
 pub trait Model: Interface + Default + Clone + Serialize + DeserializeOwned {
-
     /// The variable's field, to set it. [`accessors!`](crate::accessors) writes these six
     /// methods from one table of variables and fields.
     fn real(&mut self, variable: Self::Real) -> &mut f64;

@@ -12,7 +12,9 @@ pub fn qualified_names(component: &str, names: &[&str], message: &str) -> String
     while let Some(start) = rest.find(is_name) {
         let (before, word_start) = rest.split_at(start);
         qualified.push_str(before);
-        let end = word_start.find(|c: char| !is_name(c)).unwrap_or(word_start.len());
+        let end = word_start
+            .find(|c: char| !is_name(c))
+            .unwrap_or(word_start.len());
         let (word, after) = word_start.split_at(end);
         let preceding = before.chars().next_back().or(previous);
         if preceding != Some('.') && after.starts_with(" = ") && names.contains(&word) {
@@ -44,7 +46,11 @@ mod tests {
         );
         // not assignments, parts of longer names, already qualified, unknown names
         assert_eq!(
-            qualified_names("plant", &names, "dI1 = -0.5: I1 + dI1 = -0.3 with u, xu = 1, a.u = 2, w = 3"),
+            qualified_names(
+                "plant",
+                &names,
+                "dI1 = -0.5: I1 + dI1 = -0.3 with u, xu = 1, a.u = 2, w = 3"
+            ),
             "plant.dI1 = -0.5: I1 + plant.dI1 = -0.3 with u, xu = 1, a.u = 2, w = 3"
         );
         assert_eq!(qualified_names("plant", &names, ""), "");

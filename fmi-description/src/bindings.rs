@@ -41,10 +41,8 @@ pub fn generate_bindings() {
     println!("cargo:rerun-if-changed=Cargo.toml");
     println!("cargo:rerun-if-changed={}", layout.descriptions.display());
     let models = layout.models().unwrap_or_else(|e| panic!("{e}"));
-    let checked: Vec<(Description, String)> = models
-        .iter()
-        .map(|model| checked(&layout, model))
-        .collect();
+    let checked: Vec<(Description, String)> =
+        models.iter().map(|model| checked(&layout, model)).collect();
     let descriptions: Vec<Description> = checked.iter().map(|(d, _)| d.clone()).collect();
     for ((model, description), (_, token)) in models.iter().zip(&descriptions).zip(&checked) {
         let mut code = generate(description, token);
@@ -60,9 +58,15 @@ pub fn generate_bindings() {
                 .components
                 .iter()
                 .map(|c| {
-                    let position = models.iter().position(|m| *m == c.model).unwrap_or_else(|| {
-                        panic!("{model}.toml: no description of the component model {}", c.model)
-                    });
+                    let position = models
+                        .iter()
+                        .position(|m| *m == c.model)
+                        .unwrap_or_else(|| {
+                            panic!(
+                                "{model}.toml: no description of the component model {}",
+                                c.model
+                            )
+                        });
                     (c.name.as_str(), &descriptions[position])
                 })
                 .collect();
@@ -171,8 +175,22 @@ fn generate(description: &Description, token: &str) -> String {
     }
     let affecting = output_dependencies(description);
     emit_enum(&mut code, description, "Real", "f64", &reals, &affecting);
-    emit_enum(&mut code, description, "Integer", "i32", &integers, &affecting);
-    emit_enum(&mut code, description, "Boolean", "bool", &booleans, &affecting);
+    emit_enum(
+        &mut code,
+        description,
+        "Integer",
+        "i32",
+        &integers,
+        &affecting,
+    );
+    emit_enum(
+        &mut code,
+        description,
+        "Boolean",
+        "bool",
+        &booleans,
+        &affecting,
+    );
     let categories: Vec<&str> = description
         .log_categories
         .iter()
@@ -249,7 +267,10 @@ fn generate_parts(
             .filter(|v| v.causality != Causality::Independent && kinds.contains(&v.kind))
             .collect()
     };
-    let _ = writeln!(code, "/// The components and the composition's own variables.");
+    let _ = writeln!(
+        code,
+        "/// The components and the composition's own variables."
+    );
     let _ = writeln!(
         code,
         "#[derive(Clone, Debug, Default, serde::Serialize, serde::Deserialize)]"
@@ -284,7 +305,11 @@ fn generate_parts(
                     path(component, type_name, name)
                 ),
             };
-            let _ = writeln!(code, "            {type_name}::{} => {target},", variant_name(&v.name));
+            let _ = writeln!(
+                code,
+                "            {type_name}::{} => {target},",
+                variant_name(&v.name)
+            );
         }
         let _ = writeln!(code, "        }}");
         let _ = writeln!(code, "    }}");
@@ -301,7 +326,11 @@ fn generate_parts(
                     path(component, type_name, name)
                 ),
             };
-            let _ = writeln!(code, "            {type_name}::{} => {source},", variant_name(&v.name));
+            let _ = writeln!(
+                code,
+                "            {type_name}::{} => {source},",
+                variant_name(&v.name)
+            );
         }
         let _ = writeln!(code, "        }}");
         let _ = writeln!(code, "    }}");
@@ -338,7 +367,11 @@ fn generate_parts(
             "    /// Copies the outputs of `{0}` along the connections that start there.",
             component.name
         );
-        let _ = writeln!(code, "    pub fn feed_from_{}(&mut self) {{", component.name);
+        let _ = writeln!(
+            code,
+            "    pub fn feed_from_{}(&mut self) {{",
+            component.name
+        );
         for [output, input] in &topology.connections {
             let (source, output_name) = output.split_once('.').expect("<component>.<output>");
             if source != component.name {
@@ -406,7 +439,11 @@ fn emit_qualify(code: &mut String, components: &[(&str, &Description)]) {
 /// A Rust enum for an Enumeration type, so that the glue matches on its items by name.
 fn emit_enumeration_type(code: &mut String, simple: &SimpleType) {
     let type_name = variant_name(&simple.name);
-    let _ = writeln!(code, "/// The items of the Enumeration type `{}`.", simple.name);
+    let _ = writeln!(
+        code,
+        "/// The items of the Enumeration type `{}`.",
+        simple.name
+    );
     // a composition declares its components' types again, and its glue need not use them
     let _ = writeln!(code, "#[allow(dead_code)]");
     let _ = writeln!(code, "#[derive(Clone, Copy, Debug, PartialEq, Eq)]");
@@ -488,7 +525,11 @@ fn emit_enum(
         .iter()
         .map(|v| format!("{type_name}::{}", variant_name(&v.name)))
         .collect();
-    let _ = writeln!(code, "    const ALL: &'static [Self] = &[{}];", all.join(", "));
+    let _ = writeln!(
+        code,
+        "    const ALL: &'static [Self] = &[{}];",
+        all.join(", ")
+    );
     let outputs: Vec<String> = variables
         .iter()
         .filter(|v| v.causality == Causality::Output)

@@ -64,7 +64,8 @@ impl Layout {
     /// The layout of the crate whose `Cargo.toml` is in `root`.
     pub fn of_crate(root: &Path) -> Result<Layout, String> {
         let path = root.join("Cargo.toml");
-        let text = std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+        let text =
+            std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
         let manifest: Manifest =
             toml::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?;
         let settings = manifest

@@ -360,10 +360,11 @@ pub struct Variable {
 impl Variable {
     /// The variability in force: as stated, or the standard's default for the type.
     pub fn variability(&self, version: FmiVersion) -> Variability {
-        self.stated_variability.unwrap_or(match (version, self.kind) {
-            (FmiVersion::Fmi2, _) | (_, Kind::Real) => Variability::Continuous,
-            _ => Variability::Discrete,
-        })
+        self.stated_variability
+            .unwrap_or(match (version, self.kind) {
+                (FmiVersion::Fmi2, _) | (_, Kind::Real) => Variability::Continuous,
+                _ => Variability::Discrete,
+            })
     }
 }
 

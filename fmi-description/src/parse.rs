@@ -197,10 +197,7 @@ fn read_co_simulation(node: Node, version: FmiVersion) -> Result<CoSimulation, S
         provides_directional_derivatives: flag(node, derivatives)?,
         can_interpolate_inputs: flag(node, "canInterpolateInputs")?,
         can_run_asynchronously: flag(node, "canRunAsynchronuously")?,
-        can_not_use_memory_management_functions: flag(
-            node,
-            "canNotUseMemoryManagementFunctions",
-        )?,
+        can_not_use_memory_management_functions: flag(node, "canNotUseMemoryManagementFunctions")?,
         provides_adjoint_derivatives: flag(node, "providesAdjointDerivatives")?,
         has_event_mode: flag(node, "hasEventMode")?,
         might_return_early_from_do_step: flag(node, "mightReturnEarlyFromDoStep")?,
@@ -221,7 +218,10 @@ fn read_units(section: Node) -> Result<Vec<Unit>, String> {
     let mut units = Vec::new();
     for unit in section.children().filter(Node::is_element) {
         if !unit.has_tag_name("Unit") {
-            return Err(format!("UnitDefinitions/{} is not supported", element_name(unit)));
+            return Err(format!(
+                "UnitDefinitions/{} is not supported",
+                element_name(unit)
+            ));
         }
         only_attributes(unit, &["name"])?;
         let mut base_unit = None;
@@ -250,7 +250,13 @@ fn read_units(section: Node) -> Result<Vec<Unit>, String> {
                         offset: part.attribute("offset").map(str::to_owned),
                     });
                 }
-                _ => return Err(format!("{}/{} is not supported", element_name(unit), element_name(part))),
+                _ => {
+                    return Err(format!(
+                        "{}/{} is not supported",
+                        element_name(unit),
+                        element_name(part)
+                    ))
+                }
             }
         }
         units.push(Unit {
@@ -299,20 +305,33 @@ fn read_types(section: Node, version: FmiVersion) -> Result<Vec<SimpleType>, Str
         let (kind_node, kind) = match version {
             FmiVersion::Fmi2 => {
                 if !definition.has_tag_name("SimpleType") {
-                    return Err(format!("TypeDefinitions/{} is not supported", element_name(definition)));
+                    return Err(format!(
+                        "TypeDefinitions/{} is not supported",
+                        element_name(definition)
+                    ));
                 }
                 only_attributes(definition, &["name", "description"])?;
                 let mut children = definition.children().filter(Node::is_element);
                 let kind_node = match (children.next(), children.next()) {
                     (Some(only), None) => only,
-                    _ => return Err(format!("{}: one type element is needed", element_name(definition))),
+                    _ => {
+                        return Err(format!(
+                            "{}: one type element is needed",
+                            element_name(definition)
+                        ))
+                    }
                 };
                 let kind = match kind_node.tag_name().name() {
                     "Real" => Kind::Real,
                     "Integer" => Kind::Integer,
                     "Boolean" => Kind::Boolean,
                     "Enumeration" => Kind::Enumeration,
-                    other => return Err(format!("{}: {other} types are not supported", element_name(definition))),
+                    other => {
+                        return Err(format!(
+                            "{}: {other} types are not supported",
+                            element_name(definition)
+                        ))
+                    }
                 };
                 only_attributes(kind_node, kind_attributes(kind))?;
                 (kind_node, kind)
@@ -323,7 +342,12 @@ fn read_types(section: Node, version: FmiVersion) -> Result<Vec<SimpleType>, Str
                     "Int32Type" => Kind::Integer,
                     "BooleanType" => Kind::Boolean,
                     "EnumerationType" => Kind::Enumeration,
-                    _ => return Err(format!("TypeDefinitions/{} is not supported", element_name(definition))),
+                    _ => {
+                        return Err(format!(
+                            "TypeDefinitions/{} is not supported",
+                            element_name(definition)
+                        ))
+                    }
                 };
                 let mut allowed = vec!["name", "description"];
                 allowed.extend_from_slice(kind_attributes(kind));
@@ -334,21 +358,31 @@ fn read_types(section: Node, version: FmiVersion) -> Result<Vec<SimpleType>, Str
         let mut items = Vec::new();
         for item in kind_node.children().filter(Node::is_element) {
             if kind != Kind::Enumeration || !item.has_tag_name("Item") {
-                return Err(format!("{}/{} is not supported", element_name(definition), element_name(item)));
+                return Err(format!(
+                    "{}/{} is not supported",
+                    element_name(definition),
+                    element_name(item)
+                ));
             }
             only_attributes(item, &["name", "value", "description"])?;
             no_children(item)?;
             let value = required(item, "value")?;
             items.push(Item {
                 name: required(item, "name")?.to_owned(),
-                value: value
-                    .parse()
-                    .map_err(|_| format!("{}: value {value:?} is not a whole number", element_name(item)))?,
+                value: value.parse().map_err(|_| {
+                    format!(
+                        "{}: value {value:?} is not a whole number",
+                        element_name(item)
+                    )
+                })?,
                 description: item.attribute("description").map(str::to_owned),
             });
         }
         if kind == Kind::Enumeration && items.is_empty() {
-            return Err(format!("{}: an Enumeration without items", element_name(definition)));
+            return Err(format!(
+                "{}: an Enumeration without items",
+                element_name(definition)
+            ));
         }
         types.push(SimpleType {
             name: required(definition, "name")?.to_owned(),
@@ -368,7 +402,10 @@ fn read_categories(section: Node) -> Result<Vec<LogCategory>, String> {
         .filter(Node::is_element)
         .map(|category| {
             if !category.has_tag_name("Category") {
-                return Err(format!("LogCategories/{} is not supported", element_name(category)));
+                return Err(format!(
+                    "LogCategories/{} is not supported",
+                    element_name(category)
+                ));
             }
             only_attributes(category, &["name", "description"])?;
             no_children(category)?;
@@ -420,7 +457,10 @@ fn read_variables(section: Node, version: FmiVersion) -> Result<Vec<Variable>, S
         let (typed, kind) = match version {
             FmiVersion::Fmi2 => {
                 if !node.has_tag_name("ScalarVariable") {
-                    return Err(format!("ModelVariables/{} is not supported", element_name(node)));
+                    return Err(format!(
+                        "ModelVariables/{} is not supported",
+                        element_name(node)
+                    ));
                 }
                 only_attributes(node, &VARIABLE)?;
                 let mut children = node.children().filter(Node::is_element);
@@ -428,7 +468,11 @@ fn read_variables(section: Node, version: FmiVersion) -> Result<Vec<Variable>, S
                     (Some(only), None) => only,
                     (None, _) => return Err(format!("{}: no type element", element_name(node))),
                     (Some(_), Some(extra)) => {
-                        return Err(format!("{}/{} is not supported", element_name(node), extra.tag_name().name()))
+                        return Err(format!(
+                            "{}/{} is not supported",
+                            element_name(node),
+                            extra.tag_name().name()
+                        ))
                     }
                 };
                 let kind = match typed.tag_name().name() {
@@ -436,7 +480,12 @@ fn read_variables(section: Node, version: FmiVersion) -> Result<Vec<Variable>, S
                     "Integer" => Kind::Integer,
                     "Boolean" => Kind::Boolean,
                     "Enumeration" => Kind::Enumeration,
-                    other => return Err(format!("{}: {other} variables are not supported", element_name(node))),
+                    other => {
+                        return Err(format!(
+                            "{}: {other} variables are not supported",
+                            element_name(node)
+                        ))
+                    }
                 };
                 let mut allowed = own_attributes(kind).to_vec();
                 allowed.extend_from_slice(kind_attributes(kind));
@@ -450,7 +499,12 @@ fn read_variables(section: Node, version: FmiVersion) -> Result<Vec<Variable>, S
                     "Int32" => Kind::Integer,
                     "Boolean" => Kind::Boolean,
                     "Enumeration" => Kind::Enumeration,
-                    _ => return Err(format!("ModelVariables/{} is not supported", element_name(node))),
+                    _ => {
+                        return Err(format!(
+                            "ModelVariables/{} is not supported",
+                            element_name(node)
+                        ))
+                    }
                 };
                 let mut allowed = VARIABLE.to_vec();
                 allowed.extend_from_slice(own_attributes(kind));
@@ -501,7 +555,11 @@ fn read_variables(section: Node, version: FmiVersion) -> Result<Vec<Variable>, S
 }
 
 /// An attribute whose values the standard spells out, read with `parse`.
-fn spelled<T>(node: Node, attribute: &str, parse: fn(&str) -> Option<T>) -> Result<Option<T>, String> {
+fn spelled<T>(
+    node: Node,
+    attribute: &str,
+    parse: fn(&str) -> Option<T>,
+) -> Result<Option<T>, String> {
     node.attribute(attribute)
         .map(|text| {
             parse(text).ok_or_else(|| format!("{}: {attribute} = {text:?}", element_name(node)))
@@ -567,7 +625,10 @@ fn read_structure(description: &mut Description, structure: Node) -> Result<(), 
                 FmiVersion::Fmi2 => "index",
                 FmiVersion::Fmi3 => "valueReference",
             };
-            only_attributes(unknown, &[reference_name, "dependencies", "dependenciesKind"])?;
+            only_attributes(
+                unknown,
+                &[reference_name, "dependencies", "dependenciesKind"],
+            )?;
             no_children(unknown)?;
             let variable = position(description, required(unknown, reference_name)?)?;
             let dependencies = unknown
@@ -601,7 +662,12 @@ fn resolve_derivatives(description: &mut Description, root: Node) -> Result<(), 
     let variables = root
         .children()
         .find(|n| n.has_tag_name("ModelVariables"))
-        .map(|section| section.children().filter(Node::is_element).collect::<Vec<_>>())
+        .map(|section| {
+            section
+                .children()
+                .filter(Node::is_element)
+                .collect::<Vec<_>>()
+        })
         .unwrap_or_default();
     for (index, node) in variables.into_iter().enumerate() {
         let typed = match description.fmi_version {

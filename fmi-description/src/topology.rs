@@ -4,6 +4,7 @@
 //! connections with it; the documentation shows it.
 
 use serde::Deserialize;
+use std::collections::BTreeMap;
 use std::path::Path;
 
 #[derive(Clone, Debug, Deserialize)]
@@ -18,6 +19,18 @@ pub struct Topology {
     pub connections: Vec<[String; 2]>,
     /// In the order in which they compute their outputs.
     pub components: Vec<Component>,
+    /// How the composition's SSP carries start values.
+    #[serde(default)]
+    pub ssp: Ssp,
+}
+
+/// The composition's SSP: the start values each component's parameter set holds by default.
+#[derive(Clone, Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Ssp {
+    /// component name -> variable name -> start value
+    #[serde(default)]
+    pub parameters: BTreeMap<String, BTreeMap<String, toml::Value>>,
 }
 
 #[derive(Clone, Debug, Deserialize)]
@@ -38,8 +51,7 @@ impl Topology {
     }
 
     fn read(path: &Path, model: &str) -> Result<Topology, String> {
-        let text =
-            std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+        let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
         let topology: Topology =
             toml::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?;
         if topology.model != model {

@@ -241,7 +241,11 @@ fn write_variables(xml: &mut String, d: &Description) {
     for (position, v) in d.variables.iter().enumerate() {
         let mut common = String::new();
         attribute(&mut common, "name", &v.name);
-        attribute(&mut common, "valueReference", &v.value_reference.to_string());
+        attribute(
+            &mut common,
+            "valueReference",
+            &v.value_reference.to_string(),
+        );
         optional(&mut common, "description", &v.description);
         attribute(&mut common, "causality", v.causality.text());
         if let Some(variability) = v.stated_variability {

@@ -1,21 +1,30 @@
-//! `fmu-package [--out DIR] [--platform NAME ...]`: builds the FMU library in release mode for
-//! each platform (default all: `linux64`, `win64`, `darwin64`; see `platforms.rs`) and writes
-//! two archives for every `modelDescription/*.xml` (default `DIR` is `dist/`):
+//! The one writer of a crate's archives (`dist/` for this workspace's own crate):
 //!
-//! - `DIR/<modelIdentifier>.fmu`, FMI 2.0: `modelDescription.xml` (the committed file, byte for
-//!   byte) and the library as `binaries/<linux64|win64|darwin64>/<modelIdentifier>.<so|dll|dylib>`
-//!   (universal on macOS);
-//! - `DIR/fmi3/<modelIdentifier>.fmu`, FMI 3.0: `modelDescription.xml` derived from the committed
-//!   one (`fmi_description::fmi3_description`) and the same library as
-//!   `binaries/<x86_64-linux|x86_64-windows>/<modelIdentifier>.<so|dll>` and
-//!   `binaries/<x86_64-darwin|aarch64-darwin>/<modelIdentifier>.dylib` (one architecture each);
+//! - `fmu-package [--crate DIR] [--out DIR] [--platform NAME ...]` builds the crate's library
+//!   in release mode for each platform (default all: `linux64`, `win64`, `darwin64`; see
+//!   `platforms.rs`) and writes two archives for every model description of the crate (see
+//!   `fmi_description::Layout`; default `DIR` is `dist/` of the crate):
+//!   - `DIR/<modelIdentifier>.fmu`, FMI 2.0: `modelDescription.xml` (the committed file, byte
+//!     for byte) and the library as `binaries/<linux64|win64|darwin64>/<modelIdentifier>.<so|
+//!     dll|dylib>` (universal on macOS);
+//!   - `DIR/fmi3/<modelIdentifier>.fmu`, FMI 3.0: `modelDescription.xml` derived from the
+//!     committed one (`fmi_description::fmi3_description`) and the same library as
+//!     `binaries/<x86_64-linux|x86_64-windows>/<modelIdentifier>.<so|dll>` and
+//!     `binaries/<x86_64-darwin|aarch64-darwin>/<modelIdentifier>.dylib` (one architecture
+//!     each);
 //!
-//! each with `documentation/index.html` generated from its own model description and the
-//! model's hand-written account in `fmu-package/doc/` (see `documentation.rs`). The library
-//! exports the functions of both FMI versions, so that the two archives share one binary.
+//!   each with `documentation/index.html` generated from its own model description and the
+//!   model's hand-written pages (see `documentation/`), and for every composition its SSP,
+//!   `DIR/<model>.ssp` (see `ssp.rs`). The library exports the functions of both FMI
+//!   versions, so that the two archives share one binary.
+//! - `fmu-package compose [--crate DIR]` writes the description of each composition (its
+//!   topology `<model>.toml`) from those of its components.
+//! - `fmu-package ssp [--crate DIR] [--dist DIR] [--out FILE] [--set COMPONENT.NAME=VALUE ...]`
+//!   writes the SSP of the crate's composition again from the archives in `--dist` (default
+//!   `dist/`), to `FILE` (default `<dist>/<model>.ssp`), with each `--set` start value in the
+//!   component's parameter set instead of the topology's defaults.
 //!
-//! `fmu-package compose` writes the description of each composition
-//! (`modelDescription/<model>.toml`) from those of its components.
+//! The crate is this workspace's root crate unless `--crate` names another.
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -26,45 +35,21 @@ use zip::{CompressionMethod, DateTime, ZipWriter};
 mod composition;
 mod documentation;
 mod platforms;
+mod ssp;
 
+use fmi_description::{Layout, Topology};
 use platforms::Platform;
 
-const USAGE: &str = "usage: fmu-package [--out DIR] [--platform linux64|win64|darwin64 ...] \
-                     (writes DIR/<model>.fmu and DIR/fmi3/<model>.fmu) | fmu-package compose";
-
-/// Every `modelDescription/<model>.toml` is a composition of other models; its description
-/// `<model>.xml` is written from it.
-fn write_compositions(root: &Path) -> Result<Vec<PathBuf>, String> {
-    let directory = root.join("modelDescription");
-    let mut written = Vec::new();
-    for path in files_with_extension(&directory, "toml")? {
-        let model = path
-            .file_stem()
-            .and_then(|s| s.to_str())
-            .ok_or_else(|| format!("{}: not a model name", path.display()))?;
-        let xml = composition::compose(&directory, model)?;
-        let target = directory.join(format!("{model}.xml"));
-        std::fs::write(&target, xml).map_err(|e| format!("{}: {e}", target.display()))?;
-        written.push(target);
-    }
-    Ok(written)
-}
-
-fn files_with_extension(directory: &Path, extension: &str) -> Result<Vec<PathBuf>, String> {
-    let mut files: Vec<PathBuf> = std::fs::read_dir(directory)
-        .map_err(|e| format!("{}: {e}", directory.display()))?
-        .filter_map(|entry| entry.ok().map(|e| e.path()))
-        .filter(|path| path.extension().is_some_and(|ext| ext == extension))
-        .collect();
-    files.sort();
-    Ok(files)
-}
+const USAGE: &str = "usage: fmu-package [--crate DIR] [--out DIR] \
+                     [--platform linux64|win64|darwin64 ...] | fmu-package compose [--crate DIR] \
+                     | fmu-package ssp [--crate DIR] [--dist DIR] [--out FILE] \
+                     [--set COMPONENT.NAME=VALUE ...]";
 
 fn main() -> ExitCode {
     match run() {
-        Ok(archives) => {
-            for archive in archives {
-                println!("wrote {}", archive.display());
+        Ok(written) => {
+            for path in written {
+                println!("wrote {}", path.display());
             }
             ExitCode::SUCCESS
         }
@@ -75,34 +60,94 @@ fn main() -> ExitCode {
     }
 }
 
+/// What the command line asks for.
+enum Job {
+    Package,
+    Compose,
+    Ssp,
+}
+
 fn run() -> Result<Vec<PathBuf>, String> {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR"))
+    let workspace = Path::new(env!("CARGO_MANIFEST_DIR"))
         .parent()
         .ok_or("no workspace root")?
         .to_path_buf();
-    let mut args = std::env::args().skip(1);
-    let mut out = root.join("dist");
+    let mut args = std::env::args().skip(1).peekable();
+    let job = match args.peek().map(String::as_str) {
+        Some("compose") => Job::Compose,
+        Some("ssp") => Job::Ssp,
+        _ => Job::Package,
+    };
+    if !matches!(job, Job::Package) {
+        args.next();
+    }
+    let mut crate_root = workspace.clone();
+    let (mut out, mut dist) = (None, None);
     let mut platforms = Vec::new();
+    let mut settings = Vec::new();
     while let Some(arg) = args.next() {
-        match arg.as_str() {
-            "--out" => out = PathBuf::from(args.next().ok_or("--out needs a directory")?),
-            "--platform" => platforms.push(Platform::from_name(
-                &args.next().ok_or("--platform needs a name")?,
-            )?),
-            "compose" => return write_compositions(&root),
-            other => return Err(format!("unknown argument {other}; {USAGE}")),
+        let mut value = || args.next().ok_or(format!("{arg} needs a value; {USAGE}"));
+        match (arg.as_str(), &job) {
+            ("--crate", _) => crate_root = PathBuf::from(value()?),
+            ("--out", Job::Package | Job::Ssp) => out = Some(PathBuf::from(value()?)),
+            ("--platform", Job::Package) => platforms.push(Platform::from_name(&value()?)?),
+            ("--dist", Job::Ssp) => dist = Some(PathBuf::from(value()?)),
+            ("--set", Job::Ssp) => settings.push(value()?),
+            _ => return Err(format!("unknown argument {arg}; {USAGE}")),
         }
     }
-    if platforms.is_empty() {
-        platforms = platforms::ALL.to_vec();
+    let layout = Layout::of_crate(&crate_root)?;
+    match job {
+        Job::Compose => write_compositions(&layout),
+        Job::Ssp => {
+            let dist = dist.unwrap_or_else(|| layout.root.join("dist"));
+            rewrite_ssp(&layout, &dist, out, &settings)
+        }
+        Job::Package => {
+            if platforms.is_empty() {
+                platforms = platforms::ALL.to_vec();
+            }
+            let out = out.unwrap_or_else(|| layout.root.join("dist"));
+            package(&layout, &workspace, &platforms, &out)
+        }
     }
+}
+
+/// Every composition's description, written from its topology.
+fn write_compositions(layout: &Layout) -> Result<Vec<PathBuf>, String> {
+    let mut written = Vec::new();
+    for model in layout.models()? {
+        if Topology::of(&layout.descriptions, &model).is_none() {
+            continue;
+        }
+        let xml = composition::compose(&layout.descriptions, &model)?;
+        let target = layout.description(&model);
+        std::fs::write(&target, xml).map_err(|e| format!("{}: {e}", target.display()))?;
+        written.push(target);
+    }
+    Ok(written)
+}
+
+/// A library binary and where it goes in an archive: `binaries/<folder>/<id>.<extension>`.
+struct Binary {
+    folder: &'static str,
+    extension: &'static str,
+    bytes: Vec<u8>,
+}
+
+fn package(
+    layout: &Layout,
+    workspace: &Path,
+    platforms: &[Platform],
+    out: &Path,
+) -> Result<Vec<PathBuf>, String> {
     let target = std::env::var_os("CARGO_TARGET_DIR")
         .map(PathBuf::from)
-        .unwrap_or_else(|| root.join("target"));
+        .unwrap_or_else(|| workspace.join("target"));
     let read = |path: &Path| std::fs::read(path).map_err(|e| format!("{}: {e}", path.display()));
     let mut fmi2_binaries = Vec::new();
     let mut fmi3_binaries = Vec::new();
-    for library in platforms::build(&platforms, &root, &target)? {
+    for library in platforms::build(platforms, layout, &target)? {
         let extension = library.platform.extension();
         fmi2_binaries.push(Binary {
             folder: library.platform.folder(),
@@ -119,36 +164,121 @@ fn run() -> Result<Vec<PathBuf>, String> {
     }
     let fmi3_out = out.join("fmi3");
     std::fs::create_dir_all(&fmi3_out).map_err(|e| format!("{}: {e}", fmi3_out.display()))?;
-    let mut archives = Vec::new();
-    for description in files_with_extension(&root.join("modelDescription"), "xml")? {
+    let mut written = Vec::new();
+    for model in layout.models()? {
+        let description = layout.description(&model);
         let in_file = |e: String| format!("{}: {e}", description.display());
         let fmi2_xml = std::fs::read_to_string(&description).map_err(|e| in_file(e.to_string()))?;
         let fmi3_xml = fmi_description::fmi3_description(&fmi2_xml).map_err(in_file)?;
         for (directory, xml, binaries) in [
-            (&out, &fmi2_xml, &fmi2_binaries),
-            (&fmi3_out, &fmi3_xml, &fmi3_binaries),
+            (out, &fmi2_xml, &fmi2_binaries),
+            (fmi3_out.as_path(), &fmi3_xml, &fmi3_binaries),
         ] {
-            let model = documentation::ModelPage::from_xml(xml, &root).map_err(in_file)?;
-            let archive = directory.join(format!("{}.fmu", model.identifier));
-            write_archive(&archive, xml, binaries, &model)?;
-            archives.push(archive);
+            let page = documentation::ModelPage::from_xml(xml, layout).map_err(in_file)?;
+            let archive = directory.join(format!("{}.fmu", page.identifier));
+            write_archive(&archive, xml, binaries, &page)?;
+            written.push(archive);
         }
     }
-    Ok(archives)
+    written.extend(write_ssps(layout, out, None, &[])?);
+    Ok(written)
 }
 
-/// A library binary and where it goes in an archive: `binaries/<folder>/<id>.<extension>`.
-struct Binary {
-    folder: &'static str,
-    extension: &'static str,
-    bytes: Vec<u8>,
+/// The SSP of every composition, from the FMI 2.0 archives in `dist`; `target` replaces the
+/// default path `<dist>/<model>.ssp`, and `settings` (`component.name=value`) the topology's
+/// default parameter sets.
+fn write_ssps(
+    layout: &Layout,
+    dist: &Path,
+    target: Option<PathBuf>,
+    settings: &[String],
+) -> Result<Vec<PathBuf>, String> {
+    let mut written = Vec::new();
+    for model in layout.models()? {
+        let Some(topology) = Topology::of(&layout.descriptions, &model) else {
+            continue;
+        };
+        let topology = topology?;
+        let descriptions = topology
+            .components
+            .iter()
+            .map(|c| {
+                let path = layout.description(&c.model);
+                let xml = std::fs::read_to_string(&path)
+                    .map_err(|e| format!("{}: {e}", path.display()))?;
+                fmi_description::parse(&xml).map_err(|e| format!("{}: {e}", path.display()))
+            })
+            .collect::<Result<Vec<_>, String>>()?;
+        let archives: Vec<PathBuf> = topology
+            .components
+            .iter()
+            .map(|c| dist.join(format!("{}.fmu", c.model)))
+            .collect();
+        let components: Vec<ssp::Component> = topology
+            .components
+            .iter()
+            .zip(&descriptions)
+            .zip(&archives)
+            .map(|((c, description), archive)| ssp::Component {
+                name: &c.name,
+                description,
+                archive,
+            })
+            .collect();
+        let parameters = if settings.is_empty() {
+            ssp::default_parameters(&topology)
+        } else {
+            parsed_settings(settings)?
+        };
+        let path = target
+            .clone()
+            .unwrap_or_else(|| dist.join(format!("{model}.ssp")));
+        ssp::write(&path, &topology, &components, &parameters)?;
+        written.push(path);
+    }
+    Ok(written)
+}
+
+fn rewrite_ssp(
+    layout: &Layout,
+    dist: &Path,
+    out: Option<PathBuf>,
+    settings: &[String],
+) -> Result<Vec<PathBuf>, String> {
+    let written = write_ssps(layout, dist, out, settings)?;
+    if written.is_empty() {
+        return Err(format!(
+            "{} has no composition, so no SSP",
+            layout.root.display()
+        ));
+    }
+    Ok(written)
+}
+
+/// `component.name=value` settings, by component; the value's type is the variable's, which
+/// the SSP writer checks.
+fn parsed_settings(settings: &[String]) -> Result<ssp::Parameters, String> {
+    let mut parameters = ssp::Parameters::new();
+    for setting in settings {
+        let invalid = || format!("--set {setting}: expected COMPONENT.NAME=VALUE");
+        let (target, value) = setting.split_once('=').ok_or_else(invalid)?;
+        let (component, name) = target.split_once('.').ok_or_else(invalid)?;
+        if component.is_empty() || name.is_empty() || value.is_empty() {
+            return Err(invalid());
+        }
+        parameters
+            .entry(component.to_owned())
+            .or_default()
+            .push((name.to_owned(), toml::Value::String(value.to_owned())));
+    }
+    Ok(parameters)
 }
 
 fn write_archive(
     archive: &Path,
     xml: &str,
     binaries: &[Binary],
-    model: &documentation::ModelPage,
+    page: &documentation::ModelPage,
 ) -> Result<(), String> {
     let fail = |e: &dyn std::fmt::Display| format!("{}: {e}", archive.display());
     let file = std::fs::File::create(archive).map_err(|e| fail(&e))?;
@@ -158,13 +288,13 @@ fn write_archive(
         .compression_method(CompressionMethod::Deflated)
         .last_modified_time(DateTime::default())
         .unix_permissions(0o644);
-    let html = model.html();
+    let html = page.html();
     let mut entries: Vec<(String, &[u8])> = vec![("modelDescription.xml".into(), xml.as_bytes())];
     for binary in binaries {
         entries.push((
             format!(
                 "binaries/{}/{}.{}",
-                binary.folder, model.identifier, binary.extension
+                binary.folder, page.identifier, binary.extension
             ),
             &binary.bytes,
         ));

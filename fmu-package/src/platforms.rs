@@ -1,5 +1,5 @@
-//! The platforms every archive carries, and how the one library is built for each from this
-//! x86_64 Linux machine with packages from Debian, PyPI and the crate registry only
+//! The platforms every archive carries, and how a crate's one library is built for each from
+//! this x86_64 Linux machine with packages from Debian, PyPI and the crate registry only
 //! (`scripts/lib.sh` installs them):
 //!
 //! - `linux64`: cargo-zigbuild (PyPI, with zig from the `ziglang` wheel) against glibc 2.17;
@@ -14,6 +14,7 @@
 //! The standard library for Windows and macOS is not in this toolchain, and no other toolchain
 //! can be fetched here: Debian ships its sources, so it is built with the crate.
 
+use fmi_description::Layout;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -105,18 +106,20 @@ pub struct Built {
     pub fmi3: Vec<(&'static str, PathBuf)>,
 }
 
-/// Builds the library for each of `platforms`, in their order.
+/// Builds the library of the crate `layout` lays out for each of `platforms`, in their order.
 /// The targets that build std from source share one cargo run, so that its host-side work
 /// is done once and the targets' builds fill both cores between them.
-pub fn build(platforms: &[Platform], root: &Path, target: &Path) -> Result<Vec<Built>, String> {
+pub fn build(platforms: &[Platform], layout: &Layout, target: &Path) -> Result<Vec<Built>, String> {
     let target = target.join("platforms");
+    let library = &layout.library;
+    let dylib = format!("lib{library}.dylib");
     let triples: Vec<&str> = platforms
         .iter()
         .flat_map(|p| p.std_from_source_targets().iter().copied())
         .collect();
     let from_source = target.join("std-from-source");
     if !triples.is_empty() {
-        let mut command = cargo(root, "build", &triples, &from_source);
+        let mut command = cargo(layout, "build", &triples, &from_source);
         command
             .env("RUSTC", DEBIAN_RUSTC)
             // -Zbuild-std is unstable; the stable compiler accepts it with this switch
@@ -137,8 +140,10 @@ pub fn build(platforms: &[Platform], root: &Path, target: &Path) -> Result<Vec<B
                 );
                 command.env(format!("{variable}_LINKER"), &linker).env(
                     format!("{variable}_RUSTFLAGS"),
-                    "-C linker-flavor=ld64.lld -C link-args=-install_name \
-                     -C link-args=@rpath/libsmc_fmu.dylib",
+                    format!(
+                        "-C linker-flavor=ld64.lld -C link-args=-install_name \
+                         -C link-args=@rpath/{dylib}"
+                    ),
                 );
             }
         }
@@ -156,28 +161,31 @@ pub fn build(platforms: &[Platform], root: &Path, target: &Path) -> Result<Vec<B
                 let linux = target.join("linux64");
                 let triple = "x86_64-unknown-linux-gnu";
                 let mut command = cargo(
-                    root,
+                    layout,
                     "zigbuild",
                     &[&format!("{triple}.{GLIBC_FLOOR}")],
                     &linux,
                 );
                 run(&mut command, "linux64 (cargo zigbuild)")?;
-                one(triple, built(&linux, triple, "libsmc_fmu.so")?)
+                one(triple, built(&linux, triple, &format!("lib{library}.so"))?)
             }
             Platform::Win64 => {
                 let triple = "x86_64-pc-windows-gnu";
-                one(triple, built(&from_source, triple, "smc_fmu.dll")?)
+                one(
+                    triple,
+                    built(&from_source, triple, &format!("{library}.dll"))?,
+                )
             }
             Platform::Darwin64 => {
                 let slices = platform
                     .std_from_source_targets()
                     .iter()
                     .map(|&triple| {
-                        built(&from_source, triple, "libsmc_fmu.dylib")
+                        built(&from_source, triple, &dylib)
                             .map(|slice| (Platform::fmi3_folder(triple), slice))
                     })
                     .collect::<Result<Vec<_>, _>>()?;
-                let universal = target.join("libsmc_fmu.dylib");
+                let universal = target.join(&dylib);
                 let mut lipo = Command::new(LLVM_LIPO);
                 lipo.arg("-create")
                     .arg("-output")
@@ -196,13 +204,19 @@ pub fn build(platforms: &[Platform], root: &Path, target: &Path) -> Result<Vec<B
     Ok(built_libraries)
 }
 
-fn cargo(root: &Path, subcommand: &str, triples: &[&str], target: &Path) -> Command {
+fn cargo(layout: &Layout, subcommand: &str, triples: &[&str], target: &Path) -> Command {
     let mut command = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()));
-    command.current_dir(root);
+    command.current_dir(&layout.root);
     for variable in FOREIGN_SETTINGS {
         command.env_remove(variable);
     }
-    command.args([subcommand, "--release", "--package", "smc-fmu", "--lib"]);
+    command.args([
+        subcommand,
+        "--release",
+        "--package",
+        &layout.package,
+        "--lib",
+    ]);
     for triple in triples {
         command.args(["--target", triple]);
     }

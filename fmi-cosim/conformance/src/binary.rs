@@ -165,25 +165,47 @@ functions! {
     }
 }
 
-/// One loaded binary and the functions of both standards in it.
+/// One loaded binary and the functions of each standard it exports: this layer's binaries
+/// export both, other FMUs often one.
 pub struct Binary {
     pub path: PathBuf,
-    pub fmi2: Fmi2Functions,
-    pub fmi3: Fmi3Functions,
+    pub fmi2: Option<Fmi2Functions>,
+    pub fmi3: Option<Fmi3Functions>,
     // last, so that the tables go before the library is unloaded
     _library: Library,
 }
 
 impl Binary {
+    /// The binary at `path`, with every function of each standard it exports whole.
     pub fn load(path: &Path) -> Result<Binary, String> {
-        // SAFETY: loading runs the library's initializers; an FMU's are Rust's and its own.
-        let library = unsafe { Library::new(path) }.map_err(|e| format!("{}: {e}", path.display()))?;
-        let shown = |e: String| format!("{}: {e}", path.display());
+        // SAFETY: loading runs the library's initializers; an FMU's are its own and its
+        // language runtime's.
+        let library =
+            unsafe { Library::new(path) }.map_err(|e| format!("{}: {e}", path.display()))?;
+        let (fmi2, fmi3) = (Fmi2Functions::load(&library), Fmi3Functions::load(&library));
+        if let (Err(two), Err(three)) = (&fmi2, &fmi3) {
+            return Err(format!(
+                "{}: exports neither standard's functions ({two}; {three})",
+                path.display()
+            ));
+        }
         Ok(Binary {
             path: path.to_path_buf(),
-            fmi2: Fmi2Functions::load(&library).map_err(shown)?,
-            fmi3: Fmi3Functions::load(&library).map_err(shown)?,
+            fmi2: fmi2.ok(),
+            fmi3: fmi3.ok(),
             _library: library,
         })
+    }
+
+    pub fn fmi2(&self) -> &Fmi2Functions {
+        self.fmi2
+            .as_ref()
+            .unwrap_or_else(|| panic!("{} exports no FMI 2.0 functions", self.path.display()))
+    }
+
+    pub fn fmi3(&self) -> &Fmi3Functions {
+        self.fmi3
+            .as_ref()
+            .unwrap_or_else(|| panic!("{} exports no FMI 3.0 functions", self.path.display()))
     }
 }

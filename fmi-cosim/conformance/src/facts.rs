@@ -80,7 +80,10 @@ fn number(name: &str, value: &toml::Value) -> Result<f64, String> {
         toml::Value::Float(number) => Ok(*number),
         toml::Value::Integer(number) => Ok(*number as f64),
         toml::Value::Boolean(flag) => Ok(f64::from(u8::from(*flag))),
-        other => Err(format!("{name}: a {} is not a number or a Boolean", other.type_str())),
+        other => Err(format!(
+            "{name}: a {} is not a number or a Boolean",
+            other.type_str()
+        )),
     }
 }
 
@@ -103,7 +106,9 @@ impl Facts {
         for table in &file.invalid {
             let set = settings(table).map_err(shown)?;
             let [(name, value)] = set.as_slice() else {
-                return Err(shown("each entry of invalid sets one value; use invalid_together".into()));
+                return Err(shown(
+                    "each entry of invalid sets one value; use invalid_together".into(),
+                ));
             };
             let named = format!("{name} = {value:?}");
             invalid.push(Refusal { set, named });
@@ -119,7 +124,10 @@ impl Facts {
             .iter()
             .map(|refused| {
                 Ok(Refusal {
-                    set: vec![(refused.input.clone(), number(&refused.input, &refused.value)?)],
+                    set: vec![(
+                        refused.input.clone(),
+                        number(&refused.input, &refused.value)?,
+                    )],
                     named: refused.named.clone(),
                 })
             })

@@ -1,8 +1,13 @@
 //! The host: it calls a loaded binary's C functions as a C importer would, with a logger that
 //! records every line, and drives instances of either standard through one interface.
 
-// The host side: its unsafe blocks call the C ABI with arguments it owns.
-#![allow(unsafe_code, clippy::undocumented_unsafe_blocks)]
+// The host side: its unsafe blocks call the C ABI with arguments it owns, or with the raw
+// pointers a group hands it on purpose, which the FMU must survive.
+#![allow(
+    unsafe_code,
+    clippy::undocumented_unsafe_blocks,
+    clippy::not_unsafe_ptr_arg_deref
+)]
 
 use crate::binary::{Binary, Fmi2Functions, Fmi3Functions};
 use crate::subject::Model;
@@ -156,11 +161,11 @@ impl Host {
     }
 
     pub fn fmi2(&self) -> &Fmi2Functions {
-        &self.binary.fmi2
+        self.binary.fmi2()
     }
 
     pub fn fmi3(&self) -> &Fmi3Functions {
-        &self.binary.fmi3
+        self.binary.fmi3()
     }
 
     pub fn callbacks(&self) -> *const fmi2CallbackFunctions {
@@ -253,7 +258,12 @@ impl Host {
         }
     }
 
-    pub fn instantiate<'h>(&'h self, standard: Standard, model: &Model, name: &str) -> Instance<'h> {
+    pub fn instantiate<'h>(
+        &'h self,
+        standard: Standard,
+        model: &Model,
+        name: &str,
+    ) -> Instance<'h> {
         let component = self.instantiate_raw(standard, Some(name), model.token(standard), false);
         assert!(
             !component.is_null(),
@@ -415,7 +425,9 @@ impl Instance<'_> {
         let vr = self.vr(name);
         let mut value = f64::NAN;
         let status = match self.standard {
-            Standard::Fmi2 => unsafe { (self.f2().fmi2GetReal)(self.component, &vr, 1, &mut value) },
+            Standard::Fmi2 => unsafe {
+                (self.f2().fmi2GetReal)(self.component, &vr, 1, &mut value)
+            },
             Standard::Fmi3 => unsafe {
                 (self.f3().fmi3GetFloat64)(self.component, &vr, 1, &mut value, 1)
             },
@@ -438,7 +450,8 @@ impl Instance<'_> {
             },
             Standard::Fmi3 if self.enumerations().contains(name) => {
                 let mut wide = 0i64;
-                let status = unsafe { (self.f3().fmi3GetInt64)(self.component, &vr, 1, &mut wide, 1) };
+                let status =
+                    unsafe { (self.f3().fmi3GetInt64)(self.component, &vr, 1, &mut wide, 1) };
                 value = i32::try_from(wide).unwrap_or(i32::MIN);
                 status
             }
@@ -454,7 +467,8 @@ impl Instance<'_> {
         match self.standard {
             Standard::Fmi2 => {
                 let mut value = 0;
-                let status = unsafe { (self.f2().fmi2GetBoolean)(self.component, &vr, 1, &mut value) };
+                let status =
+                    unsafe { (self.f2().fmi2GetBoolean)(self.component, &vr, 1, &mut value) };
                 (status, value != 0)
             }
             Standard::Fmi3 => {
@@ -483,7 +497,10 @@ impl Instance<'_> {
                         &mut last,
                     )
                 };
-                assert!(!event && !terminate && !early, "a synchronous step to the end");
+                assert!(
+                    !event && !terminate && !early,
+                    "a synchronous step to the end"
+                );
                 if status == OK {
                     assert_eq!(last, t + h, "lastSuccessfulTime");
                 }
@@ -508,7 +525,12 @@ impl Instance<'_> {
 
     pub fn get_state(&self) -> *mut c_void {
         let mut state = null_mut();
-        assert_eq!(self.get_state_into(&mut state), OK, "{:?}", self.host.lines());
+        assert_eq!(
+            self.get_state_into(&mut state),
+            OK,
+            "{:?}",
+            self.host.lines()
+        );
         state
     }
 

@@ -28,7 +28,9 @@ impl Model {
     pub fn new(fmi2: Description, fmi3: Description, facts: Facts) -> Result<Model, String> {
         let identifier = fmi2.co_simulation.model_identifier.clone();
         if fmi2.fmi_version != FmiVersion::Fmi2 || fmi3.fmi_version != FmiVersion::Fmi3 {
-            return Err(format!("{identifier}: an FMI 2.0 and an FMI 3.0 description are needed"));
+            return Err(format!(
+                "{identifier}: an FMI 2.0 and an FMI 3.0 description are needed"
+            ));
         }
         if fmi3.co_simulation.model_identifier != identifier {
             return Err(format!(
@@ -41,7 +43,11 @@ impl Model {
             .iter()
             .map(|v| (v.name.clone(), v.value_reference))
             .collect();
-        let kinds = fmi2.variables.iter().map(|v| (v.name.clone(), v.kind)).collect();
+        let kinds = fmi2
+            .variables
+            .iter()
+            .map(|v| (v.name.clone(), v.kind))
+            .collect();
         let enumerations = fmi2
             .variables
             .iter()
@@ -179,7 +185,9 @@ pub struct Subject {
 /// lives in `target/<profile>/deps`, and the library in that folder or its parent.
 fn built_library(library: &str) -> Result<PathBuf, String> {
     let executable = std::env::current_exe().map_err(|e| e.to_string())?;
-    let deps = executable.parent().ok_or("no folder of the test executable")?;
+    let deps = executable
+        .parent()
+        .ok_or("no folder of the test executable")?;
     let file = format!(
         "{}{library}{}",
         std::env::consts::DLL_PREFIX,
@@ -246,7 +254,9 @@ impl Subject {
                 }
             }
             let facts = match layout {
-                Some(layout) => Facts::read(&layout.facts_file(&fmi2.co_simulation.model_identifier))?,
+                Some(layout) => {
+                    Facts::read(&layout.facts_file(&fmi2.co_simulation.model_identifier))?
+                }
                 None => Facts::default(),
             };
             models.push(Model::new(fmi2, fmi3, facts)?);

@@ -4,6 +4,9 @@
 use crate::instance::Instance;
 use crate::logging::LogSink;
 
+/// How an instance is made: from the sink its log lines go to and the host's `loggingOn`.
+pub type Constructor<I> = fn(Box<dyn LogSink>, bool) -> I;
+
 /// The models one binary exports, as seen by one standard's instantiate function: which token
 /// picks which model. [`export_fmus!`] implements it for the instance enum it declares.
 ///
@@ -12,7 +15,7 @@ pub trait Exports: Instance + Sized {
     /// How to make an instance of the model whose token (the FMI 2.0 GUID or the FMI 3.0
     /// instantiationToken) is `token`, if one has it; the instance logs to the sink it is
     /// given.
-    fn constructor(token: &str) -> Option<fn(Box<dyn LogSink>, bool) -> Self>;
+    fn constructor(token: &str) -> Option<Constructor<Self>>;
     /// The models and their tokens, for the message when no token matches.
     fn describe() -> String;
 }
@@ -48,9 +51,7 @@ macro_rules! export_fmus {
         }
 
         impl<S: $crate::Standard> $crate::Exports for AnyInstance<S> {
-            fn constructor(
-                token: &str,
-            ) -> Option<fn(Box<dyn $crate::LogSink>, bool) -> Self> {
+            fn constructor(token: &str) -> Option<$crate::abi::Constructor<Self>> {
                 $(
                     if token == <S as $crate::Standard>::token::<$model>() {
                         return Some(|sink, logging_on| {

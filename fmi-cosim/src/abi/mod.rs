@@ -25,7 +25,7 @@ mod logger;
 mod pointers;
 mod shared;
 
-pub use exports::Exports;
+pub use exports::{Constructor, Exports};
 pub use logger::Logger;
 
 use crate::instance::Instance;

@@ -2,8 +2,8 @@
 //! debug-logging switch and the six FMU-state functions. Each takes the C function's name
 //! for its messages.
 
-use super::pointers::{getter_arrays, input_slice, output_slice, setter_arrays, text};
 use super::exports::Exports;
+use super::pointers::{getter_arrays, input_slice, output_slice, setter_arrays, text};
 use super::{guarded, trace, CStatus, Component, Logger};
 use crate::fmu_state::FmuState;
 use crate::instance::Instance;

@@ -2,11 +2,11 @@
 //! the description checked; the master's every-step calls take a fast path.
 
 use super::ModelInstance;
-use crate::parameters;
 use crate::model::Model;
+use crate::parameters;
 use crate::standard::{Call, Phase, Standard};
-use crate::variables::{Causality, Variability, Variable, VariableInfo, VariableValue};
 use crate::status::Status;
+use crate::variables::{Causality, Variability, Variable, VariableInfo, VariableValue};
 
 /// How a standard passes Booleans: FMI 2.0 as `int`, FMI 3.0 as C's one-byte `bool`, read
 /// as a byte so that a host's stray value is a `true` rather than undefined behaviour.

@@ -1,13 +1,14 @@
 //! `documentation/index.html` of an archive. Every table, list, name and number on it that
 //! states the interface is generated from the archive's own model description (FMI 2.0 or
-//! 3.0), so that it can never disagree with the interface it documents. Around those, the
-//! model's hand-written account of what it computes comes from `fmu-package/doc/`:
+//! 3.0, read by `fmi-description`), so that it can never disagree with the interface it
+//! documents. Around those, the model's hand-written account of what it computes comes from
+//! the crate's pages (see `fmi_description::Layout`, `docs/models/` here):
 //!
 //! - `<model>.html`: the model's equations and semantics, shown on its own page and, under the
 //!   component's name, on the page of every composition that contains it;
 //! - `<model>.use.html` (optional): how to use the archive on its own, shown on its page only.
 //!
-//! A composition (`modelDescription/<model>.toml`, see `composition.rs`) also gets its
+//! A composition (its topology, `<model>.toml`, see `composition.rs`) also gets its
 //! components, connections and internal step from that file.
 //!
 //! In a fragment, `{{name}}` is a variable of the model, `{{name=value}}` a value of it (an
@@ -17,14 +18,10 @@
 //! leaving a page that is wrong. A composition's own fragment places the generated account of
 //! its components and connections with `{{composition}}`.
 
-use roxmltree::Node;
-use serde::Deserialize;
+use fmi_description::{Description, FmiVersion, Kind, Layout, Topology};
 use std::collections::HashMap;
 use std::fmt::Write as _;
 use std::path::Path;
-
-/// The paper every model of the project implements a part of.
-const PAPER: &str = "Sliding Mode Switching Control of Manipulators Based on Disturbance Observer";
 
 pub struct ModelPage {
     pub identifier: String,
@@ -39,7 +36,9 @@ pub struct ModelPage {
     enumerations: Vec<Enumeration>,
     categories: Vec<[String; 2]>,
     interface: Interface,
-    project: Project,
+    /// The crate's package and version, and the work its models implement.
+    project: (String, String),
+    reference: Option<String>,
     /// The model's own sections, generated and hand-written, ready to insert.
     account: String,
 }
@@ -49,23 +48,6 @@ struct Enumeration {
     description: String,
     /// name, value, description
     items: Vec<[String; 3]>,
-}
-
-/// A type definition: its name, its description and the element that holds its attributes
-/// and items (FMI 2.0 nests that element in a `SimpleType`, FMI 3.0 does not).
-struct TypeDefinition<'a, 'input> {
-    name: &'a str,
-    description: &'a str,
-    kind: Node<'a, 'input>,
-}
-
-impl TypeDefinition<'_, '_> {
-    fn is_enumeration(&self) -> bool {
-        matches!(
-            self.kind.tag_name().name(),
-            "Enumeration" | "EnumerationType"
-        )
-    }
 }
 
 /// What a fragment may refer to: the variables of a description, in order, with what it takes
@@ -97,31 +79,6 @@ impl Interface {
     }
 }
 
-#[derive(Deserialize)]
-struct Manifest {
-    package: Project,
-}
-
-#[derive(Deserialize)]
-struct Project {
-    name: String,
-    version: String,
-}
-
-/// The part of `modelDescription/<model>.toml` the page shows (`composition.rs` reads all).
-#[derive(Deserialize)]
-struct Topology {
-    fixed_step: f64,
-    connections: Vec<[String; 2]>,
-    components: Vec<ComponentSpec>,
-}
-
-#[derive(Deserialize)]
-struct ComponentSpec {
-    name: String,
-    model: String,
-}
-
 struct Component {
     name: String,
     model: String,
@@ -138,31 +95,22 @@ fn read(path: &Path) -> Result<String, String> {
     std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))
 }
 
-/// Where the hand-written fragments are.
-fn doc_directory() -> &'static Path {
-    Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/doc"))
-}
-
 impl ModelPage {
-    /// The page of the model that `xml` describes; `root` is the workspace, which holds the
-    /// project's `Cargo.toml` and `modelDescription/` (for a composition's topology and its
-    /// components' descriptions).
-    pub fn from_xml(xml: &str, root: &Path) -> Result<ModelPage, String> {
+    /// The page of the model that `xml` describes, a model of the crate `layout` lays out
+    /// (its package, its pages, and for a composition its topology and its components'
+    /// descriptions).
+    pub fn from_xml(xml: &str, layout: &Layout) -> Result<ModelPage, String> {
         let Parsed { mut page, fmi3 } = parse(xml)?;
-        let manifest: Manifest = toml::from_str(&read(&root.join("Cargo.toml"))?)
-            .map_err(|e| format!("Cargo.toml: {e}"))?;
-        page.project = manifest.package;
-        let descriptions = root.join("modelDescription");
-        let topology_path = descriptions.join(format!("{}.toml", page.identifier));
+        page.project = (layout.package.clone(), layout.version.clone());
+        page.reference = layout.reference.clone();
         let mut account = String::new();
-        if topology_path.is_file() {
-            let topology: Topology = toml::from_str(&read(&topology_path)?)
-                .map_err(|e| format!("{}: {e}", topology_path.display()))?;
+        if let Some(topology) = Topology::of(&layout.descriptions, &page.identifier) {
+            let topology = topology?;
             let components = topology
                 .components
                 .iter()
                 .map(|spec| {
-                    let fmi2 = read(&descriptions.join(format!("{}.xml", spec.model)))?;
+                    let fmi2 = read(&layout.description(&spec.model))?;
                     let xml = if fmi3 {
                         fmi_description::fmi3_description(&fmi2)?
                     } else {
@@ -182,7 +130,7 @@ impl ModelPage {
                 page: &page.interface,
                 composition: Some(&generated),
             };
-            let own = fragment(&scope, "html")?;
+            let own = fragment(layout, &scope, "html")?;
             if !own.contains(&generated) {
                 return Err(format!(
                     "{}.html: no {{{{composition}}}}, where the generated composition goes",
@@ -203,6 +151,7 @@ impl ModelPage {
                     identifier = escape(&page.identifier),
                 );
                 let embedded = fragment(
+                    layout,
                     &Scope {
                         names: &component.interface,
                         prefix: Some(&component.name),
@@ -220,10 +169,9 @@ impl ModelPage {
                 page: &page.interface,
                 composition: None,
             };
-            account.push_str(&fragment(&scope, "html")?);
-            let usage = doc_directory().join(format!("{}.use.html", page.identifier));
-            if usage.is_file() {
-                account.push_str(&fragment(&scope, "use.html")?);
+            account.push_str(&fragment(layout, &scope, "html")?);
+            if layout.page(&page.identifier, "use.html").is_file() {
+                account.push_str(&fragment(layout, &scope, "use.html")?);
             }
         }
         page.account = account;
@@ -237,16 +185,22 @@ impl ModelPage {
         let _ = write!(
             body,
             "<h2>Source and reference</h2>\n<p>This FMU is part of the project {project}, \
-             version {version}, which builds {identifier} and the other models of the paper \
-             from one library, as FMI 2.0 and FMI 3.0 co-simulation archives. The project's \
-             README, in its source, has the rest: how to build and test the archives, the \
-             paper's scenarios and their results, the importers it is tested with, and its \
-             numerical and error semantics.</p>\n<p id=\"reference\">The paper: <cite>{PAPER}\
-             </cite>. Equation numbers on this page are the paper's.</p>\n",
-            project = escape(&self.project.name),
-            version = escape(&self.project.version),
+             version {version}, which builds {identifier} and its other models from one \
+             library, as FMI 2.0 and FMI 3.0 co-simulation archives. The project's README, in \
+             its source, has the rest: how to build and test the archives, the importers it is \
+             tested with, and its numerical and error semantics.</p>\n",
+            project = escape(&self.project.0),
+            version = escape(&self.project.1),
             identifier = escape(&self.identifier),
         );
+        if let Some(reference) = &self.reference {
+            let _ = writeln!(
+                body,
+                "<p id=\"reference\">The models implement <cite>{}</cite>; equation numbers \
+                 on this page are its.</p>",
+                escape(reference)
+            );
+        }
         let (body, contents) = numbered_sections(&body);
         format!(
             r#"<!DOCTYPE html>
@@ -277,8 +231,8 @@ nav li{{margin:0}}
             identifier = escape(&self.identifier),
             identity_name = self.identity.0,
             identity = escape(&self.identity.1),
-            project = escape(&self.project.name),
-            project_version = escape(&self.project.version),
+            project = escape(&self.project.0),
+            project_version = escape(&self.project.1),
         )
     }
 
@@ -388,133 +342,113 @@ nav li{{margin:0}}
 }
 
 fn parse(xml: &str) -> Result<Parsed, String> {
-    let doc = roxmltree::Document::parse(xml).map_err(|e| e.to_string())?;
-    let root = doc.root_element();
-    let attr = |name: &str| root.attribute(name).unwrap_or_default().to_owned();
-    let fmi_version = attr("fmiVersion");
-    let fmi3 = fmi_version.starts_with("3.");
-    let section = |name: &str| root.children().find(|n| n.has_tag_name(name));
-    let co_simulation = section("CoSimulation").ok_or("no CoSimulation")?;
-    let identifier = co_simulation
-        .attribute("modelIdentifier")
-        .ok_or("no CoSimulation/@modelIdentifier")?
-        .to_owned();
-    // (what it is, FMI 2.0 attribute, FMI 3.0 attribute)
+    let description = fmi_description::parse(xml)?;
+    let version = description.fmi_version;
+    let fmi3 = version == FmiVersion::Fmi3;
+    let capabilities = &description.co_simulation;
     let capabilities = [
         (
             "variable communication step size",
-            "canHandleVariableCommunicationStepSize",
-            "canHandleVariableCommunicationStepSize",
+            capabilities.can_handle_variable_communication_step_size,
         ),
         (
             "getting and setting the FMU state",
-            "canGetAndSetFMUstate",
-            "canGetAndSetFMUState",
+            capabilities.can_get_and_set_fmu_state,
         ),
         (
             "serializing the FMU state",
-            "canSerializeFMUstate",
-            "canSerializeFMUState",
+            capabilities.can_serialize_fmu_state,
         ),
-    ]
-    .map(|(capability, fmi2_name, fmi3_name)| {
-        let name = if fmi3 { fmi3_name } else { fmi2_name };
-        let value = co_simulation.attribute(name);
-        (capability, matches!(value, Some("true" | "1")))
-    });
-    let default_experiment = section("DefaultExperiment");
-    let experiment = default_experiment
-        .map(|n| {
-            n.attributes()
-                .map(|a| format!("{} = {}", a.name(), a.value()))
+    ];
+    let experiment = description
+        .default_experiment
+        .as_ref()
+        .map(|e| {
+            e.present()
+                .iter()
+                .map(|(name, value)| format!("{name} = {value}"))
                 .collect::<Vec<_>>()
                 .join(", ")
         })
         .unwrap_or_default();
-    let types: Vec<TypeDefinition> = section("TypeDefinitions")
-        .map(|definitions| {
-            definitions
-                .children()
-                .filter(Node::is_element)
-                .map(|definition| TypeDefinition {
-                    name: definition.attribute("name").unwrap_or_default(),
-                    description: definition.attribute("description").unwrap_or_default(),
-                    kind: if fmi3 {
-                        Some(definition)
-                    } else {
-                        definition.children().find(Node::is_element)
-                    }
-                    .unwrap_or(definition),
-                })
-                .collect()
-        })
-        .unwrap_or_default();
-    let declared: HashMap<&str, &TypeDefinition> = types.iter().map(|t| (t.name, t)).collect();
-    let mut variables = Vec::new();
-    let mut interface_variables = Vec::new();
-    for variable in section("ModelVariables")
-        .ok_or("no ModelVariables")?
-        .children()
-        .filter(Node::is_element)
-    {
-        // FMI 2.0 puts the type's attributes on a child of the ScalarVariable
-        let typed = if fmi3 {
-            Some(variable)
-        } else {
-            variable.children().find(Node::is_element)
-        }
-        .ok_or_else(|| format!("variable {:?} has no type", variable.attribute("name")))?;
-        variables.push(variable_row(variable, typed, &declared));
-        interface_variables.push(interface_variable(variable, typed, &declared));
-    }
-    let items = types
+    let variables = description
+        .variables
         .iter()
-        .filter(|t| t.is_enumeration())
-        .map(|t| {
-            let items = enumeration_items(t)
-                .map(|[name, value, _]| (name, value))
-                .collect();
-            (t.name.to_owned(), items)
+        .map(|v| variable_row(&description, v))
+        .collect();
+    let interface_variables = description
+        .variables
+        .iter()
+        .map(|v| Variable {
+            name: v.name.clone(),
+            causality: v.causality.text().to_owned(),
+            type_name: v.kind.name(version).to_owned(),
+            declared_type: v.declared_type.clone(),
+            unit: description.unit(v).unwrap_or_default().to_owned(),
+            start: v.start.clone(),
+            min: description.min(v).map(str::to_owned),
+            max: description.max(v).map(str::to_owned),
         })
         .collect();
-    let enumerations = types
-        .iter()
-        .filter(|t| t.is_enumeration())
-        .map(|t| Enumeration {
-            name: t.name.to_owned(),
-            description: t.description.to_owned(),
-            items: enumeration_items(t).collect(),
-        })
-        .collect();
-    let categories = section("LogCategories")
-        .map(|list| {
-            list.children()
-                .filter(|n| n.has_tag_name("Category"))
-                .map(|c| {
-                    ["name", "description"].map(|a| c.attribute(a).unwrap_or_default().to_owned())
-                })
-                .collect()
-        })
-        .unwrap_or_default();
-    let identity = if fmi3 {
-        ("instantiation token", attr("instantiationToken"))
-    } else {
-        ("GUID", attr("guid"))
+    let enumeration_types = || {
+        description
+            .types
+            .iter()
+            .filter(|t| t.kind == Kind::Enumeration)
     };
+    let items = enumeration_types()
+        .map(|t| {
+            let items = t
+                .items
+                .iter()
+                .map(|item| (item.name.clone(), item.value.to_string()))
+                .collect();
+            (t.name.clone(), items)
+        })
+        .collect();
+    let enumerations = enumeration_types()
+        .map(|t| Enumeration {
+            name: t.name.clone(),
+            description: t.description.clone().unwrap_or_default(),
+            items: t
+                .items
+                .iter()
+                .map(|item| {
+                    [
+                        item.name.clone(),
+                        item.value.to_string(),
+                        item.description.clone().unwrap_or_default(),
+                    ]
+                })
+                .collect(),
+        })
+        .collect();
+    let categories = description
+        .log_categories
+        .iter()
+        .map(|c| [c.name.clone(), c.description.clone().unwrap_or_default()])
+        .collect();
+    let identity = if fmi3 {
+        ("instantiation token", description.token.clone())
+    } else {
+        ("GUID", description.token.clone())
+    };
+    let identifier = description.co_simulation.model_identifier.clone();
     let interface = Interface {
         identifier: identifier.clone(),
-        step_size: default_experiment
-            .and_then(|e| e.attribute("stepSize"))
-            .map(str::to_owned),
+        step_size: description
+            .default_experiment
+            .as_ref()
+            .and_then(|e| e.step_size.clone()),
         variables: interface_variables,
         items,
     };
     Ok(Parsed {
         page: ModelPage {
             identifier,
-            name: attr("modelName"),
-            description: attr("description"),
-            fmi_version,
+            name: description.model_name.clone(),
+            description: description.description.clone().unwrap_or_default(),
+            fmi_version: version.text().to_owned(),
             identity,
             experiment,
             capabilities,
@@ -522,121 +456,48 @@ fn parse(xml: &str) -> Result<Parsed, String> {
             enumerations,
             categories,
             interface,
-            project: Project {
-                name: String::new(),
-                version: String::new(),
-            },
+            project: (String::new(), String::new()),
+            reference: None,
             account: String::new(),
         },
         fmi3,
     })
 }
 
-/// name, value, description of each item
-fn enumeration_items<'a>(
-    definition: &'a TypeDefinition<'a, '_>,
-) -> impl Iterator<Item = [String; 3]> + 'a {
-    definition
-        .kind
-        .children()
-        .filter(|n| n.has_tag_name("Item"))
-        .map(|item| {
-            ["name", "value", "description"]
-                .map(|a| item.attribute(a).unwrap_or_default().to_owned())
-        })
-}
-
-/// An attribute of the variable's type element, or else of its declared type: a variable's
-/// own unit and bounds take precedence over its declared type's.
-fn inherited<'a>(
-    typed: Node<'a, '_>,
-    definition: Option<&&'a TypeDefinition<'a, '_>>,
-    name: &str,
-) -> Option<&'a str> {
-    typed
-        .attribute(name)
-        .or_else(|| definition.and_then(|d| d.kind.attribute(name)))
-}
-
-fn interface_variable(
-    variable: Node,
-    typed: Node,
-    declared: &HashMap<&str, &TypeDefinition>,
-) -> Variable {
-    let declared_type = typed.attribute("declaredType");
-    let definition = declared_type.and_then(|name| declared.get(name));
-    let owned = |value: Option<&str>| value.map(str::to_owned);
-    Variable {
-        name: variable.attribute("name").unwrap_or_default().to_owned(),
-        causality: variable
-            .attribute("causality")
-            .unwrap_or("local")
-            .to_owned(),
-        type_name: typed.tag_name().name().to_owned(),
-        declared_type: owned(declared_type),
-        unit: inherited(typed, definition, "unit")
-            .unwrap_or_default()
-            .to_owned(),
-        start: owned(typed.attribute("start")),
-        min: owned(inherited(typed, definition, "min")),
-        max: owned(inherited(typed, definition, "max")),
-    }
-}
-
 /// name, value reference, causality, variability, type, unit, start, range, description
-fn variable_row(
-    variable: Node,
-    typed: Node,
-    declared: &HashMap<&str, &TypeDefinition>,
-) -> [String; 9] {
-    let of = |name: &str| variable.attribute(name).unwrap_or_default().to_owned();
-    let declared_type = typed.attribute("declaredType");
-    let definition = declared_type.and_then(|name| declared.get(name));
-    let inherited = |name: &str| inherited(typed, definition, name);
-    let type_name = typed.tag_name().name();
-    let variability = variable.attribute("variability").unwrap_or(
-        if matches!(type_name, "Real" | "Float64" | "Float32") {
-            "continuous"
-        } else {
-            "discrete"
-        },
-    );
-    let shown_type = match declared_type {
-        Some(declared_type) => format!("{type_name} ({declared_type})"),
+fn variable_row(description: &Description, v: &fmi_description::Variable) -> [String; 9] {
+    let version = description.fmi_version;
+    let type_name = v.kind.name(version);
+    let shown_type = match &v.declared_type {
+        Some(declared) => format!("{type_name} ({declared})"),
         None => type_name.to_owned(),
     };
-    let start = typed.attribute("start").unwrap_or_default();
-    let start_item = definition
-        .filter(|d| d.is_enumeration())
-        .and_then(|d| {
-            d.kind
-                .children()
-                .find(|item| item.has_tag_name("Item") && item.attribute("value") == Some(start))
-        })
-        .and_then(|item| item.attribute("name"));
+    let start = v.start.clone().unwrap_or_default();
+    let start_item = description
+        .items(v)
+        .iter()
+        .find(|item| item.value.to_string() == start)
+        .map(|item| item.name.clone());
     let start = match start_item {
         Some(item) => format!("{start} ({item})"),
-        None => start.to_owned(),
+        None => start,
     };
-    let range = match (inherited("min"), inherited("max")) {
+    let range = match (description.min(v), description.max(v)) {
         (Some(min), Some(max)) => format!("{min} to {max}"),
         (Some(min), None) => format!(">= {min}"),
         (None, Some(max)) => format!("<= {max}"),
         (None, None) => String::new(),
     };
     [
-        of("name"),
-        of("valueReference"),
-        variable
-            .attribute("causality")
-            .unwrap_or("local")
-            .to_owned(),
-        variability.to_owned(),
+        v.name.clone(),
+        v.value_reference.to_string(),
+        v.causality.text().to_owned(),
+        v.variability(version).text().to_owned(),
         shown_type,
-        inherited("unit").unwrap_or_default().to_owned(),
+        description.unit(v).unwrap_or_default().to_owned(),
         start,
         range,
-        of("description"),
+        v.description.clone().unwrap_or_default(),
     ]
 }
 
@@ -757,9 +618,9 @@ fn composition(
 }
 
 /// The fragment `<model>.<extension>` of the model `scope` names, its placeholders resolved.
-fn fragment(scope: &Scope, extension: &str) -> Result<String, String> {
+fn fragment(layout: &Layout, scope: &Scope, extension: &str) -> Result<String, String> {
     let identifier = &scope.names.identifier;
-    let path = doc_directory().join(format!("{identifier}.{extension}"));
+    let path = layout.page(identifier, extension);
     let text =
         read(&path).map_err(|e| format!("{e}: the hand-written documentation of {identifier}"))?;
     let mut html = String::new();

@@ -1,17 +1,18 @@
 use super::*;
+use roxmltree::Node;
 
 const MODELS: [&str; 3] = ["SwitchedManipulator", "SmcDoController", "ClosedLoop"];
 
-fn root() -> &'static Path {
-    Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/.."))
+fn layout() -> Layout {
+    Layout::of_crate(Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/.."))).unwrap()
 }
 
 fn description(model: &str) -> String {
-    read(&root().join(format!("modelDescription/{model}.xml"))).unwrap()
+    read(&layout().description(model)).unwrap()
 }
 
 fn page(xml: &str) -> String {
-    ModelPage::from_xml(xml, root()).unwrap().html()
+    ModelPage::from_xml(xml, &layout()).unwrap().html()
 }
 
 /// (model, description, page) for every model in both FMI versions.
@@ -154,8 +155,9 @@ fn each_page_has_its_own_account_and_no_other_models() {
 
 #[test]
 fn the_closed_loop_page_shows_the_composition_of_its_topology() {
-    let topology: Topology =
-        toml::from_str(&read(&root().join("modelDescription/ClosedLoop.toml")).unwrap()).unwrap();
+    let topology = Topology::of(&layout().descriptions, "ClosedLoop")
+        .unwrap()
+        .unwrap();
     for (_, _, page) in pages().into_iter().filter(|(m, _, _)| *m == "ClosedLoop") {
         let outputs: Vec<String> = topology.connections.iter().map(|c| c[0].clone()).collect();
         let inputs: Vec<String> = topology.connections.iter().map(|c| c[1].clone()).collect();
@@ -223,15 +225,17 @@ fn pages_are_well_formed_standalone_and_link_only_within_themselves() {
 
 #[test]
 fn every_page_names_the_project_with_its_version_and_the_paper() {
-    let manifest: Manifest = toml::from_str(&read(&root().join("Cargo.toml")).unwrap()).unwrap();
-    assert_eq!(manifest.package.name, "smc-fmu");
+    let layout = layout();
+    assert_eq!(layout.package, "smc-fmu");
+    let paper = layout.reference.clone().unwrap();
+    assert!(paper.starts_with("Sliding Mode Switching Control"));
     for (model, _, page) in pages() {
         let project = format!(
             "part of the project {}, version {}",
-            manifest.package.name, manifest.package.version
+            layout.package, layout.version
         );
         assert!(page.contains(&project), "{model}");
-        assert!(page.contains(&format!("<cite>{PAPER}</cite>")), "{model}");
+        assert!(page.contains(&format!("<cite>{paper}</cite>")), "{model}");
     }
 }
 

@@ -58,17 +58,37 @@ fn inadmissible_values(cases: &mut Cases, host: &Host, model: &Model, instance: 
                 let label = format!("{input} = {value}");
                 cases.check(host, NAME, &label, status, ERROR, "not a finite number");
             }
-            assert_eq!(instance.real(input).to_bits(), before.to_bits(), "{input} kept");
+            assert_eq!(
+                instance.real(input).to_bits(),
+                before.to_bits(),
+                "{input} kept"
+            );
         }
         None => cases.skip(format!("{}: no Real input", model.identifier)),
     }
     match model.integer_input() {
         Some((input, min, max)) => {
-            let outside = [min.checked_sub(1), max.checked_add(1), Some(i32::MIN), Some(i32::MAX)];
-            for value in outside.into_iter().flatten().filter(|v| !(min..=max).contains(v)) {
+            let outside = [
+                min.checked_sub(1),
+                max.checked_add(1),
+                Some(i32::MIN),
+                Some(i32::MAX),
+            ];
+            for value in outside
+                .into_iter()
+                .flatten()
+                .filter(|v| !(min..=max).contains(v))
+            {
                 let status = instance.set_integer(input, value);
                 let label = format!("{input} = {value}");
-                cases.check(host, NAME, &label, status, ERROR, "outside its declared range");
+                cases.check(
+                    host,
+                    NAME,
+                    &label,
+                    status,
+                    ERROR,
+                    "outside its declared range",
+                );
             }
         }
         None => cases.skip(format!(
@@ -98,14 +118,35 @@ pub fn fmi2_bad_arrays(subject: &Subject, cases: &mut Cases) {
             ($function:ident, $values:expr, $null:path) => {{
                 let name = stringify!($function);
                 let status = unsafe { (f.$function)(c, null(), 1, $values) };
-                cases.check(host, NAME, &format!("{name} vr NULL"), status, ERROR, "NULL with nvr = 1");
+                cases.check(
+                    host,
+                    NAME,
+                    &format!("{name} vr NULL"),
+                    status,
+                    ERROR,
+                    "NULL with nvr = 1",
+                );
                 let status = unsafe { (f.$function)(c, vr.as_ptr(), 1, $null()) };
-                cases.check(host, NAME, &format!("{name} value NULL"), status, ERROR, "NULL with nvr = 1");
+                cases.check(
+                    host,
+                    NAME,
+                    &format!("{name} value NULL"),
+                    status,
+                    ERROR,
+                    "NULL with nvr = 1",
+                );
                 let status = unsafe { (f.$function)(c, null(), 0, $null()) };
                 cases.check(host, NAME, &format!("{name} nvr 0"), status, OK, "");
                 let status = unsafe { (f.$function)(c, unknown.as_ptr(), 1, $values) };
                 let needle = format!("{UNKNOWN} is not the value reference");
-                cases.check(host, NAME, &format!("{name} unknown vr"), status, ERROR, &needle);
+                cases.check(
+                    host,
+                    NAME,
+                    &format!("{name} unknown vr"),
+                    status,
+                    ERROR,
+                    &needle,
+                );
             }};
         }
         array_cases!(fmi2GetReal, reals.as_mut_ptr(), null_mut);
@@ -119,31 +160,74 @@ pub fn fmi2_bad_arrays(subject: &Subject, cases: &mut Cases) {
         // a valid reference of another type
         let status = unsafe { (f.fmi2GetInteger)(c, vr.as_ptr(), 1, integers.as_mut_ptr()) };
         let needle = "not the value reference of a Integer";
-        cases.check(host, NAME, "Real reference read as Integer", status, ERROR, needle);
+        cases.check(
+            host,
+            NAME,
+            "Real reference read as Integer",
+            status,
+            ERROR,
+            needle,
+        );
         frozen_variables(cases, host, model, &instance);
         inadmissible_values(cases, host, model, &instance);
         // logging: unknown categories, NULL category arrays
         let unknown_category = [c"logNothing".as_ptr()];
         let status = unsafe { (f.fmi2SetDebugLogging)(c, 1, 1, unknown_category.as_ptr()) };
-        cases.check(host, NAME, "unknown category", status, ERROR, "unknown log category");
+        cases.check(
+            host,
+            NAME,
+            "unknown category",
+            status,
+            ERROR,
+            "unknown log category",
+        );
         let status = unsafe { (f.fmi2SetDebugLogging)(c, 1, 2, null()) };
-        cases.check(host, NAME, "NULL categories", status, ERROR, "categories is NULL");
+        cases.check(
+            host,
+            NAME,
+            "NULL categories",
+            status,
+            ERROR,
+            "categories is NULL",
+        );
         // what the description declares the FMU does not provide
         let capabilities = &model.fmi2.co_simulation;
         type Unsupported = fn(&Host, *mut c_void) -> u32;
         let unsupported: [(&str, bool, Unsupported); 4] = [
-            ("directional derivative", !capabilities.provides_directional_derivatives, |h, c| unsafe {
-                (h.fmi2().fmi2GetDirectionalDerivative)(c, null(), 0, null(), 0, null(), null_mut())
-            }),
-            ("input derivatives", !capabilities.can_interpolate_inputs, |h, c| unsafe {
-                (h.fmi2().fmi2SetRealInputDerivatives)(c, null(), 0, null(), null())
-            }),
-            ("output derivatives", capabilities.max_output_derivative_order == 0, |h, c| unsafe {
-                (h.fmi2().fmi2GetRealOutputDerivatives)(c, null(), 0, null(), null_mut())
-            }),
-            ("cancel step", !capabilities.can_run_asynchronously, |h, c| unsafe {
-                (h.fmi2().fmi2CancelStep)(c)
-            }),
+            (
+                "directional derivative",
+                !capabilities.provides_directional_derivatives,
+                |h, c| unsafe {
+                    (h.fmi2().fmi2GetDirectionalDerivative)(
+                        c,
+                        null(),
+                        0,
+                        null(),
+                        0,
+                        null(),
+                        null_mut(),
+                    )
+                },
+            ),
+            (
+                "input derivatives",
+                !capabilities.can_interpolate_inputs,
+                |h, c| unsafe {
+                    (h.fmi2().fmi2SetRealInputDerivatives)(c, null(), 0, null(), null())
+                },
+            ),
+            (
+                "output derivatives",
+                capabilities.max_output_derivative_order == 0,
+                |h, c| unsafe {
+                    (h.fmi2().fmi2GetRealOutputDerivatives)(c, null(), 0, null(), null_mut())
+                },
+            ),
+            (
+                "cancel step",
+                !capabilities.can_run_asynchronously,
+                |h, c| unsafe { (h.fmi2().fmi2CancelStep)(c) },
+            ),
         ];
         for (label, declared_absent, call) in unsupported {
             if declared_absent {
@@ -156,9 +240,23 @@ pub fn fmi2_bad_arrays(subject: &Subject, cases: &mut Cases) {
         cases.check(host, NAME, "integer status", status, DISCARD, "");
         let mut pending = 0;
         let status = unsafe { (f.fmi2GetStatus)(c, 1, &mut pending) };
-        cases.check(host, NAME, "pending status as fmi2Status", status, DISCARD, "");
+        cases.check(
+            host,
+            NAME,
+            "pending status as fmi2Status",
+            status,
+            DISCARD,
+            "",
+        );
         let status = unsafe { (f.fmi2GetRealStatus)(c, 2, null_mut()) };
-        cases.check(host, NAME, "status into NULL", status, ERROR, "value is NULL");
+        cases.check(
+            host,
+            NAME,
+            "status into NULL",
+            status,
+            ERROR,
+            "value is NULL",
+        );
         // still stepping after all that
         assert_eq!(instance.step(0.0, 1e-3), OK, "{:?}", host.lines());
     });
@@ -186,14 +284,35 @@ pub fn fmi3_bad_arrays(subject: &Subject, cases: &mut Cases) {
                 let status = unsafe { (f.$function)(i, null(), 1, $values, 1) };
                 cases.check(host, "", &format!("{name} vr NULL"), status, ERROR, "NULL");
                 let status = unsafe { (f.$function)(i, vr.as_ptr(), 1, $null(), 1) };
-                cases.check(host, "", &format!("{name} values NULL"), status, ERROR, "NULL");
+                cases.check(
+                    host,
+                    "",
+                    &format!("{name} values NULL"),
+                    status,
+                    ERROR,
+                    "NULL",
+                );
                 let status = unsafe { (f.$function)(i, null(), 0, $null(), 0) };
                 cases.check(host, "", &format!("{name} nvr 0"), status, OK, "");
                 let status = unsafe { (f.$function)(i, unknown.as_ptr(), 1, $values, 1) };
                 let needle = format!("{UNKNOWN} is not the value reference");
-                cases.check(host, "", &format!("{name} unknown vr"), status, ERROR, &needle);
+                cases.check(
+                    host,
+                    "",
+                    &format!("{name} unknown vr"),
+                    status,
+                    ERROR,
+                    &needle,
+                );
                 let status = unsafe { (f.$function)(i, two.as_ptr(), 2, $values, 1) };
-                cases.check(host, "", &format!("{name} nValues 1"), status, ERROR, "nValues = 1");
+                cases.check(
+                    host,
+                    "",
+                    &format!("{name} nValues 1"),
+                    status,
+                    ERROR,
+                    "nValues = 1",
+                );
             }};
         }
         array_cases!(fmi3GetFloat64, reals.as_mut_ptr(), null_mut);
@@ -213,14 +332,18 @@ pub fn fmi3_bad_arrays(subject: &Subject, cases: &mut Cases) {
             ("Float32", |h, i, vr| unsafe {
                 (h.fmi3().fmi3GetFloat32)(i, vr, 1, null_mut(), 1)
             }),
-            ("UInt8", |h, i, vr| unsafe { (h.fmi3().fmi3SetUInt8)(i, vr, 1, null(), 1) }),
+            ("UInt8", |h, i, vr| unsafe {
+                (h.fmi3().fmi3SetUInt8)(i, vr, 1, null(), 1)
+            }),
             ("String", |h, i, vr| unsafe {
                 (h.fmi3().fmi3GetString)(i, vr, 1, null_mut(), 1)
             }),
             ("Binary", |h, i, vr| unsafe {
                 (h.fmi3().fmi3GetBinary)(i, vr, 1, null_mut(), null_mut(), 1)
             }),
-            ("Clock", |h, i, vr| unsafe { (h.fmi3().fmi3SetClock)(i, vr, 1, null()) }),
+            ("Clock", |h, i, vr| unsafe {
+                (h.fmi3().fmi3SetClock)(i, vr, 1, null())
+            }),
         ];
         for (type_name, call) in absent {
             let needle = format!("not the value reference of a {type_name}");
@@ -231,11 +354,18 @@ pub fn fmi3_bad_arrays(subject: &Subject, cases: &mut Cases) {
             Some(variable) => {
                 let name = variable.name.as_str();
                 let enumeration = [variable.value_reference];
-                let status = unsafe { (f.fmi3GetInt32)(i, enumeration.as_ptr(), 1, int32s.as_mut_ptr(), 1) };
+                let status =
+                    unsafe { (f.fmi3GetInt32)(i, enumeration.as_ptr(), 1, int32s.as_mut_ptr(), 1) };
                 cases.check(host, "", "Enumeration as Int32", status, ERROR, "Int32");
-                let status = unsafe { (f.fmi3GetInt64)(i, enumeration.as_ptr(), 1, int64s.as_mut_ptr(), 1) };
+                let status =
+                    unsafe { (f.fmi3GetInt64)(i, enumeration.as_ptr(), 1, int64s.as_mut_ptr(), 1) };
                 cases.check(host, "", "Enumeration as Int64", status, OK, "");
-                let items: Vec<i64> = model.fmi2.items(variable).iter().map(|item| item.value).collect();
+                let items: Vec<i64> = model
+                    .fmi2
+                    .items(variable)
+                    .iter()
+                    .map(|item| item.value)
+                    .collect();
                 let low = items.iter().min().copied().unwrap_or(0);
                 let high = items.iter().max().copied().unwrap_or(0);
                 for value in [low - 1, high + 1, i64::from(i32::MAX) + 1, i64::MIN] {
@@ -248,7 +378,8 @@ pub fn fmi3_bad_arrays(subject: &Subject, cases: &mut Cases) {
         // and an Int32 is no Int64
         if let Some((name, _, _)) = model.integer_input() {
             let integer = [model.vr(name)];
-            let status = unsafe { (f.fmi3GetInt64)(i, integer.as_ptr(), 1, int64s.as_mut_ptr(), 1) };
+            let status =
+                unsafe { (f.fmi3GetInt64)(i, integer.as_ptr(), 1, int64s.as_mut_ptr(), 1) };
             cases.check(host, "", "Int32 as Int64", status, ERROR, "Int64");
         }
         frozen_variables(cases, host, model, &instance);
@@ -256,13 +387,45 @@ pub fn fmi3_bad_arrays(subject: &Subject, cases: &mut Cases) {
         // a step's results need somewhere to go
         let (mut flag, mut time) = (false, 0.0);
         let status = unsafe {
-            (f.fmi3DoStep)(i, 0.0, 1e-3, false, null_mut(), &mut flag, &mut flag, &mut time)
+            (f.fmi3DoStep)(
+                i,
+                0.0,
+                1e-3,
+                false,
+                null_mut(),
+                &mut flag,
+                &mut flag,
+                &mut time,
+            )
         };
-        cases.check(host, "", "eventHandlingNeeded NULL", status, ERROR, "is NULL");
+        cases.check(
+            host,
+            "",
+            "eventHandlingNeeded NULL",
+            status,
+            ERROR,
+            "is NULL",
+        );
         let status = unsafe {
-            (f.fmi3DoStep)(i, 0.0, 1e-3, false, &mut flag, &mut flag, &mut flag, null_mut())
+            (f.fmi3DoStep)(
+                i,
+                0.0,
+                1e-3,
+                false,
+                &mut flag,
+                &mut flag,
+                &mut flag,
+                null_mut(),
+            )
         };
-        cases.check(host, "", "lastSuccessfulTime NULL", status, ERROR, "is NULL");
+        cases.check(
+            host,
+            "",
+            "lastSuccessfulTime NULL",
+            status,
+            ERROR,
+            "is NULL",
+        );
         // what the description does not declare refuses with the reason, and changes nothing
         let capabilities = &model.fmi3.co_simulation;
         type Unsupported = fn(&Host, *mut c_void) -> u32;
@@ -273,16 +436,36 @@ pub fn fmi3_bad_arrays(subject: &Subject, cases: &mut Cases) {
             ("configuration mode", true, |h, i| unsafe {
                 (h.fmi3().fmi3EnterConfigurationMode)(i)
             }),
-            ("directional derivative", !capabilities.provides_directional_derivatives, |h, i| unsafe {
-                (h.fmi3().fmi3GetDirectionalDerivative)(i, null(), 0, null(), 0, null(), 0, null_mut(), 0)
-            }),
-            ("output derivatives", capabilities.max_output_derivative_order == 0, |h, i| unsafe {
-                (h.fmi3().fmi3GetOutputDerivatives)(i, null(), 0, null(), null_mut(), 0)
-            }),
+            (
+                "directional derivative",
+                !capabilities.provides_directional_derivatives,
+                |h, i| unsafe {
+                    (h.fmi3().fmi3GetDirectionalDerivative)(
+                        i,
+                        null(),
+                        0,
+                        null(),
+                        0,
+                        null(),
+                        0,
+                        null_mut(),
+                        0,
+                    )
+                },
+            ),
+            (
+                "output derivatives",
+                capabilities.max_output_derivative_order == 0,
+                |h, i| unsafe {
+                    (h.fmi3().fmi3GetOutputDerivatives)(i, null(), 0, null(), null_mut(), 0)
+                },
+            ),
             ("variable dependencies", true, |h, i| unsafe {
                 (h.fmi3().fmi3GetNumberOfVariableDependencies)(i, 1, &mut 0)
             }),
-            ("model exchange", true, |h, i| unsafe { (h.fmi3().fmi3SetTime)(i, 0.0) }),
+            ("model exchange", true, |h, i| unsafe {
+                (h.fmi3().fmi3SetTime)(i, 0.0)
+            }),
             ("clocks", true, |h, i| unsafe {
                 (h.fmi3().fmi3GetShiftDecimal)(i, null(), 0, null_mut())
             }),
@@ -296,6 +479,13 @@ pub fn fmi3_bad_arrays(subject: &Subject, cases: &mut Cases) {
         assert_eq!(instance.step(0.0, 1e-3), OK, "{:?}", host.lines());
         let unknown_category = [c"logNothing".as_ptr()];
         let status = unsafe { (f.fmi3SetDebugLogging)(i, true, 1, unknown_category.as_ptr()) };
-        cases.check(host, "", "unknown category", status, ERROR, "unknown log category");
+        cases.check(
+            host,
+            "",
+            "unknown category",
+            status,
+            ERROR,
+            "unknown log category",
+        );
     });
 }

@@ -25,7 +25,14 @@ pub fn numerical_faults(subject: &Subject, cases: &mut Cases, standard: Standard
             }
         }
         let status = instance.step(1.0, 1e-3);
-        cases.check(host, NAME, "a step after the fault", status, ERROR, "illegal call sequence");
+        cases.check(
+            host,
+            NAME,
+            "a step after the fault",
+            status,
+            ERROR,
+            "illegal call sequence",
+        );
         assert_eq!(instance.reset(), OK, "{:?}", host.lines());
         instance.initialize(0.0, None);
         let status = instance.step(0.0, 1e-3);

@@ -54,7 +54,11 @@ fn deserialize_and_use(
     }
     prop_assert_eq!(instance.set_state(state), OK);
     instance.free_state(state);
-    let time = model.fmi2.time().map(|v| v.name.clone()).unwrap_or_default();
+    let time = model
+        .fmi2
+        .time()
+        .map(|v| v.name.clone())
+        .unwrap_or_default();
     let (read, now) = instance.try_real(&time);
     let t = if read == OK { now } else { 0.0 };
     let mut statuses = vec![instance.step(t, 1e-3)];
@@ -88,7 +92,13 @@ pub fn real_frames_are_accepted(subject: &Subject, cases: &mut Cases) {
             assert_eq!(instance.step(0.0, 1e-3), OK);
             let framed = fmu_state::frame(model.token(standard), &real_payload(&instance));
             let (status, state) = instance.deserialize(&framed);
-            assert_eq!(status, OK, "{} {standard:?}: {:?}", model.identifier, host.lines());
+            assert_eq!(
+                status,
+                OK,
+                "{} {standard:?}: {:?}",
+                model.identifier,
+                host.lines()
+            );
             instance.free_state(state);
             cases.passed();
         }

@@ -9,7 +9,13 @@ use crate::subject::{Model, Subject};
 use std::collections::HashSet;
 
 /// Run `index` of `model` through `standard` (see [`Drive`]).
-fn run(host: &Host, model: &Model, standard: Standard, index: usize, steps: usize) -> Vec<Vec<u64>> {
+fn run(
+    host: &Host,
+    model: &Model,
+    standard: Standard,
+    index: usize,
+    steps: usize,
+) -> Vec<Vec<u64>> {
     let drive = Drive::new(model, index);
     let instance = host.instantiate(standard, model, &format!("{NAME}{index}"));
     drive.prepare(&instance, model);
@@ -24,7 +30,8 @@ pub fn instances_share_nothing(subject: &Subject, cases: &mut Cases, standard: S
         let indices = [1, 2];
         let alone = indices.map(|index| run(host, model, standard, index, steps));
         let drives = indices.map(|index| Drive::new(model, index));
-        let instances = indices.map(|index| host.instantiate(standard, model, &format!("{NAME}{index}")));
+        let instances =
+            indices.map(|index| host.instantiate(standard, model, &format!("{NAME}{index}")));
         for (drive, instance) in drives.iter().zip(&instances) {
             drive.prepare(instance, model);
             instance.initialize(0.0, None);
@@ -35,8 +42,16 @@ pub fn instances_share_nothing(subject: &Subject, cases: &mut Cases, standard: S
                 interleaved[slot].push(drive.step(instance, k as f64 * STEP));
             }
         }
-        assert!(interleaved == alone, "{} {standard:?}: the interleaved runs differ", model.identifier);
-        assert!(alone[0] != alone[1], "{}: the two runs do not differ", model.identifier);
+        assert!(
+            interleaved == alone,
+            "{} {standard:?}: the interleaved runs differ",
+            model.identifier
+        );
+        assert!(
+            alone[0] != alone[1],
+            "{}: the two runs do not differ",
+            model.identifier
+        );
         cases.passed();
     });
 }
@@ -53,7 +68,13 @@ pub fn threads_equal_serial_runs(subject: &Subject, cases: &mut Cases) {
             let threads: Vec<_> = (0..16)
                 .map(|index| {
                     scope.spawn(move || {
-                        run(&subject.host(), model, Standard::BOTH[index % 2], index, steps)
+                        run(
+                            &subject.host(),
+                            model,
+                            Standard::BOTH[index % 2],
+                            index,
+                            steps,
+                        )
                     })
                 })
                 .collect();
@@ -64,7 +85,12 @@ pub fn threads_equal_serial_runs(subject: &Subject, cases: &mut Cases) {
         }
         // the runs differ, so that equality is no accident of identical inputs
         let distinct: HashSet<_> = serial.iter().map(|run| run.last().cloned()).collect();
-        assert_eq!(distinct.len(), 16, "{}: the runs do not differ", model.identifier);
+        assert_eq!(
+            distinct.len(),
+            16,
+            "{}: the runs do not differ",
+            model.identifier
+        );
         cases.passed();
     }
 }
@@ -104,7 +130,11 @@ pub fn allocations_per_step(subject: &Subject, cases: &mut Cases, standard: Stan
         // the first steps: what a step prepares once, the first outputs
         steps(0..100);
         let ((), made) = crate::allocations::counted(|| steps(100..2100));
-        assert_eq!(made, 0, "{} {standard:?}: allocations in 2,000 steps", model.identifier);
+        assert_eq!(
+            made, 0,
+            "{} {standard:?}: allocations in 2,000 steps",
+            model.identifier
+        );
         cases.passed();
     });
 }

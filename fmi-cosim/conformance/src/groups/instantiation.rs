@@ -15,11 +15,14 @@ use std::ptr::{null, null_mut};
 pub fn fmi2_instantiation(subject: &Subject, cases: &mut Cases) {
     super::for_every_model(subject, cases, |cases, host, model| {
         let f2 = host.fmi2();
-        let check_null =
-            |cases: &mut Cases, label: &str, component: *mut c_void, instance: &str, needle: &str| {
-                assert!(component.is_null(), "{label}");
-                cases.check(host, instance, label, ERROR, ERROR, needle);
-            };
+        let check_null = |cases: &mut Cases,
+                          label: &str,
+                          component: *mut c_void,
+                          instance: &str,
+                          needle: &str| {
+            assert!(component.is_null(), "{label}");
+            cases.check(host, instance, label, ERROR, ERROR, needle);
+        };
         check_null(
             cases,
             "wrong GUID",
@@ -38,20 +41,39 @@ pub fn fmi2_instantiation(subject: &Subject, cases: &mut Cases) {
         check_null(
             cases,
             "the FMI 3.0 token",
-            host.instantiate_raw(Standard::Fmi2, Some("bad"), model.token(Standard::Fmi3), false),
+            host.instantiate_raw(
+                Standard::Fmi2,
+                Some("bad"),
+                model.token(Standard::Fmi3),
+                false,
+            ),
             "bad",
             "matches none",
         );
         for name in [None, Some(""), Some("  ")] {
             let component = host.instantiate_raw(Standard::Fmi2, name, model.guid(), false);
-            check_null(cases, &format!("name {name:?}"), component, "", "instanceName");
+            check_null(
+                cases,
+                &format!("name {name:?}"),
+                component,
+                "",
+                "instanceName",
+            );
         }
         let guid = CString::new(model.guid()).unwrap();
         let callbacks = host.callbacks();
         // model exchange, and values no fmi2Type has
         for fmu_type in [0, 2, u32::MAX] {
             let component = unsafe {
-                (f2.fmi2Instantiate)(c"t".as_ptr(), fmu_type, guid.as_ptr(), null(), callbacks, 0, 0)
+                (f2.fmi2Instantiate)(
+                    c"t".as_ptr(),
+                    fmu_type,
+                    guid.as_ptr(),
+                    null(),
+                    callbacks,
+                    0,
+                    0,
+                )
             };
             let label = format!("fmuType {fmu_type}");
             check_null(cases, &label, component, "t", "co-simulation");
@@ -183,7 +205,12 @@ pub fn fmi3_instantiation(subject: &Subject, cases: &mut Cases) {
                 host.logger3(),
             )
         };
-        refused(cases, "Model Exchange", model_exchange, "co-simulation only");
+        refused(
+            cases,
+            "Model Exchange",
+            model_exchange,
+            "co-simulation only",
+        );
         let scheduled = unsafe {
             (f3.fmi3InstantiateScheduledExecution)(
                 c"se".as_ptr(),
@@ -198,7 +225,12 @@ pub fn fmi3_instantiation(subject: &Subject, cases: &mut Cases) {
                 None,
             )
         };
-        refused(cases, "Scheduled Execution", scheduled, "co-simulation only");
+        refused(
+            cases,
+            "Scheduled Execution",
+            scheduled,
+            "co-simulation only",
+        );
         // FMI 3.0 lets the host pass no logger: the instance works and says nothing
         let silent = instantiate(host, Some("silent"), Some(token), false, false);
         assert!(!silent.is_null());

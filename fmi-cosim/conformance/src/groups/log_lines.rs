@@ -62,13 +62,25 @@ pub fn log_lines_read_as_sentences(subject: &Subject, cases: &mut Cases) {
             let lines = host.lines();
             let events = lines.iter().filter(|l| l.category == "logEvents").count();
             let calls = lines.iter().filter(|l| l.category == "logCalls").count();
-            assert!(events >= 2 && calls > 300, "{} {standard:?}", model.identifier);
+            assert!(
+                events >= 2 && calls > 300,
+                "{} {standard:?}",
+                model.identifier
+            );
             for line in &lines {
                 let text = &line.message;
                 for dump in ["Some(", "None)", "{ "] {
-                    assert!(!text.contains(dump), "{} {standard:?}: {text}", model.identifier);
+                    assert!(
+                        !text.contains(dump),
+                        "{} {standard:?}: {text}",
+                        model.identifier
+                    );
                 }
-                assert!(longest_number(text) <= 17, "{} {standard:?}: {text}", model.identifier);
+                assert!(
+                    longest_number(text) <= 17,
+                    "{} {standard:?}: {text}",
+                    model.identifier
+                );
             }
             if model.facts.overflow.is_empty() {
                 cases.skip(format!(

@@ -21,7 +21,12 @@ fn set_categories(instance: &crate::host::Instance, on: bool, categories: &[&CSt
     };
     match instance.standard {
         Standard::Fmi2 => unsafe {
-            (instance.host.fmi2().fmi2SetDebugLogging)(instance.component, i32::from(on), n, pointer)
+            (instance.host.fmi2().fmi2SetDebugLogging)(
+                instance.component,
+                i32::from(on),
+                n,
+                pointer,
+            )
         },
         Standard::Fmi3 => unsafe {
             (instance.host.fmi3().fmi3SetDebugLogging)(instance.component, on, n, pointer)
@@ -37,10 +42,19 @@ pub fn debug_logging(subject: &Subject, cases: &mut Cases, standard: Standard) {
         for k in 0..50 {
             assert_eq!(instance.step(k as f64 * 2e-3, 2e-3), OK);
         }
-        assert!(host.lines().is_empty(), "logging is off: {:?}", host.lines());
+        assert!(
+            host.lines().is_empty(),
+            "logging is off: {:?}",
+            host.lines()
+        );
         let status = instance.step(7.0, 1e-3);
         assert_eq!(status, ERROR);
-        assert_eq!(host.lines().len(), 1, "errors are always logged: {:?}", host.lines());
+        assert_eq!(
+            host.lines().len(),
+            1,
+            "errors are always logged: {:?}",
+            host.lines()
+        );
         cases.passed();
         host.clear();
         assert_eq!(set_categories(&instance, true, &[c"logEvents"]), OK);
@@ -51,14 +65,23 @@ pub fn debug_logging(subject: &Subject, cases: &mut Cases, standard: Standard) {
         assert!(lines.iter().all(|l| l.category == "logEvents"), "{lines:?}");
         cases.passed();
         let status = set_categories(&instance, true, &[c"logEverything"]);
-        cases.check(host, NAME, "unknown category", status, ERROR, "unknown log category \"logEverything\"");
+        cases.check(
+            host,
+            NAME,
+            "unknown category",
+            status,
+            ERROR,
+            "unknown log category \"logEverything\"",
+        );
         assert_eq!(set_categories(&instance, true, &[]), OK);
         host.clear();
         if let Some(output) = model.output() {
             instance.real(output);
             let getter = instance.function("fmi2GetReal");
             assert!(
-                host.lines().iter().any(|l| l.category == "logCalls" && l.message.starts_with(&getter)),
+                host.lines()
+                    .iter()
+                    .any(|l| l.category == "logCalls" && l.message.starts_with(&getter)),
                 "{:?}",
                 host.lines()
             );
@@ -67,14 +90,18 @@ pub fn debug_logging(subject: &Subject, cases: &mut Cases, standard: Standard) {
         assert_eq!(set_categories(&instance, false, &[]), OK);
         host.clear();
         assert_eq!(instance.step(0.2, 2e-3), OK);
-        assert!(host.lines().is_empty(), "logging is off again: {:?}", host.lines());
+        assert!(
+            host.lines().is_empty(),
+            "logging is off again: {:?}",
+            host.lines()
+        );
     });
 }
 
 pub fn fmi2_status_queries(subject: &Subject, cases: &mut Cases) {
     super::for_every_model(subject, cases, |cases, host, model| {
-        let instance =
-            instance_in(host, model, State::StepComplete, Standard::Fmi2).expect("Step Mode is reached");
+        let instance = instance_in(host, model, State::StepComplete, Standard::Fmi2)
+            .expect("Step Mode is reached");
         let f = host.fmi2();
         let c = instance.component;
         assert_eq!(instance.step(0.0, 0.25), OK);
@@ -82,7 +109,10 @@ pub fn fmi2_status_queries(subject: &Subject, cases: &mut Cases) {
         assert_eq!(unsafe { (f.fmi2GetRealStatus)(c, 2, &mut time) }, OK);
         assert_eq!(time, 0.25, "the last successful time");
         let mut terminated = 1;
-        assert_eq!(unsafe { (f.fmi2GetBooleanStatus)(c, 3, &mut terminated) }, OK);
+        assert_eq!(
+            unsafe { (f.fmi2GetBooleanStatus)(c, 3, &mut terminated) },
+            OK
+        );
         assert_eq!(terminated, 0);
         let mut step_status = 9;
         assert_eq!(unsafe { (f.fmi2GetStatus)(c, 0, &mut step_status) }, OK);

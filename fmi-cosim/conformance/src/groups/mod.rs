@@ -115,7 +115,11 @@ pub fn instance_in<'h>(
 }
 
 /// Runs `group` on every model of the subject, with a host of its own.
-pub fn for_every_model(subject: &Subject, cases: &mut Cases, group: impl Fn(&mut Cases, &Host, &Model)) {
+pub fn for_every_model(
+    subject: &Subject,
+    cases: &mut Cases,
+    group: impl Fn(&mut Cases, &Host, &Model),
+) {
     let host = subject.host();
     for model in &subject.models {
         group(cases, &host, model);

@@ -22,15 +22,33 @@ pub fn fmi2_null_component(subject: &Subject, cases: &mut Cases) {
     let vr = 0u32;
     let calls: Vec<(&str, u32)> = unsafe {
         vec![
-            ("fmi2SetDebugLogging", (f.fmi2SetDebugLogging)(c, 1, 0, null())),
-            ("fmi2SetupExperiment", (f.fmi2SetupExperiment)(c, 0, 0.0, 0.0, 0, 0.0)),
-            ("fmi2EnterInitializationMode", (f.fmi2EnterInitializationMode)(c)),
-            ("fmi2ExitInitializationMode", (f.fmi2ExitInitializationMode)(c)),
+            (
+                "fmi2SetDebugLogging",
+                (f.fmi2SetDebugLogging)(c, 1, 0, null()),
+            ),
+            (
+                "fmi2SetupExperiment",
+                (f.fmi2SetupExperiment)(c, 0, 0.0, 0.0, 0, 0.0),
+            ),
+            (
+                "fmi2EnterInitializationMode",
+                (f.fmi2EnterInitializationMode)(c),
+            ),
+            (
+                "fmi2ExitInitializationMode",
+                (f.fmi2ExitInitializationMode)(c),
+            ),
             ("fmi2Terminate", (f.fmi2Terminate)(c)),
             ("fmi2Reset", (f.fmi2Reset)(c)),
             ("fmi2GetReal", (f.fmi2GetReal)(c, &vr, 1, &mut real)),
-            ("fmi2GetInteger", (f.fmi2GetInteger)(c, &vr, 1, &mut integer)),
-            ("fmi2GetBoolean", (f.fmi2GetBoolean)(c, &vr, 1, &mut integer)),
+            (
+                "fmi2GetInteger",
+                (f.fmi2GetInteger)(c, &vr, 1, &mut integer),
+            ),
+            (
+                "fmi2GetBoolean",
+                (f.fmi2GetBoolean)(c, &vr, 1, &mut integer),
+            ),
             ("fmi2GetString", (f.fmi2GetString)(c, &vr, 1, &mut text)),
             ("fmi2SetReal", (f.fmi2SetReal)(c, &vr, 1, &real)),
             ("fmi2SetInteger", (f.fmi2SetInteger)(c, &vr, 1, &integer)),
@@ -67,9 +85,18 @@ pub fn fmi2_null_component(subject: &Subject, cases: &mut Cases) {
             ("fmi2CancelStep", (f.fmi2CancelStep)(c)),
             ("fmi2GetStatus", (f.fmi2GetStatus)(c, 0, &mut status_value)),
             ("fmi2GetRealStatus", (f.fmi2GetRealStatus)(c, 2, &mut real)),
-            ("fmi2GetIntegerStatus", (f.fmi2GetIntegerStatus)(c, 0, &mut integer)),
-            ("fmi2GetBooleanStatus", (f.fmi2GetBooleanStatus)(c, 3, &mut integer)),
-            ("fmi2GetStringStatus", (f.fmi2GetStringStatus)(c, 1, &mut text)),
+            (
+                "fmi2GetIntegerStatus",
+                (f.fmi2GetIntegerStatus)(c, 0, &mut integer),
+            ),
+            (
+                "fmi2GetBooleanStatus",
+                (f.fmi2GetBooleanStatus)(c, 3, &mut integer),
+            ),
+            (
+                "fmi2GetStringStatus",
+                (f.fmi2GetStringStatus)(c, 1, &mut text),
+            ),
         ]
     };
     for (function, status) in calls {
@@ -91,19 +118,31 @@ pub fn fmi3_null_instance(subject: &Subject, cases: &mut Cases) {
     let vr = 0u32;
     let calls: Vec<(&str, u32)> = unsafe {
         vec![
-            ("fmi3SetDebugLogging", (f.fmi3SetDebugLogging)(i, true, 0, null())),
+            (
+                "fmi3SetDebugLogging",
+                (f.fmi3SetDebugLogging)(i, true, 0, null()),
+            ),
             (
                 "fmi3EnterInitializationMode",
                 (f.fmi3EnterInitializationMode)(i, false, 0.0, 0.0, false, 0.0),
             ),
-            ("fmi3ExitInitializationMode", (f.fmi3ExitInitializationMode)(i)),
+            (
+                "fmi3ExitInitializationMode",
+                (f.fmi3ExitInitializationMode)(i),
+            ),
             ("fmi3EnterEventMode", (f.fmi3EnterEventMode)(i)),
             ("fmi3Terminate", (f.fmi3Terminate)(i)),
             ("fmi3Reset", (f.fmi3Reset)(i)),
-            ("fmi3GetFloat64", (f.fmi3GetFloat64)(i, &vr, 1, &mut real, 1)),
+            (
+                "fmi3GetFloat64",
+                (f.fmi3GetFloat64)(i, &vr, 1, &mut real, 1),
+            ),
             ("fmi3GetInt32", (f.fmi3GetInt32)(i, &vr, 1, &mut int32, 1)),
             ("fmi3GetInt64", (f.fmi3GetInt64)(i, &vr, 1, &mut int64, 1)),
-            ("fmi3GetBoolean", (f.fmi3GetBoolean)(i, &vr, 1, &mut flag, 1)),
+            (
+                "fmi3GetBoolean",
+                (f.fmi3GetBoolean)(i, &vr, 1, &mut flag, 1),
+            ),
             ("fmi3GetString", (f.fmi3GetString)(i, &vr, 1, &mut text, 1)),
             ("fmi3GetUInt8", (f.fmi3GetUInt8)(i, &vr, 1, &mut byte, 1)),
             ("fmi3GetClock", (f.fmi3GetClock)(i, &vr, 1, &mut flag)),
@@ -112,7 +151,10 @@ pub fn fmi3_null_instance(subject: &Subject, cases: &mut Cases) {
             ("fmi3SetInt64", (f.fmi3SetInt64)(i, &vr, 1, &int64, 1)),
             ("fmi3SetBoolean", (f.fmi3SetBoolean)(i, &vr, 1, &flag, 1)),
             ("fmi3SetString", (f.fmi3SetString)(i, &vr, 1, &text, 1)),
-            ("fmi3SetBinary", (f.fmi3SetBinary)(i, &vr, 1, &size, null(), 1)),
+            (
+                "fmi3SetBinary",
+                (f.fmi3SetBinary)(i, &vr, 1, &size, null(), 1),
+            ),
             ("fmi3GetFMUState", (f.fmi3GetFMUState)(i, &mut state)),
             ("fmi3SetFMUState", (f.fmi3SetFMUState)(i, state)),
             ("fmi3FreeFMUState", (f.fmi3FreeFMUState)(i, &mut state)),
@@ -132,7 +174,10 @@ pub fn fmi3_null_instance(subject: &Subject, cases: &mut Cases) {
                 "fmi3GetDirectionalDerivative",
                 (f.fmi3GetDirectionalDerivative)(i, null(), 0, null(), 0, null(), 0, null_mut(), 0),
             ),
-            ("fmi3EnterConfigurationMode", (f.fmi3EnterConfigurationMode)(i)),
+            (
+                "fmi3EnterConfigurationMode",
+                (f.fmi3EnterConfigurationMode)(i),
+            ),
             ("fmi3EnterStepMode", (f.fmi3EnterStepMode)(i)),
             (
                 "fmi3GetOutputDerivatives",
@@ -140,7 +185,9 @@ pub fn fmi3_null_instance(subject: &Subject, cases: &mut Cases) {
             ),
             (
                 "fmi3DoStep",
-                (f.fmi3DoStep)(i, 0.0, 1e-3, false, &mut flag, &mut flag, &mut flag, &mut real),
+                (f.fmi3DoStep)(
+                    i, 0.0, 1e-3, false, &mut flag, &mut flag, &mut flag, &mut real,
+                ),
             ),
             ("fmi3SetTime", (f.fmi3SetTime)(i, 0.0)),
             (

@@ -46,7 +46,10 @@ fn inadmissible_integers(model: &Model, variable: &Variable) -> Vec<i32> {
         )
     } else {
         let text = |pick: Option<&str>| pick.and_then(|t| t.parse::<i64>().ok());
-        (text(model.fmi2.min(variable)), text(model.fmi2.max(variable)))
+        (
+            text(model.fmi2.min(variable)),
+            text(model.fmi2.max(variable)),
+        )
     };
     let mut values: Vec<i64> = Vec::new();
     if let Some(min) = min {
@@ -86,7 +89,14 @@ fn refused_at_initialization(
     }
     assert_eq!(instance.enter_initialization(), OK);
     let status = instance.exit_initialization();
-    cases.check(host, NAME, &format!("{} {named}", model.identifier), status, ERROR, named);
+    cases.check(
+        host,
+        NAME,
+        &format!("{} {named}", model.identifier),
+        status,
+        ERROR,
+        named,
+    );
 }
 
 pub fn bad_parameters(subject: &Subject, cases: &mut Cases, standard: Standard) {
@@ -162,21 +172,31 @@ pub fn retuned_parameters(subject: &Subject, cases: &mut Cases, standard: Standa
             ));
             return;
         };
-        let instance = instance_in(host, model, State::StepComplete, standard)
-            .expect("Step Mode is reached");
+        let instance =
+            instance_in(host, model, State::StepComplete, standard).expect("Step Mode is reached");
         let outputs: Vec<&str> = model
             .outputs()
             .filter(|v| v.kind == Kind::Real)
             .map(|v| v.name.as_str())
             .collect();
         let read = |instance: &crate::host::Instance| -> Vec<u64> {
-            outputs.iter().map(|o| instance.try_real(o).1.to_bits()).collect()
+            outputs
+                .iter()
+                .map(|o| instance.try_real(o).1.to_bits())
+                .collect()
         };
         let (before, kept) = (read(&instance), instance.real(name));
         let value = beyond(min, true);
         let status = instance.set_real(name, value);
         let needle = format!("{name} = {value:?}");
-        cases.check(host, NAME, &format!("{} retune {needle}", model.identifier), status, ERROR, &needle);
+        cases.check(
+            host,
+            NAME,
+            &format!("{} retune {needle}", model.identifier),
+            status,
+            ERROR,
+            &needle,
+        );
         assert_eq!(instance.real(name), kept, "{name} keeps its value");
         assert_eq!(read(&instance), before, "the outputs keep their values");
         assert_eq!(instance.step(0.0, 1e-3), OK, "{:?}", host.lines());

@@ -42,7 +42,11 @@ const FMI3_GET: &[State] = &STATES;
 fn fmi2_table() -> Vec<(&'static str, Call, &'static [State])> {
     use State::*;
     vec![
-        ("fmi2SetupExperiment", |i, _| i.setup(0.0, None), &[Instantiated]),
+        (
+            "fmi2SetupExperiment",
+            |i, _| i.setup(0.0, None),
+            &[Instantiated],
+        ),
         (
             "fmi2EnterInitializationMode",
             |i, _| i.enter_initialization(),
@@ -103,7 +107,11 @@ fn fmi2_table() -> Vec<(&'static str, Call, &'static [State])> {
             },
             &STATES,
         ),
-        ("fmi2SetDebugLogging", |i, _| i.set_debug_logging(false), &STATES),
+        (
+            "fmi2SetDebugLogging",
+            |i, _| i.set_debug_logging(false),
+            &STATES,
+        ),
         // with nvr = 0 only the state decides
         (
             "fmi2GetString",
@@ -135,7 +143,11 @@ fn fmi2_table() -> Vec<(&'static str, Call, &'static [State])> {
             |i, _| unsafe { (i.host.fmi2().fmi2GetBooleanStatus)(i.component, 3, &mut 0) },
             &[StepComplete, Terminated],
         ),
-        ("fmi2FreeFMUstate", |i, _| i.free_state_at(&mut null_mut()), &STATES),
+        (
+            "fmi2FreeFMUstate",
+            |i, _| i.free_state_at(&mut null_mut()),
+            &STATES,
+        ),
         ("fmi2SetFMUstate", |i, _| state_set(i), &STATES),
         (
             "fmi2SerializedFMUstateSize, fmi2SerializeFMUstate and fmi2DeSerializeFMUstate",
@@ -221,7 +233,11 @@ fn fmi3_table() -> Vec<(&'static str, Call, &'static [State])> {
             },
             &STATES,
         ),
-        ("fmi3SetDebugLogging", |i, _| i.set_debug_logging(false), &STATES),
+        (
+            "fmi3SetDebugLogging",
+            |i, _| i.set_debug_logging(false),
+            &STATES,
+        ),
         // with nvr = 0 only the state decides
         (
             "fmi3GetString",
@@ -230,9 +246,7 @@ fn fmi3_table() -> Vec<(&'static str, Call, &'static [State])> {
         ),
         (
             "fmi3GetFloat32",
-            |i, _| unsafe {
-                (i.host.fmi3().fmi3GetFloat32)(i.component, null(), 0, null_mut(), 0)
-            },
+            |i, _| unsafe { (i.host.fmi3().fmi3GetFloat32)(i.component, null(), 0, null_mut(), 0) },
             FMI3_GET,
         ),
         (
@@ -252,7 +266,11 @@ fn fmi3_table() -> Vec<(&'static str, Call, &'static [State])> {
             },
             SET,
         ),
-        ("fmi3FreeFMUState", |i, _| i.free_state_at(&mut null_mut()), &STATES),
+        (
+            "fmi3FreeFMUState",
+            |i, _| i.free_state_at(&mut null_mut()),
+            &STATES,
+        ),
         ("fmi3SetFMUState", |i, _| state_set(i), &STATES),
         (
             "fmi3SerializedFMUStateSize, fmi3SerializeFMUState and fmi3DeserializeFMUState",
@@ -313,7 +331,14 @@ pub fn every_call_in_every_state(subject: &Subject, cases: &mut Cases, standard:
                 let expected = if allowed.contains(&state) { OK } else { ERROR };
                 let label = format!("{} {function} in {state:?}", model.identifier);
                 let status = call(&instance, model);
-                cases.check(host, NAME, &label, status, expected, "illegal call sequence");
+                cases.check(
+                    host,
+                    NAME,
+                    &label,
+                    status,
+                    expected,
+                    "illegal call sequence",
+                );
             }
         }
     });

@@ -24,9 +24,21 @@ pub fn fmu_state_misuse(subject: &Subject, cases: &mut Cases, standard: Standard
             ("get into NULL", |i| i.get_state_into(null_mut()), argument),
             ("set NULL", |i| i.set_state(null_mut()), argument),
             ("free NULL", |i| i.free_state_at(null_mut()), argument),
-            ("size of NULL", |i| i.serialized_size(null_mut(), &mut 0), "NULL"),
-            ("serialize NULL", |i| i.serialize_into(null_mut(), null_mut(), 4), "NULL"),
-            ("deserialize NULL", |i| i.deserialize_raw(null(), 4, &mut null_mut()), "NULL"),
+            (
+                "size of NULL",
+                |i| i.serialized_size(null_mut(), &mut 0),
+                "NULL",
+            ),
+            (
+                "serialize NULL",
+                |i| i.serialize_into(null_mut(), null_mut(), 4),
+                "NULL",
+            ),
+            (
+                "deserialize NULL",
+                |i| i.deserialize_raw(null(), 4, &mut null_mut()),
+                "NULL",
+            ),
         ];
         for (label, misuse, needle) in checks {
             cases.check(host, NAME, label, misuse(&instance), ERROR, needle);
@@ -39,43 +51,113 @@ pub fn fmu_state_misuse(subject: &Subject, cases: &mut Cases, standard: Standard
         let mut newer = bytes.clone();
         newer[8] = 2;
         let status = instance.deserialize(&newer).0;
-        cases.check(host, NAME, "other format version", status, ERROR, "format version 2");
-        cases.check(host, NAME, "empty", instance.deserialize(&[]).0, ERROR, "empty");
+        cases.check(
+            host,
+            NAME,
+            "other format version",
+            status,
+            ERROR,
+            "format version 2",
+        );
+        cases.check(
+            host,
+            NAME,
+            "empty",
+            instance.deserialize(&[]).0,
+            ERROR,
+            "empty",
+        );
         let zeros = vec![0u8; bytes.len()];
-        cases.check(host, NAME, "zeros", instance.deserialize(&zeros).0, ERROR, "magic");
+        cases.check(
+            host,
+            NAME,
+            "zeros",
+            instance.deserialize(&zeros).0,
+            ERROR,
+            "magic",
+        );
         let function = instance.function("fmi2DeSerializeFMUstate");
         for cut in [1, 7, 8, 12, 20, bytes.len() / 2, bytes.len() - 1] {
             let (status, handle) = instance.deserialize(&bytes[..cut]);
             assert!(handle.is_null());
-            cases.check(host, NAME, &format!("truncated to {cut}"), status, ERROR, &function);
+            cases.check(
+                host,
+                NAME,
+                &format!("truncated to {cut}"),
+                status,
+                ERROR,
+                &function,
+            );
         }
         for position in (0..bytes.len()).step_by(7) {
             let mut corrupted = bytes.clone();
             corrupted[position] ^= 0x5a;
             let status = instance.deserialize(&corrupted).0;
-            cases.check(host, NAME, &format!("byte {position} flipped"), status, ERROR, &function);
+            cases.check(
+                host,
+                NAME,
+                &format!("byte {position} flipped"),
+                status,
+                ERROR,
+                &function,
+            );
         }
         let mut longer = bytes.clone();
         longer.push(0);
-        cases.check(host, NAME, "a byte more", instance.deserialize(&longer).0, ERROR, &function);
+        cases.check(
+            host,
+            NAME,
+            "a byte more",
+            instance.deserialize(&longer).0,
+            ERROR,
+            &function,
+        );
         // a state of the same model taken through the other standard
         let foreign = instance_in(host, model, State::StepComplete, standard.other())
             .expect("Step Mode is reached");
         let foreign_state = foreign.get_state();
         let foreign_bytes = foreign.serialize(foreign_state);
         let status = instance.deserialize(&foreign_bytes).0;
-        cases.check(host, NAME, "serialized through the other standard", status, ERROR, "saved by another model");
+        cases.check(
+            host,
+            NAME,
+            "serialized through the other standard",
+            status,
+            ERROR,
+            "saved by another model",
+        );
         let status = instance.set_state(foreign_state);
-        cases.check(host, NAME, "taken through the other standard", status, ERROR, "belongs to");
+        cases.check(
+            host,
+            NAME,
+            "taken through the other standard",
+            status,
+            ERROR,
+            "belongs to",
+        );
         foreign.free_state(foreign_state);
         // and one of another model of the binary
         if let Some(other) = models.iter().find(|m| m.identifier != model.identifier) {
             let stranger = host.instantiate(standard, other, "stranger");
             let status = stranger.deserialize(&bytes).0;
-            cases.check(host, "stranger", "another model's bytes", status, ERROR, "saved by another model");
+            cases.check(
+                host,
+                "stranger",
+                "another model's bytes",
+                status,
+                ERROR,
+                "saved by another model",
+            );
             let status = stranger.set_state(state);
             let needle = format!("belongs to {}", model.identifier);
-            cases.check(host, "stranger", "another model's state", status, ERROR, &needle);
+            cases.check(
+                host,
+                "stranger",
+                "another model's state",
+                status,
+                ERROR,
+                &needle,
+            );
         }
         // the refusals cost nothing: the instance goes on
         assert_eq!(instance.step(0.0, 1e-3), OK, "{:?}", instance.host.lines());

@@ -13,16 +13,44 @@ pub fn bad_steps_and_times(subject: &Subject, cases: &mut Cases, standard: Stand
             instance_in(host, model, State::StepComplete, standard).expect("Step Mode is reached");
         for h in [0.0, -1e-3, f64::NAN, f64::INFINITY, -f64::INFINITY] {
             let status = instance.step(0.0, h);
-            cases.check(host, NAME, &format!("h = {h}"), status, ERROR, "communicationStepSize");
+            cases.check(
+                host,
+                NAME,
+                &format!("h = {h}"),
+                status,
+                ERROR,
+                "communicationStepSize",
+            );
         }
         for t in [1e-3, -1e-3, f64::NAN, 5.0] {
             let status = instance.step(t, 1e-3);
-            cases.check(host, NAME, &format!("t = {t}"), status, ERROR, "does not match");
+            cases.check(
+                host,
+                NAME,
+                &format!("t = {t}"),
+                status,
+                ERROR,
+                "does not match",
+            );
         }
-        cases.check(host, NAME, "t with noise", instance.step(1e-15, 1e-3), OK, "");
+        cases.check(
+            host,
+            NAME,
+            "t with noise",
+            instance.step(1e-15, 1e-3),
+            OK,
+            "",
+        );
         let status = instance.step(1e-3, 10.0);
         cases.check(host, NAME, "past stop", status, ERROR, "past the stop time");
-        cases.check(host, NAME, "to stop", instance.step(1e-3, 10.0 - 1e-3), OK, "");
+        cases.check(
+            host,
+            NAME,
+            "to stop",
+            instance.step(1e-3, 10.0 - 1e-3),
+            OK,
+            "",
+        );
         // the experiment's times: FMI 3.0 checks them when initialization is entered
         for (start, stop) in [
             (f64::NAN, Some(1.0)),

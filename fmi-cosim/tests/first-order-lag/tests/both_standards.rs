@@ -56,10 +56,18 @@ fn the_enumeration_and_the_boolean_reach_the_model_in_both_standards() {
     for standard in Standard::BOTH {
         let lag = lag(&host, standard);
         assert_eq!(lag.set_integer("method", 2), OK, "{standard:?}");
-        assert_eq!(lag.set_integer("method", 3), ERROR, "{standard:?}: outside the enumeration");
+        assert_eq!(
+            lag.set_integer("method", 3),
+            ERROR,
+            "{standard:?}: outside the enumeration"
+        );
         lag.initialize(0.0, Some(10.0));
         let y = run(&lag, 0.0, 0.1, 1)[0];
-        assert_eq!(y, 0.5 + 0.1 * (2.0 - 0.5) / 0.5, "{standard:?}: one Euler step");
+        assert_eq!(
+            y,
+            0.5 + 0.1 * (2.0 - 0.5) / 0.5,
+            "{standard:?}: one Euler step"
+        );
         assert_eq!(lag.set_boolean("frozen", true), OK);
         assert_eq!(run(&lag, 0.1, 0.1, 3), vec![y; 3], "{standard:?}: frozen");
     }
@@ -77,7 +85,11 @@ fn a_time_constant_below_its_declared_minimum_is_refused_by_name() {
         assert_eq!(lag.setup(0.0, None), OK);
         assert_eq!(lag.enter_initialization(), OK);
         assert_eq!(lag.exit_initialization(), ERROR);
-        assert!(lag.logged_error(&["T = 0.0 is outside its declared range"]), "{:?}", host.lines());
+        assert!(
+            lag.logged_error(&["T = 0.0 is outside its declared range"]),
+            "{:?}",
+            host.lines()
+        );
     }
 }
 
