@@ -88,6 +88,10 @@ fn run() -> Result<Vec<PathBuf>, String> {
     while let Some(arg) = args.next() {
         let mut value = || args.next().ok_or(format!("{arg} needs a value; {USAGE}"));
         match (arg.as_str(), &job) {
+            ("--help" | "-h", _) => {
+                println!("{USAGE}");
+                return Ok(Vec::new());
+            }
             ("--crate", _) => crate_root = PathBuf::from(value()?),
             ("--out", Job::Package | Job::Ssp) => out = Some(PathBuf::from(value()?)),
             ("--platform", Job::Package) => platforms.push(Platform::from_name(&value()?)?),
