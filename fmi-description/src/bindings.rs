@@ -27,7 +27,7 @@
 
 use crate::layout::{module_name, Layout};
 use crate::model::{Causality, Description, FmiVersion, Kind, SimpleType, Variable};
-use crate::Topology;
+use crate::topology::Topology;
 use std::collections::HashSet;
 use std::fmt::Write as _;
 use std::path::Path;
@@ -86,15 +86,15 @@ fn checked(layout: &Layout, model: &str) -> (Description, String) {
     let shown = path.display();
     println!("cargo:rerun-if-changed={shown}");
     let xml = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{shown}: {e}"));
-    let expected_guid =
-        crate::interface_guid(&xml).unwrap_or_else(|| panic!("{shown}: no guid attribute"));
-    if crate::stated_guid(&xml) != Some(expected_guid.as_str()) {
+    let expected_guid = crate::identity::interface_guid(&xml)
+        .unwrap_or_else(|| panic!("{shown}: no guid attribute"));
+    if crate::identity::stated_guid(&xml) != Some(expected_guid.as_str()) {
         panic!(
             "{shown}: the interface changed and its GUID is stale; set guid=\"{expected_guid}\" \
              (it is the SHA-256 of the description with the guid blanked)"
         );
     }
-    let description = crate::parse(&xml).unwrap_or_else(|e| panic!("{shown}: {e}"));
+    let description = crate::parse::parse(&xml).unwrap_or_else(|e| panic!("{shown}: {e}"));
     assert!(
         description.fmi_version == FmiVersion::Fmi2,
         "{shown}: the committed description is FMI 2.0; the FMI 3.0 one is derived from it"
@@ -103,9 +103,9 @@ fn checked(layout: &Layout, model: &str) -> (Description, String) {
         description.co_simulation.model_identifier, model,
         "{shown}: file name and modelIdentifier differ"
     );
-    let token = crate::fmi3_description(&xml)
+    let token = crate::fmi3::fmi3_description(&xml)
         .ok()
-        .and_then(|fmi3| crate::stated_token(&fmi3).map(str::to_owned))
+        .and_then(|fmi3| crate::identity::stated_token(&fmi3).map(str::to_owned))
         .unwrap_or_else(|| panic!("{shown}: no FMI 3.0 description derives from it"));
     (description, token)
 }

@@ -34,12 +34,13 @@ const ORIGIN: &str = "Derived by fmu-package from the FMI 2.0 description of thi
 /// with its instantiation token filled in (see [`crate::instantiation_token`]). The same input
 /// gives the same bytes.
 pub fn fmi3_description(fmi2_xml: &str) -> Result<String, String> {
-    let fmi2 = crate::parse(fmi2_xml)?;
+    let fmi2 = crate::parse::parse(fmi2_xml)?;
     if fmi2.fmi_version != FmiVersion::Fmi2 {
         return Err("not an FMI 2.0 model description".into());
     }
-    let xml = crate::write(&derived(fmi2)?, ORIGIN);
-    let token = crate::instantiation_token(&xml).ok_or("no instantiationToken written")?;
+    let xml = crate::write::write(&derived(fmi2)?, ORIGIN);
+    let token =
+        crate::identity::instantiation_token(&xml).ok_or("no instantiationToken written")?;
     Ok(xml.replacen(
         "instantiationToken=\"\"",
         &format!("instantiationToken=\"{token}\""),

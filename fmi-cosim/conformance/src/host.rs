@@ -10,7 +10,8 @@
 )]
 
 use crate::binary::{Binary, Fmi2Functions, Fmi3Functions};
-use crate::subject::Model;
+use crate::model::Model;
+use crate::standard::Standard;
 use fmi_cosim::abi::headers::fmi2::{fmi2CallbackFunctions, fmi2CallbackLogger, fmi2Status};
 use fmi_cosim::abi::headers::fmi3::{fmi3LogMessageCallback, fmi3Status};
 use std::cell::Cell;
@@ -25,38 +26,6 @@ pub const WARNING: u32 = 1;
 pub const DISCARD: u32 = 2;
 pub const ERROR: u32 = 3;
 pub const FATAL: u32 = 4;
-
-/// The standard an instance is driven through.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Standard {
-    Fmi2,
-    Fmi3,
-}
-
-impl Standard {
-    pub const BOTH: [Standard; 2] = [Standard::Fmi2, Standard::Fmi3];
-
-    pub fn other(self) -> Standard {
-        match self {
-            Standard::Fmi2 => Standard::Fmi3,
-            Standard::Fmi3 => Standard::Fmi2,
-        }
-    }
-
-    /// The name of an FMI 2.0 function in this standard, for messages: `fmi2DoStep` ->
-    /// `fmi3DoStep`, `fmi2GetReal` -> `fmi3GetFloat64`.
-    pub fn function(self, fmi2_name: &str) -> String {
-        match self {
-            Standard::Fmi2 => fmi2_name.to_owned(),
-            Standard::Fmi3 => fmi2_name
-                .replace("fmi2", "fmi3")
-                .replace("FMUstate", "FMUState")
-                .replace("DeSerialize", "Deserialize")
-                .replace("GetReal", "GetFloat64")
-                .replace("SetReal", "SetFloat64"),
-        }
-    }
-}
 
 #[derive(Clone, Debug)]
 pub struct LogLine {

@@ -26,11 +26,15 @@ mod cases;
 pub mod facts;
 pub mod groups;
 pub mod host;
+mod model;
+mod standard;
 mod subject;
 
 pub use cases::Cases;
-pub use host::{Host, Instance, LogLine, Standard, DISCARD, ERROR, FATAL, OK, WARNING};
-pub use subject::{Model, Subject};
+pub use host::{Host, Instance, LogLine, DISCARD, ERROR, FATAL, OK, WARNING};
+pub use model::Model;
+pub use standard::Standard;
+pub use subject::Subject;
 
 /// One `#[test]` per group and standard of the suite on the subject `$subject` builds (once,
 /// for all of them).

@@ -1,7 +1,7 @@
 //! A communication step: the checks on its time and size, the model's step, and what a
 //! failed step leaves behind.
 
-use super::ModelInstance;
+use super::state::ModelInstance;
 use crate::logging::Category;
 use crate::model::Model;
 use crate::standard::{Call, Standard};

@@ -1,7 +1,7 @@
 //! Reading and writing variables by value reference, with every rule of the standards and
 //! the description checked; the master's every-step calls take a fast path.
 
-use super::ModelInstance;
+use super::state::ModelInstance;
 use crate::model::Model;
 use crate::parameters;
 use crate::standard::{Call, Phase, Standard};

@@ -6,10 +6,12 @@
 // This module plays the host: its unsafe blocks call the C ABI with arguments it owns.
 #![allow(unsafe_code, clippy::undocumented_unsafe_blocks)]
 
-use super::{instance_in, State, NAME};
+use super::setup::{instance_in, State, NAME};
 use crate::cases::Cases;
-use crate::host::{Host, Instance, Standard, DISCARD, ERROR, OK};
-use crate::subject::{Model, Subject};
+use crate::host::{Host, Instance, DISCARD, ERROR, OK};
+use crate::model::Model;
+use crate::standard::Standard;
+use crate::subject::Subject;
 use fmi_description::{Causality, Kind};
 use std::ffi::{c_char, c_void};
 use std::ptr::{null, null_mut};
@@ -99,7 +101,7 @@ fn inadmissible_values(cases: &mut Cases, host: &Host, model: &Model, instance: 
 }
 
 pub fn fmi2_bad_arrays(subject: &Subject, cases: &mut Cases) {
-    super::for_every_model(subject, cases, |cases, host, model| {
+    super::setup::for_every_model(subject, cases, |cases, host, model| {
         let Some(real) = real_variable(model) else {
             cases.skip(format!("{}: no Real variable", model.identifier));
             return;
@@ -263,7 +265,7 @@ pub fn fmi2_bad_arrays(subject: &Subject, cases: &mut Cases) {
 }
 
 pub fn fmi3_bad_arrays(subject: &Subject, cases: &mut Cases) {
-    super::for_every_model(subject, cases, |cases, host, model| {
+    super::setup::for_every_model(subject, cases, |cases, host, model| {
         let Some(real) = real_variable(model) else {
             cases.skip(format!("{}: no Real variable", model.identifier));
             return;

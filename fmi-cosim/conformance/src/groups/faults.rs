@@ -2,14 +2,15 @@
 //! never hands out a non-finite output as a valid value, and still answers for what is
 //! finite; a reset starts it over.
 
-use super::{instance_in, State, NAME};
+use super::setup::{instance_in, State, NAME};
 use crate::cases::Cases;
-use crate::host::{Standard, ERROR, OK};
+use crate::host::{ERROR, OK};
+use crate::standard::Standard;
 use crate::subject::Subject;
 use fmi_description::Kind;
 
 pub fn numerical_faults(subject: &Subject, cases: &mut Cases, standard: Standard) {
-    super::for_every_model(subject, cases, |cases, host, model| {
+    super::setup::for_every_model(subject, cases, |cases, host, model| {
         let instance = match instance_in(host, model, State::Error, standard) {
             Ok(instance) => instance,
             Err(why) => return cases.skip(why),

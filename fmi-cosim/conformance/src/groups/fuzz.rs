@@ -12,8 +12,10 @@
 #![allow(unsafe_code, clippy::undocumented_unsafe_blocks)]
 
 use crate::cases::Cases;
-use crate::host::{Host, Instance, Standard, ERROR, FATAL, OK};
-use crate::subject::{Model, Subject};
+use crate::host::{Host, Instance, ERROR, FATAL, OK};
+use crate::model::Model;
+use crate::standard::Standard;
+use crate::subject::Subject;
 use fmi_cosim::fmu_state;
 use proptest::collection::vec;
 use proptest::prelude::*;
@@ -85,7 +87,7 @@ fn run<S: Strategy>(
 }
 
 pub fn real_frames_are_accepted(subject: &Subject, cases: &mut Cases) {
-    super::for_every_model(subject, cases, |cases, host, model| {
+    super::setup::for_every_model(subject, cases, |cases, host, model| {
         for standard in Standard::BOTH {
             let instance = host.instantiate(standard, model, "frame");
             instance.initialize(0.0, None);

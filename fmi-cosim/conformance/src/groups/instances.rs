@@ -2,10 +2,12 @@
 //! its steps allocate no memory.
 
 use super::runs::{Drive, STEP};
-use super::NAME;
+use super::setup::NAME;
 use crate::cases::Cases;
-use crate::host::{Host, Standard, OK};
-use crate::subject::{Model, Subject};
+use crate::host::{Host, OK};
+use crate::model::Model;
+use crate::standard::Standard;
+use crate::subject::Subject;
 use std::collections::HashSet;
 
 /// Run `index` of `model` through `standard` (see [`Drive`]).
@@ -25,7 +27,7 @@ fn run(
 
 /// Two instances of a model, stepped in turn, give what each gives alone.
 pub fn instances_share_nothing(subject: &Subject, cases: &mut Cases, standard: Standard) {
-    super::for_every_model(subject, cases, |cases, host, model| {
+    super::setup::for_every_model(subject, cases, |cases, host, model| {
         let steps = 300;
         let indices = [1, 2];
         let alone = indices.map(|index| run(host, model, standard, index, steps));
@@ -99,7 +101,7 @@ pub fn threads_equal_serial_runs(subject: &Subject, cases: &mut Cases) {
 /// this thread, the binary's included, over 2,000 steps after 100, each setting the Real
 /// input (if any) and reading every Real output as a master does.
 pub fn allocations_per_step(subject: &Subject, cases: &mut Cases, standard: Standard) {
-    super::for_every_model(subject, cases, |cases, host, model| {
+    super::setup::for_every_model(subject, cases, |cases, host, model| {
         if !model.facts.allocation_free {
             return cases.skip(format!(
                 "{}: its facts do not say its steps are allocation_free",
@@ -107,7 +109,7 @@ pub fn allocations_per_step(subject: &Subject, cases: &mut Cases, standard: Stan
             ));
         }
         let instance = host.instantiate(standard, model, NAME);
-        super::exercised(&instance, model);
+        super::setup::exercised(&instance, model);
         instance.initialize(0.0, None);
         let outputs: Vec<u32> = model
             .outputs()

@@ -7,13 +7,14 @@
 #![allow(unsafe_code, clippy::undocumented_unsafe_blocks)]
 
 use crate::cases::Cases;
-use crate::host::{Host, Standard, ERROR, OK};
+use crate::host::{Host, ERROR, OK};
+use crate::standard::Standard;
 use crate::subject::Subject;
 use std::ffi::{c_char, c_void, CString};
 use std::ptr::{null, null_mut};
 
 pub fn fmi2_instantiation(subject: &Subject, cases: &mut Cases) {
-    super::for_every_model(subject, cases, |cases, host, model| {
+    super::setup::for_every_model(subject, cases, |cases, host, model| {
         let f2 = host.fmi2();
         let check_null = |cases: &mut Cases,
                           label: &str,
@@ -152,7 +153,7 @@ fn instantiate(
 }
 
 pub fn fmi3_instantiation(subject: &Subject, cases: &mut Cases) {
-    super::for_every_model(subject, cases, |cases, host, model| {
+    super::setup::for_every_model(subject, cases, |cases, host, model| {
         let f3 = host.fmi3();
         let token = model.token(Standard::Fmi3);
         let refused = |cases: &mut Cases, label: &str, instance: *mut c_void, needle: &str| {

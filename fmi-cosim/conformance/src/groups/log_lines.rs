@@ -4,8 +4,10 @@
 //! than the shortest form that reads back (17 significant digits at most).
 
 use crate::cases::Cases;
-use crate::host::{Instance, Standard, ERROR, OK};
-use crate::subject::{Model, Subject};
+use crate::host::{Instance, ERROR, OK};
+use crate::model::Model;
+use crate::standard::Standard;
+use crate::subject::Subject;
 
 /// The most significant digits of any number in `text`.
 fn longest_number(text: &str) -> usize {
@@ -21,7 +23,7 @@ fn longest_number(text: &str) -> usize {
 /// A run of `instance` that makes it log what it can: events, calls, refusals.
 fn exercise(instance: &Instance, model: &Model) {
     assert_eq!(instance.set_debug_logging(true), OK);
-    super::exercised(instance, model);
+    super::setup::exercised(instance, model);
     instance.initialize(0.0, Some(1.0));
     for k in 0..300 {
         assert_eq!(instance.step(k as f64 * 1e-3, 1e-3), OK);

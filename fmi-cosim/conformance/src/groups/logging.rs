@@ -5,9 +5,10 @@
 // This module plays the host: its unsafe blocks call the C ABI with arguments it owns.
 #![allow(unsafe_code, clippy::undocumented_unsafe_blocks)]
 
-use super::{instance_in, State, NAME};
+use super::setup::{instance_in, State, NAME};
 use crate::cases::Cases;
-use crate::host::{Standard, DISCARD, ERROR, OK};
+use crate::host::{DISCARD, ERROR, OK};
+use crate::standard::Standard;
 use crate::subject::Subject;
 use std::ffi::{c_char, CStr};
 use std::ptr::null;
@@ -35,9 +36,9 @@ fn set_categories(instance: &crate::host::Instance, on: bool, categories: &[&CSt
 }
 
 pub fn debug_logging(subject: &Subject, cases: &mut Cases, standard: Standard) {
-    super::for_every_model(subject, cases, |cases, host, model| {
+    super::setup::for_every_model(subject, cases, |cases, host, model| {
         let instance = host.instantiate(standard, model, NAME);
-        super::exercised(&instance, model);
+        super::setup::exercised(&instance, model);
         instance.initialize(0.0, None);
         for k in 0..50 {
             assert_eq!(instance.step(k as f64 * 2e-3, 2e-3), OK);
@@ -99,7 +100,7 @@ pub fn debug_logging(subject: &Subject, cases: &mut Cases, standard: Standard) {
 }
 
 pub fn fmi2_status_queries(subject: &Subject, cases: &mut Cases) {
-    super::for_every_model(subject, cases, |cases, host, model| {
+    super::setup::for_every_model(subject, cases, |cases, host, model| {
         let instance = instance_in(host, model, State::StepComplete, Standard::Fmi2)
             .expect("Step Mode is reached");
         let f = host.fmi2();

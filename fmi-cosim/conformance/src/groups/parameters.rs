@@ -3,11 +3,13 @@
 //! range), the values its facts name, inputs its facts say the model refuses once it runs,
 //! and tunable parameters retuned out of range, which keep their values.
 
-use super::{instance_in, State, NAME};
+use super::setup::{instance_in, State, NAME};
 use crate::cases::Cases;
 use crate::facts::Settings;
-use crate::host::{Host, Standard, ERROR, OK};
-use crate::subject::{Model, Subject};
+use crate::host::{Host, ERROR, OK};
+use crate::model::Model;
+use crate::standard::Standard;
+use crate::subject::Subject;
 use fmi_description::{Causality, Kind, Variable};
 
 /// A value beyond a bound: zero below a positive minimum (the strict `> 0` that a tiny
@@ -100,7 +102,7 @@ fn refused_at_initialization(
 }
 
 pub fn bad_parameters(subject: &Subject, cases: &mut Cases, standard: Standard) {
-    super::for_every_model(subject, cases, |cases, host, model| {
+    super::setup::for_every_model(subject, cases, |cases, host, model| {
         let parameters = model
             .variables()
             .iter()
@@ -139,7 +141,7 @@ pub fn bad_parameters(subject: &Subject, cases: &mut Cases, standard: Standard) 
 }
 
 pub fn refused_inputs(subject: &Subject, cases: &mut Cases, standard: Standard) {
-    super::for_every_model(subject, cases, |cases, host, model| {
+    super::setup::for_every_model(subject, cases, |cases, host, model| {
         if model.facts.refused_inputs.is_empty() {
             cases.skip(format!(
                 "{}: its facts name no input the model refuses within its declared range",
@@ -164,7 +166,7 @@ pub fn refused_inputs(subject: &Subject, cases: &mut Cases, standard: Standard) 
 /// A tunable parameter set beyond its declared bound in Step Mode is refused, and the
 /// parameters and outputs keep their values.
 pub fn retuned_parameters(subject: &Subject, cases: &mut Cases, standard: Standard) {
-    super::for_every_model(subject, cases, |cases, host, model| {
+    super::setup::for_every_model(subject, cases, |cases, host, model| {
         let Some((name, min)) = model.bounded_tunable() else {
             cases.skip(format!(
                 "{}: no tunable Real parameter with a declared minimum",

@@ -1,9 +1,9 @@
 //! The runs the groups that compare runs make: each model is driven the same way, so that two
 //! runs with the same index must agree bit for bit and runs with different indices differ.
 
-use super::exercised;
+use super::setup::exercised;
 use crate::host::{Instance, OK};
-use crate::subject::Model;
+use crate::model::Model;
 use fmi_description::Kind;
 
 /// The communication step of every compared run.

@@ -4,10 +4,12 @@
 // This module plays the host: its unsafe blocks call the C ABI with arguments it owns.
 #![allow(unsafe_code, clippy::undocumented_unsafe_blocks)]
 
-use super::{instance_in, State, NAME, STATES};
+use super::setup::{instance_in, State, NAME, STATES};
 use crate::cases::Cases;
-use crate::host::{Instance, Standard, ERROR, OK};
-use crate::subject::{Model, Subject};
+use crate::host::{Instance, ERROR, OK};
+use crate::model::Model;
+use crate::standard::Standard;
+use crate::subject::Subject;
 use fmi_description::Kind;
 use std::ptr::{null, null_mut};
 
@@ -319,7 +321,7 @@ pub fn every_call_in_every_state(subject: &Subject, cases: &mut Cases, standard:
         Standard::Fmi2 => fmi2_table(),
         Standard::Fmi3 => fmi3_table(),
     };
-    super::for_every_model(subject, cases, |cases, host, model| {
+    super::setup::for_every_model(subject, cases, |cases, host, model| {
         for state in STATES {
             // one instance per call, made only to tell whether the state can be reached
             if let Err(why) = instance_in(host, model, state, standard) {

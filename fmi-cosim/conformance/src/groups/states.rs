@@ -4,15 +4,16 @@
 //! instance that took it and in another, and from before initialization.
 
 use super::runs::{Drive, STEP};
-use super::{instance_in, State, NAME};
+use super::setup::{instance_in, State, NAME};
 use crate::cases::Cases;
-use crate::host::{Instance, Standard, ERROR, OK};
+use crate::host::{Instance, ERROR, OK};
+use crate::standard::Standard;
 use crate::subject::Subject;
 use std::ptr::{null, null_mut};
 
 pub fn fmu_state_misuse(subject: &Subject, cases: &mut Cases, standard: Standard) {
     let models = &subject.models;
-    super::for_every_model(subject, cases, |cases, host, model| {
+    super::setup::for_every_model(subject, cases, |cases, host, model| {
         let instance =
             instance_in(host, model, State::StepComplete, standard).expect("Step Mode is reached");
         let argument = match standard {
@@ -169,7 +170,7 @@ pub fn fmu_state_misuse(subject: &Subject, cases: &mut Cases, standard: Standard
 /// instance that took it, and in a fresh one. A state taken before initialization restores
 /// and the run goes on.
 pub fn states_continue_bit_for_bit(subject: &Subject, cases: &mut Cases, standard: Standard) {
-    super::for_every_model(subject, cases, |cases, host, model| {
+    super::setup::for_every_model(subject, cases, |cases, host, model| {
         let (taken_at, ahead) = (200, 400);
         let drive = Drive::new(model, 0);
         let instance = host.instantiate(standard, model, NAME);

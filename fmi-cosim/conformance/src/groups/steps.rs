@@ -2,13 +2,14 @@
 //! points that are not the FMU's time (and noise on one that is), steps past the stop time,
 //! and start and stop times that make no experiment.
 
-use super::{instance_in, State, NAME};
+use super::setup::{instance_in, State, NAME};
 use crate::cases::Cases;
-use crate::host::{Standard, ERROR, OK};
+use crate::host::{ERROR, OK};
+use crate::standard::Standard;
 use crate::subject::Subject;
 
 pub fn bad_steps_and_times(subject: &Subject, cases: &mut Cases, standard: Standard) {
-    super::for_every_model(subject, cases, |cases, host, model| {
+    super::setup::for_every_model(subject, cases, |cases, host, model| {
         let instance =
             instance_in(host, model, State::StepComplete, standard).expect("Step Mode is reached");
         for h in [0.0, -1e-3, f64::NAN, f64::INFINITY, -f64::INFINITY] {
