@@ -50,11 +50,19 @@ ensure_cross_toolchains() {
   fi
 }
 
-# Every platform's binary into every archive; needs ensure_python first (zig, cargo-zigbuild).
+# Every platform's binary into every archive, and the SSP; needs ensure_python first (zig,
+# cargo-zigbuild).
 package_fmus() {
   ensure_cross_toolchains
-  step "Build and package the FMUs for linux64, win64 and darwin64 (dist/)"
+  step "Build and package the FMUs for linux64, win64 and darwin64, and the SSP (dist/)"
   cargo run --quiet --release -p fmu-package
+}
+
+# The example model of the FMI layer, the first-order lag, packaged by the same packager.
+package_example() {
+  step "Package the example model, the first-order lag (target/examples/)"
+  cargo run --quiet --release -p fmu-package -- --crate fmi-cosim/tests/first-order-lag \
+    --out target/examples --platform linux64
 }
 
 # fmi-sim, the fmi crate's command-line simulator (tests/fmpy/test_fmi_sim.py), built from

@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # The main job: build the FMUs into dist/ (the plant, the controller and the closed loop of
-# both) and their FMI 3.0 twins into dist/fmi3/, check them with fmpy, run the paper's
-# scenarios into results/ and through the FMI 3.0 archives into results/fmi3/, build the
-# SSP dist/ClosedLoop.ssp, run the example sweeps into results/sweeps/ and the analysis of
-# where the observer pays off into results/analysis/.
+# both), their FMI 3.0 twins into dist/fmi3/ and the SSP dist/ClosedLoop.ssp, check them with
+# fmpy, run the paper's scenarios into results/ and through the FMI 3.0 archives into
+# results/fmi3/, run the example sweeps into results/sweeps/ and the analysis of where the
+# observer pays off into results/analysis/.
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 
 ensure_python
@@ -19,9 +19,6 @@ python -m smc_cosim
 # the same binaries behind the other standard: a metric that differs is a bug in one of them
 step "Paper scenarios through the FMI 3.0 FMUs (results/fmi3/), against the FMI 2.0 metrics"
 python -m smc_cosim --fmi 3 --expect-metrics results
-
-step "Closed-loop SSP (dist/ClosedLoop.ssp)"
-python -m smc_cosim.ssp
 
 step "Example sweeps on Dask (results/sweeps/)"
 python -m smc_cosim sweep scenarios/monte-carlo.sweep.toml --quiet

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# The whole test suite: Rust unit and integration tests (including the fmi crate importer on
-# the packaged archives) and the Python tests of the archives in every importer and on every
-# platform.
+# The whole test suite: Rust unit and integration tests (the FMI layer's conformance suite on
+# every model, built and packaged; the fmi crate importer on the packaged archives) and the
+# Python tests of the archives in every importer and on every platform, of the example model,
+# and of the import graph.
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 
 # libclang-dev: bindgen in the fmi crate and in fmi-sim; binutils: nm/objdump for the
@@ -20,11 +21,10 @@ step "ruff check (the Python side, configured in pyproject.toml)"
 ruff check --quiet .
 
 package_fmus
-step "Closed-loop SSP (dist/ClosedLoop.ssp)"
-python -m smc_cosim.ssp
+package_example
 
 step "cargo test"
 cargo test --workspace --quiet
 
-step "pytest tests/fmpy"
-python -m pytest -q tests/fmpy
+step "pytest tests/fmpy tests/imports tests/example"
+python -m pytest -q tests/fmpy tests/imports tests/example

@@ -1,6 +1,6 @@
 //! Glue of the FirstOrderLag FMU: its variables onto the lag.
 
-use crate::core::{advance, Method};
+use crate::core::lag::{advance, Method};
 use fmi_cosim::Model;
 use serde::{Deserialize, Serialize};
 use std::fmt;

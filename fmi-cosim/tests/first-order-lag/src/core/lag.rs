@@ -1,4 +1,4 @@
-//! The lag itself, plain Rust.
+//! The first-order lag itself, plain Rust.
 
 /// How a step advances `y`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

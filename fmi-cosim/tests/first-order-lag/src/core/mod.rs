@@ -1,0 +1,3 @@
+//! The cores of this crate's models: plain Rust, no FMI.
+
+pub mod lag;
