@@ -11,7 +11,9 @@ use crate::variables::Variable;
 use std::fmt;
 use std::marker::PhantomData;
 
-/// An instance of model `M` instantiated through standard `S`.
+/// An instance of model `M` instantiated through standard `S`. In declared order, the log
+/// first: a step hands the model a closure over it, whose address is then the instance's own.
+#[repr(C)]
 pub struct ModelInstance<M: Model, S: Standard> {
     pub(super) log: InstanceLog,
     pub(super) phase: Phase,
