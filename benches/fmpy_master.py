@@ -7,7 +7,9 @@ several runs. Prints a table.
 
 With target/closed_loop.json from `cargo bench --bench closed_loop` (scripts/bench.sh runs it
 first), it also gives the share of the master's loop spent inside our FMUs: their natively
-measured cost per step against the loop's."""
+measured cost per step against the loop's.
+
+Run from the repository root as `python -m benches.fmpy_master`."""
 
 import json
 import statistics
@@ -17,13 +19,11 @@ import tempfile
 import time
 from pathlib import Path
 
+from fmpy import simulate_fmu
+
+from smc_cosim import master
+
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT))
-
-from fmpy import simulate_fmu  # noqa: E402
-
-from smc_cosim import master  # noqa: E402
-
 RUNS = 7
 STEPS = 20_000
 PEER = ROOT / "dist" / "peer" / "SmcDoControllerPeer.fmu"

@@ -2,17 +2,14 @@
 closed loop as ClosedLoop.fmu in one 20 s fmi2DoStep (20,000 internal steps of 1 ms), with
 plant_model lumped and physical run alternately, so that the machine's load falls on both
 alike, and the ratio of each pair. The physical model's time is ode_solvers' Dormand-Prince
-integration at the default tolerances (rtol 1e-10, atol 1e-12). Prints a table."""
+integration at the default tolerances (rtol 1e-10, atol 1e-12). Prints a table.
+
+Run from the repository root as `python -m benches.plant_models`."""
 
 import statistics
-import sys
 import time
-from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT))
-
-from smc_cosim.master import Slave, archive  # noqa: E402
+from smc_cosim.master import Slave, archive
 
 PAIRS = 9
 STEPS = 20_000

@@ -12,7 +12,9 @@ built from them). Prints Markdown tables.
 3. Dask's own cost per task, on a `dask scheduler` and two `dask worker` processes on
    127.0.0.1: the wall time per task of tasks that do nothing and of one-run batches, and the
    CPU time the scheduler and the client spend per task, which is what limits a large cluster.
-4. The client's cost per row: a batch's record through pickle and into the table."""
+4. The client's cost per row: a batch's record through pickle and into the table.
+
+Run from the repository root as `python -m benches.sweep`."""
 
 import hashlib
 import json
@@ -26,15 +28,17 @@ import tempfile
 import time
 from pathlib import Path
 
+import psutil
+import pyarrow as pa
+from distributed import Client, wait
+
+from smc_cosim.locations import SCENARIO_FILE
+from smc_cosim.sweep import batches, cluster, table
+from smc_cosim.sweep.spec import parse
+
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT))
-
-import psutil  # noqa: E402
-import pyarrow as pa  # noqa: E402
-from distributed import Client, wait  # noqa: E402
-
-from smc_cosim import sweep  # noqa: E402
-from smc_cosim.sweep_spec import parse  # noqa: E402
+# what a process started here needs to import smc_cosim from this checkout
+CHECKOUT = {**os.environ, "PYTHONPATH": str(ROOT)}
 
 RUNS = 10_000
 PAPER = """
@@ -61,27 +65,28 @@ def command(spec: Path, results: Path, *options: str) -> dict:
     return summary
 
 
+# run with CHECKOUT as its environment
 PLAIN = """
-import hashlib, sys, time
-sys.path.insert(0, {root!r})
-from smc_cosim import sweep
-from smc_cosim.sweep_spec import parse
-data = sweep.CLOSED_LOOP.read_bytes()
+import hashlib, time
+from smc_cosim.locations import SCENARIO_FILE
+from smc_cosim.sweep import batches, cluster
+from smc_cosim.sweep.spec import parse
+data = cluster.CLOSED_LOOP.read_bytes()
 digest = hashlib.sha256(data).hexdigest()
-sweep._install(digest, data, "plain")
-plan = parse({spec!r}, "plain", sweep.CLOSED_LOOP, sweep.SCENARIO_FILE)
+batches.install(digest, data, "plain")
+plan = parse({spec!r}, "plain", cluster.CLOSED_LOOP, SCENARIO_FILE)
 began = time.perf_counter()
-sweep.run_batch(0, plan.total, plan, digest)
+batches.run_batch(0, plan.total, plan, digest)
 print(time.perf_counter() - began)
-sweep._uninstall(digest, "plain")
+batches.uninstall(digest, "plain")
 """
 
 
 def plain(processes: int) -> float:
     """Runs per second of `processes` processes at once, each running RUNS / processes paper
     runs in one loop, without Dask."""
-    code = PLAIN.format(root=str(ROOT), spec=PAPER.format(runs=RUNS // processes, stop=""))
-    started = [subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, text=True)
+    code = PLAIN.format(spec=PAPER.format(runs=RUNS // processes, stop=""))
+    started = [subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, text=True, env=CHECKOUT)
                for _ in range(processes)]
     seconds = [float(process.communicate()[0]) for process in started]
     return sum(RUNS // processes / each for each in seconds)
@@ -104,23 +109,23 @@ def throughput(scratch: Path) -> tuple[dict[int, list[dict]], dict[int, list[flo
 
 def batch_costs() -> dict[str, dict[int, float]]:
     """Seconds per batch of n runs in this process, on the archive installed as a worker's."""
-    data = sweep.CLOSED_LOOP.read_bytes()
+    data = cluster.CLOSED_LOOP.read_bytes()
     digest = hashlib.sha256(data).hexdigest()
-    sweep._install(digest, data, "bench")
+    batches.install(digest, data, "bench")
     costs: dict[str, dict[int, float]] = {}
     try:
         for name, stop in (("paper run, 20,000 steps", ""), ("one-step run", "stop = 0.001")):
-            plan = parse(PAPER.format(runs=max(BATCHES), stop=stop), "bench", sweep.CLOSED_LOOP, sweep.SCENARIO_FILE)
-            sweep.run_batch(0, 1, plan, digest)
+            plan = parse(PAPER.format(runs=max(BATCHES), stop=stop), "bench", cluster.CLOSED_LOOP, SCENARIO_FILE)
+            batches.run_batch(0, 1, plan, digest)
             costs[name] = {}
             for count in BATCHES:
                 repeats = max(1, 2000 // count) if stop else max(1, 200 // count)
                 began = time.perf_counter()
                 for _ in range(repeats):
-                    sweep.run_batch(0, count, plan, digest)
+                    batches.run_batch(0, count, plan, digest)
                 costs[name][count] = (time.perf_counter() - began) / repeats
     finally:
-        sweep._uninstall(digest, "bench")
+        batches.uninstall(digest, "bench")
     return costs
 
 
@@ -133,8 +138,7 @@ def free_port() -> int:
 def dask_costs(scratch: Path) -> dict[str, float]:
     port = free_port()
     address = f"tcp://127.0.0.1:{port}"
-    quiet = {"cwd": scratch, "env": {**os.environ, "PYTHONPATH": str(ROOT)}, "stdout": subprocess.DEVNULL,
-             "stderr": subprocess.DEVNULL}
+    quiet = {"cwd": scratch, "env": CHECKOUT, "stdout": subprocess.DEVNULL, "stderr": subprocess.DEVNULL}
     scheduler = subprocess.Popen([sys.executable, "-m", "distributed.cli.dask_scheduler", "--host", "127.0.0.1",
                                   "--port", str(port), "--no-dashboard"], **quiet)
     workers = [subprocess.Popen([sys.executable, "-m", "distributed.cli.dask_worker", address, "--host",
@@ -162,10 +166,9 @@ def dask_costs(scratch: Path) -> dict[str, float]:
                 wait(client.map(abs, range(NOOP_TASKS), pure=False))
 
             measure("no-op task", no_ops, NOOP_TASKS)
-            plan = parse(PAPER.format(runs=2000, stop="stop = 0.001"), "bench", sweep.CLOSED_LOOP,
-                         sweep.SCENARIO_FILE)
-            sweep.execute(plan, client, batch=100)
-            measure("one-step run per task", lambda: sweep.execute(plan, client, batch=1), plan.total)
+            plan = parse(PAPER.format(runs=2000, stop="stop = 0.001"), "bench", cluster.CLOSED_LOOP, SCENARIO_FILE)
+            cluster.execute(plan, client, batch=100)
+            measure("one-step run per task", lambda: cluster.execute(plan, client, batch=1), plan.total)
     finally:
         for process in [*workers, scheduler]:
             process.terminate()
@@ -176,15 +179,15 @@ def dask_costs(scratch: Path) -> dict[str, float]:
 def row_cost() -> float:
     """Client seconds per row: unpickling a worker's record of 200 runs and joining 50 of
     them into the sweep's table."""
-    data = sweep.CLOSED_LOOP.read_bytes()
+    data = cluster.CLOSED_LOOP.read_bytes()
     digest = hashlib.sha256(data).hexdigest()
-    sweep._install(digest, data, "bench")
+    batches.install(digest, data, "bench")
     try:
-        plan = parse(PAPER.format(runs=200, stop="stop = 0.001"), "bench", sweep.CLOSED_LOOP, sweep.SCENARIO_FILE)
-        wire = pickle.dumps(sweep.run_batch(0, 200, plan, digest))
+        plan = parse(PAPER.format(runs=200, stop="stop = 0.001"), "bench", cluster.CLOSED_LOOP, SCENARIO_FILE)
+        wire = pickle.dumps(batches.run_batch(0, 200, plan, digest))
     finally:
-        sweep._uninstall(digest, "bench")
-    schema = sweep.schema(plan)
+        batches.uninstall(digest, "bench")
+    schema = table.schema(plan)
     began = time.perf_counter()
     for _ in range(20):
         pa.Table.from_batches([pickle.loads(wire) for _ in range(50)], schema=schema)

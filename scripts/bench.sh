@@ -24,8 +24,8 @@ cargo bench --quiet --bench closed_loop
 step "Instructions per step of the native loops (callgrind)"
 bash benches/instructions.sh
 step "Python side"
-python benches/fmpy_master.py
+python -m benches.fmpy_master
 step "The physical plant against the lumped one"
-python benches/plant_models.py
+python -m benches.plant_models
 step "Sweeps on Dask: throughput with 1 and 2 workers, batch and per-task costs"
-python benches/sweep.py
+python -m benches.sweep

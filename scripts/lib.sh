@@ -65,7 +65,7 @@ package_example() {
     --out target/examples --platform linux64
 }
 
-# fmi-sim, the fmi crate's command-line simulator (tests/fmpy/test_fmi_sim.py), built from
+# fmi-sim, the fmi crate's command-line simulator (tests/fmpy/importers/test_fmi_sim.py), built from
 # source into target/tools once; later runs find it there at once. A debug build without
 # debug info: about 70 s here, where the release build takes 3.5 min more (mostly arrow) for
 # a tool that runs the 20,000 steps in 0.25 s either way. Needs libclang-dev and gcc.

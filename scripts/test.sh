@@ -5,7 +5,8 @@
 # and of the import graph.
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 
-# libclang-dev: bindgen in the fmi crate and in fmi-sim; binutils: nm/objdump for the
+# libclang-dev: bindgen in the fmi crate, in fmi-sim and in the check of the committed FMI
+# header bindings (fmi-headers); binutils: nm/objdump for the
 # binary checks; libtbb12: the ecos engine; gcc and valgrind: the C host and the leak check;
 # wine64: the Windows binaries under a C host built with MinGW-w64 (which the packager
 # installs).

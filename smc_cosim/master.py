@@ -190,17 +190,21 @@ class Slave:
     declares."""
 
     def __init__(self, path: Path, instance_name: str, logger: Logger | None = None):
-        """`logger` receives the instance's log lines, with logging on for the categories that
-        are on by default; `fmu.setDebugLogging` chooses others."""
-        if not path.is_file():
+        """`path` is an archive, extracted for this instance and removed when it is freed, or
+        the directory of an archive already extracted, which stays (instances of one archive
+        in one process can share it). `logger` receives the instance's log lines, with logging
+        on for the categories that are on by default; `fmu.setDebugLogging` chooses others."""
+        if not (path.is_file() or path.is_dir()):
             raise FileNotFoundError(f"{path} is missing: build the archives with scripts/main.sh")
         self.name = instance_name
         self.path = path
+        self.logger = logger
         self.description = read_model_description(str(path))
         self.standard = STANDARDS.get(self.description.fmiMajorVersion)
         if self.standard is None:
             raise ValueError(f"{path} is FMI {self.description.fmiVersion}; the master runs FMI 2.0 and 3.0")
-        self.directory = extract(str(path))
+        self.extracted = path.is_file()
+        self.directory = extract(str(path)) if self.extracted else str(path)
         self.variables = {v.name: v for v in self.description.modelVariables}
         try:
             self.fmu = self.standard.slave_class(
@@ -214,17 +218,42 @@ class Slave:
             # nothing of a refused instance stays behind: not its library, not its files
             if hasattr(self, "fmu"):
                 self.fmu.freeLibrary()
-            shutil.rmtree(self.directory, ignore_errors=True)
+            self._remove_extraction()
             raise
         self.initialized = False
 
-    def initialize(self, start: float, stop: float, values: dict) -> None:
+    def initialize(self, start: float, stop: float, values: dict, grouped: bool = False) -> None:
+        """Sets `values` by name and initializes the instance for a run from `start` to
+        `stop`. The values go in one setter call each, or `grouped` in one per type (see
+        `set_values`)."""
+
         def set_values():
-            for name, value in values.items():
-                self.set(name, value)
+            if grouped:
+                self.set_values(values)
+            else:
+                for name, value in values.items():
+                    self.set(name, value)
 
         self.standard.initialize(self.fmu, start, stop, set_values)
         self.initialized = True
+
+    def reset(self) -> None:
+        """Back to the state after instantiation (fmi2Reset, fmi3Reset), so that `initialize`
+        runs the instance again with new values, fixed parameters too."""
+        self.fmu.reset()
+        self.initialized = False
+
+    def renew(self) -> None:
+        """A new instance of the same library in place of this one, with the same logger: the
+        way on after a failed call, since an instance in state Error takes little but its
+        freeing."""
+        getattr(self.fmu, f"{self.standard.prefix}FreeInstance")(self.fmu.component)
+        self.initialized = False
+        self.standard.instantiate(self.fmu, self.logger)
+
+    def do_step(self, t: float, step: float) -> None:
+        """One step from `t` through fmpy, which raises on a failed one."""
+        self.standard.plain_stepper(self, step)(t)
 
     def names(self, causality: str) -> list[str]:
         return [v.name for v in self.description.modelVariables if v.causality == causality]
@@ -242,10 +271,13 @@ class Slave:
     def accessor(self, name: str) -> tuple[str, type, type]:
         """The suffix of the getter and setter of `name`, the Python type of its values and
         their C type, as numpy's."""
-        kind = self.variable(name).type
-        if kind not in self.standard.accessors:
-            raise TypeError(f"{name} has type {kind}")
-        return self.standard.accessors[kind]
+        return self._accessor(self.variable(name))
+
+    def _accessor(self, variable) -> tuple[str, type, type]:
+        accessor = self.standard.accessors.get(variable.type)
+        if accessor is None:
+            raise TypeError(f"{variable.name} has type {variable.type}")
+        return accessor
 
     def c_function_name(self, verb: str, name: str) -> str:
         """The C function that gets (verb "Get") or sets ("Set") variables of `name`'s type."""
@@ -266,25 +298,64 @@ class Slave:
 
     def set(self, name: str, value) -> None:
         """Sets a variable by name; enumerations also take their item names."""
+        suffix, reference, converted = self._setting(name, value)
+        getattr(self.fmu, "set" + suffix)([reference], [converted])
+
+    def set_values(self, values: dict) -> None:
+        """Sets every variable of `values` by name, as `set` does, in one setter call per
+        type in the order each type first comes: fewer calls for a caller that sets many
+        values in every run."""
+        calls: dict[str, tuple[list[int], list]] = {}
+        for name, value in values.items():
+            suffix, reference, converted = self._setting(name, value)
+            references, values_of_type = calls.setdefault(suffix, ([], []))
+            references.append(reference)
+            values_of_type.append(converted)
+        for suffix, (references, values_of_type) in calls.items():
+            getattr(self.fmu, "set" + suffix)(references, values_of_type)
+
+    def get_values(self, names: list[str]) -> list:
+        """The values of `names`, as `get` gives each, in one getter call per type."""
+        calls: dict[str, tuple[type, list[int], list[int]]] = {}
+        for position, name in enumerate(names):
+            variable = self.variable(name)
+            suffix, convert, _ = self._accessor(variable)
+            _, positions, references = calls.setdefault(suffix, (convert, [], []))
+            positions.append(position)
+            references.append(variable.valueReference)
+        values = [None] * len(names)
+        for suffix, (convert, positions, references) in calls.items():
+            for position, value in zip(positions, getattr(self.fmu, "get" + suffix)(references), strict=True):
+                values[position] = convert(value)
+        return values
+
+    def _setting(self, name: str, value) -> tuple[str, int, object]:
+        """The setter's suffix, the reference and the value as the setter takes it; an
+        enumeration's item name becomes its number."""
         variable = self.variable(name)
         if variable.type == "Enumeration" and isinstance(value, str):
             items = {item.name: int(item.value) for item in variable.declaredType.items}
             if value not in items:
                 raise ValueError(f"{name} = {value!r}: the items are {', '.join(items)}")
             value = items[value]
-        suffix, convert, _ = self.accessor(name)
-        getattr(self.fmu, "set" + suffix)([variable.valueReference], [convert(value)])
+        suffix, convert, _ = self._accessor(variable)
+        return suffix, variable.valueReference, convert(value)
 
     def free(self, terminate: bool = True) -> None:
         """Terminates only an initialized instance, so that a refused set-up is the error
         the caller sees; freeing an instance is allowed in every state. The instance, the
-        library and the extracted archive go whatever the termination says."""
+        library and the archive this instance extracted go whatever the termination says."""
         try:
             if terminate and self.initialized:
                 self.fmu.terminate()
         finally:
+            # fmpy's freeInstance unloads the library too: once, as another instance of the
+            # same extraction may still hold it
             self.fmu.freeInstance()
-            self.fmu.freeLibrary()
+            self._remove_extraction()
+
+    def _remove_extraction(self) -> None:
+        if self.extracted:
             shutil.rmtree(self.directory, ignore_errors=True)
 
 

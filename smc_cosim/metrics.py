@@ -1,7 +1,10 @@
 """The per-scenario metrics written to results/<scenario>/metrics.json: every number the
-comparison's summary shows."""
+comparison's summary shows; and the tracking measures of ClosedLoop's monitor, which the
+sweeps take as their metrics, computed again from a recorded run."""
 
 from __future__ import annotations
+
+import math
 
 import numpy as np
 
@@ -20,6 +23,13 @@ METRIC_KEYS = (
     "steps",
     "wall_seconds",
 )
+# the sweeps' metrics -> the output of ClosedLoop's monitor that computes each, over the
+# controller samples from controller.monitor_start on
+MONITOR_METRICS = {
+    "e_rms": "controller.e_rms",
+    "e_abs_max": "controller.e_abs_max",
+    "u_variation_per_s": "controller.u_variation_per_s",
+}
 
 
 def _rms(values: np.ndarray) -> float | None:
@@ -62,4 +72,18 @@ def metrics(result: Result) -> dict:
         "switches": int(np.count_nonzero(np.diff(result["sigma"]))),
         "steps": int(result.steps),
         "wall_seconds": float(result.wall_seconds),
+    }
+
+
+def reference_metrics(time: np.ndarray, e: np.ndarray, u: np.ndarray, monitor_start: float) -> dict[str, float]:
+    """The monitor's metrics from a recorded run, exactly summed: over the samples
+    t_k >= monitor_start, rms and maximum |e|, and the total variation of u between
+    consecutive samples of that window per second after monitor_start (0 without samples)."""
+    window = np.asarray(time) >= monitor_start
+    e, u = np.asarray(e)[window], np.asarray(u)[window]
+    elapsed = float(time[-1]) - monitor_start
+    return {
+        "e_rms": math.sqrt(math.fsum(x * x for x in e.tolist()) / e.size) if e.size else 0.0,
+        "e_abs_max": float(np.max(np.abs(e))) if e.size else 0.0,
+        "u_variation_per_s": math.fsum(np.abs(np.diff(u)).tolist()) / elapsed if elapsed > 0 else 0.0,
     }

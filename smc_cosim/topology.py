@@ -1,6 +1,6 @@
 """The closed loop's topology, read from modelDescription/ClosedLoop.toml: the one place that
-names the components and their connections, for the ClosedLoop FMU (which the packager
-composes from it), the fmpy master's checks and the SSP."""
+names the components and their connections, for the ClosedLoop FMU and the SSP (which the
+packager writes from it) and the fmpy master."""
 
 from __future__ import annotations
 

@@ -186,10 +186,12 @@ def test_no_rust_module_imports_itself_back(crate):
     assert circles(graph) == [], f"{crate}: import circles"
 
 
-def test_no_python_module_imports_itself_back():
+def test_no_python_module_imports_itself_back_or_the_tests():
     graph = python_graph("smc_cosim")
     assert len(graph) > 5
     assert circles(graph) == []
+    assert [(module, sorted(imported)) for module, imported in graph.items()
+            if any(not i.startswith("smc_cosim/") for i in imported)] == []
 
 
 def test_the_checks_find_a_circle_where_there_is_one(tmp_path):

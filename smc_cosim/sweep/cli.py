@@ -1,0 +1,198 @@
+"""smc-cosim sweep SPEC.toml [--scheduler tcp://HOST:PORT] [--workers N] [--batch N]
+[--results DIR] [--archive FMU] [--shared-archive] [--quiet] [--no-figures]
+
+Monte-Carlo and parameter sweeps of the closed loop on Dask distributed: thousands of runs of
+dist/ClosedLoop.fmu, on an embedded LocalCluster (one worker process per core) or on the
+cluster at --scheduler.
+
+The specification (TOML; scenarios/*.sweep.toml are examples):
+
+    base = "paper-with-observer"       # a scenario of scenarios/paper.toml, or a list of them
+    runs = 1000                        # runs at each grid point (default 1)
+    seed = 1                           # the master seed (default 0)
+    batch = 200                        # runs per task (optional; --batch wins)
+    stop = 20.0                        # optional: the base scenario's otherwise
+    step = 1e-3                        # optional: ClosedLoop's fixed_step, the controller's sample time
+    scenario_file = "paper.toml"       # optional, relative to the specification
+
+    [set]                              # fixed values, over the base scenario's
+    plant.switching_law = "random"
+    [grid]                             # every combination, the first entry varying slowest
+    controller.k_f = [0.25, 0.5, 1.0]
+    [draws]                            # one value per run from each law
+    plant.a1 = { uniform = [5.4, 6.6] }
+    plant.tau_a = { log_uniform = [0.2, 2.0] }
+    plant.b1 = { normal = [12.0, 0.6] }
+    plant.N0 = { integers = [1, 4] }   # both ends included
+    plant.seed = { seed = true }       # a whole number in [0, 2^31 - 1]
+
+Names are ClosedLoop's, `plant.<name>` and `controller.<name>` (quoted or not: TOML reads the
+unquoted dotted key as nested tables, which are flattened back), any parameter or input;
+values are typed and checked by its description as `smc-cosim --set` does (Enumerations by
+item name or number), and a name may be in one of [set], [grid] and [draws] only. A list of
+base scenarios is the grid's first dimension, "base".
+
+How they combine: the sweep has (grid points) x runs runs. Run i is at grid point i // runs,
+replicate i % runs; its draws come from numpy's default_rng([seed, replicate, s]) where s is
+derived from the variable's name, one generator per variable. So every run's values follow
+from the master seed and its index alone, whatever the batch size and the workers, and the
+replicates of one index see the same random plants and switching signals at every grid point
+(common random numbers: differences between grid points are the gains', not the draws').
+
+Each run is one ClosedLoop instance taken through fmi2Reset, the values, set-up and
+initialization, and one fmi2DoStep over the whole run; the archive steps internally at
+fixed_step and its monitor outputs (`controller.e_rms`, `controller.e_abs_max`,
+`controller.u_variation_per_s`, over the controller samples t_k >= `controller.monitor_start`)
+are the run's metrics. `reference_metrics` computes the same three from the fmpy master's
+record (two archives, Gauss-Seidel), which they equal to 1e-12 relative (tests/fmpy/
+package/test_sweep.py). A restored FMU state would not do: every run sets fixed parameters, which
+only an instance before initialization accepts.
+
+Tasks are batches of consecutive runs. The archive reaches the workers through a Dask worker
+plugin holding its bytes (or, with --shared-archive, its path, which every worker must be able
+to read at that path): the scheduler keeps the plugin and hands it to every worker, including
+those that join or replace one later, and each worker process extracts it once into a
+temporary directory named by its SHA-256 and keeps one instance per thread there; the plugin's
+teardown frees them and removes the directory. A worker whose file differs from the client's
+refuses the sweep rather than run another archive. `client.upload_file` would put an .fmu on
+sys.path, and scattering the bytes would not reach a worker that replaces a lost one.
+
+A run whose FMU refuses a value, its initialization or its step is a row with status "failed"
+and the FMU's error lines; that instance is freed and another instantiated for the next run.
+Results: DIR/runs.parquet, one row per run in index order (run, grid_point, replicate,
+status, message, base, every variable set in any run, stop, the metrics), DIR/sweep.json
+(the specification, timings, the worst run checked against the master) and the figures.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time as clock
+from pathlib import Path
+
+import numpy as np
+import pyarrow.parquet as pq
+
+from ..locations import RESULTS, SCENARIO_FILE
+from ..metrics import MONITOR_METRICS
+from ..values import Parser, positive_count
+from .cluster import CLOSED_LOOP, SweepError, connected, cores, execute
+from .figures import rerun, sweep_figures
+from .spec import SpecError, load
+from .table import Columns
+
+
+def parser() -> Parser:
+    command = Parser(prog="smc-cosim sweep", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    command.add_argument("spec", type=Path, metavar="SPEC.toml", help="the sweep's specification")
+    command.add_argument("--scheduler", metavar="tcp://HOST:PORT",
+                         help="run on this Dask cluster (default: a LocalCluster of --workers processes)")
+    command.add_argument("--workers", type=positive_count, metavar="N",
+                         help="worker processes of the local cluster (default: one per core)")
+    command.add_argument("--batch", type=positive_count, metavar="N",
+                         help="runs per task (default: the spec's, or 4 million steps per task, 20,000 per worker "
+                              "on large clusters, and at least 4 tasks per worker)")
+    command.add_argument("--results", type=Path, metavar="DIR",
+                         help="where runs.parquet, sweep.json and the figures go "
+                              "(default results/sweeps/<spec name>/)")
+    command.add_argument("--archive", type=Path, default=CLOSED_LOOP, metavar="FMU",
+                         help="the closed-loop archive (default: the built dist/ClosedLoop.fmu)")
+    command.add_argument("--shared-archive", action="store_true",
+                         help="the workers read --archive at its path instead of receiving its bytes "
+                              "(a file system every worker mounts at the same place)")
+    command.add_argument("--scenario-file", type=Path, default=SCENARIO_FILE, metavar="TOML",
+                         help="where base scenarios are defined (default scenarios/paper.toml)")
+    command.add_argument("--quiet", action="store_true", help="no progress bar and no summary")
+    command.add_argument("--no-figures", action="store_true",
+                         help="only runs.parquet and sweep.json: no figures, no re-run of the worst run")
+    return command
+
+
+def main(arguments: list[str]) -> None:
+    command = parser()
+    args = command.parse_args(arguments)
+    if not args.archive.is_file():
+        command.error(f"--archive {args.archive}: missing; build it with scripts/main.sh")
+    if args.workers and args.scheduler:
+        command.error("--workers sizes the local cluster; a cluster at --scheduler has its own workers")
+    try:
+        plan = load(args.spec, args.archive, args.scenario_file)
+    except SpecError as error:
+        command.error(str(error))
+    stem = args.spec.name.removesuffix(".toml").removesuffix(".sweep")
+    output = args.results or RESULTS / "sweeps" / stem
+    output.mkdir(parents=True, exist_ok=True)
+
+    began = clock.perf_counter()
+    try:
+        with connected(args.scheduler, args.workers or cores()) as client:
+            started = clock.perf_counter() - began
+            with _progress_bar(plan.total, args.quiet) as bar:
+                table, timing = execute(plan, client, args.archive, batch=args.batch, shared=args.shared_archive,
+                                        progress=bar.update)
+    except SweepError as error:
+        raise SystemExit(f"smc-cosim sweep: {error}") from None
+
+    pq.write_table(table, output / "runs.parquet")
+    results = Columns(table)
+    summary = {
+        "spec": plan.source,
+        "runs": plan.total,
+        "failed": int((~results.ok).sum()),
+        "grid": {name: list(values) for name, values in plan.grid},
+        "runs_per_point": plan.runs,
+        "seed": plan.seed,
+        "archive": str(args.archive),
+        "scheduler": args.scheduler or "local",
+        "cluster_seconds": started,
+        **timing,
+        "total_seconds": clock.perf_counter() - began,
+    }
+    if not args.no_figures:
+        summary["figures"] = [path.name for path in sweep_figures(plan, results, output, stem)]
+        worst = results.worst()
+        if worst is not None:
+            summary["worst_run"] = rerun(plan, worst, output / "worst_run.png", stem)
+            summary["figures"].append("worst_run.png")
+    (output / "sweep.json").write_text(json.dumps(summary, indent=2) + "\n")
+    if not args.quiet:
+        print(f"{plan.total} runs ({summary['failed']} failed) in {timing['sweep_seconds']:.2f} s on "
+              f"{timing['workers']} workers, {timing['runs_per_second']:.0f} runs/s, {timing['tasks']} tasks "
+              f"of {timing['batch']}; the cluster took {started:.2f} s to start")
+        for metric in MONITOR_METRICS:
+            values = results.metrics[metric][results.ok]
+            if values.size:
+                print(f"  {metric}: median {np.median(values):.4g}, 95% {np.percentile(values, 95):.4g}, "
+                      f"max {values.max():.4g}")
+        if summary["failed"]:
+            first = results.row(int(np.argmin(results.ok)))
+            print(f"  first failure, run {first['run']}: {first['message']}")
+        if "worst_run" in summary:
+            worst = summary["worst_run"]
+            print(f"  worst run {worst['run']} (largest e_rms) re-run with the fmpy master: metrics within "
+                  f"{worst['max_relative_difference']:.1e} relative")
+        print(f"  {output / 'runs.parquet'}")
+
+
+class _progress_bar:
+    """tqdm's bar on a terminal, nothing elsewhere or with --quiet."""
+
+    def __init__(self, total: int, quiet: bool):
+        self.bar = None
+        if not quiet and sys.stderr.isatty():
+            from tqdm import tqdm
+
+            self.bar = tqdm(total=total, unit="run", smoothing=0.1)
+
+    def update(self, runs: int) -> None:
+        if self.bar is not None:
+            self.bar.update(runs)
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exception):
+        if self.bar is not None:
+            self.bar.close()

@@ -1,0 +1,38 @@
+"""The package installs outside the checkout, with the built archives, and its command runs
+a scenario there."""
+
+import json
+import subprocess
+import sys
+import venv
+
+from ..archives import ROOT, archive
+
+
+def test_pip_install_gives_a_command_that_finds_the_archives(tmp_path):
+    for model in ("SwitchedManipulator", "SmcDoController"):
+        archive(model)
+    environment = tmp_path / "venv"
+    venv.create(environment, with_pip=True)
+    python = environment / "bin" / "python"
+    subprocess.run([python, "-m", "pip", "install", "-q", str(ROOT)], check=True, cwd=tmp_path,
+                   capture_output=True, timeout=600)
+    # the installed package, not the checkout's: nothing of ROOT on its path
+    located = subprocess.run([python, "-c", "import smc_cosim.locations as l; print(l.ROOT, l.IN_CHECKOUT)"],
+                             check=True, cwd=tmp_path, capture_output=True, text=True)
+    assert str(ROOT) not in located.stdout and located.stdout.split()[-1] == "False", located.stdout
+    run = subprocess.run([environment / "bin" / "smc-cosim", "--scenario", "paper-with-observer",
+                          "--results", "out"], cwd=tmp_path, capture_output=True, text=True, timeout=300)
+    assert run.returncode == 0, run.stderr
+    written = tmp_path / "out" / "paper-with-observer"
+    assert json.loads((written / "metrics.json").read_text())["steps"] == 20_000
+    assert (written / "timeseries.csv").stat().st_size > 1_000_000
+    assert "| paper-with-observer |" in (tmp_path / "out" / "comparison" / "summary.md").read_text()
+    # the same numbers as the checkout's runner gives
+    here = subprocess.run([sys.executable, "-m", "smc_cosim", "--scenario", "paper-with-observer",
+                           "--results", str(tmp_path / "checkout")], cwd=ROOT, capture_output=True, timeout=300)
+    assert here.returncode == 0
+    ours = json.loads((tmp_path / "checkout" / "paper-with-observer" / "metrics.json").read_text())
+    theirs = json.loads((written / "metrics.json").read_text())
+    assert {k: v for k, v in ours.items() if k != "wall_seconds"} == {
+        k: v for k, v in theirs.items() if k != "wall_seconds"}
