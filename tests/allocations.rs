@@ -154,3 +154,28 @@ fn the_closed_loop_fmu_allocates_nothing_per_step_at_five_internal_steps() {
     let ((), made) = counted(|| steps(20..4_000));
     assert_eq!(made, 0, "allocations in 3,980 steps");
 }
+
+#[test]
+fn the_counter_sees_the_binarys_own_allocations() {
+    // the physical plant's integrator allocates its stage vectors in every step, inside the
+    // binary: were the binary's malloc not the host's, the zeros above would prove nothing
+    let host = subject::subject().host();
+    let f = host.fmi2();
+    let plant = host.instantiate(Standard::Fmi2, subject::plant(), "plant");
+    assert_eq!(plant.set_integer("plant_model", 2), OK);
+    plant.initialize(0.0, Some(1.0));
+    let p = plant.component;
+    let h = 1e-2;
+    let steps = |range: std::ops::Range<usize>| {
+        for k in range {
+            let status = unsafe { (f.fmi2DoStep)(p, k as f64 * h, h, 1) };
+            assert_eq!(status, OK, "step {k}");
+        }
+    };
+    steps(0..10);
+    let ((), made) = counted(|| steps(10..100));
+    assert!(
+        made >= 90,
+        "{made} allocations in 90 steps of the physical plant"
+    );
+}
