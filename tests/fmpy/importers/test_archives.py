@@ -137,13 +137,19 @@ def test_archive_holds_the_description_every_platforms_binary_and_documentation(
         assert f"<td>{variable.name}</td>" in page
 
 
-def test_fmi2_description_declares_the_paper_scenario_and_what_the_binary_can_do(any_archive):
-    md = read_model_description(str(packaged(any_archive, 2)))
-    cs = md.coSimulation
+def test_fmi2_description_declares_what_the_binary_can_do(any_archive):
+    cs = read_model_description(str(packaged(any_archive, 2))).coSimulation
     assert cs.modelIdentifier == any_archive
     assert cs.canHandleVariableCommunicationStepSize
     assert cs.canGetAndSetFMUstate and cs.canSerializeFMUstate
     assert cs.canNotUseMemoryManagementFunctions
+
+
+# the paper's archives, named: what they declare is a property of these models, not a rule
+# for every model of the layer (the example's lag runs 5 s at 10 ms)
+@pytest.mark.parametrize("model", ["ClosedLoop", "SmcDoController", "SwitchedManipulator"])
+def test_the_papers_archives_declare_its_scenario_and_every_variables_meaning(model):
+    md = read_model_description(str(packaged(model, 2)))
     assert (md.defaultExperiment.startTime, md.defaultExperiment.stopTime) == ("0", "20")
     assert md.defaultExperiment.stepSize == "0.001"
     for variable in md.modelVariables:
