@@ -28,4 +28,4 @@ step "cargo test"
 cargo test --workspace --quiet
 
 step "pytest tests/fmpy tests/imports tests/example"
-python -m pytest -q --durations=12 tests/fmpy tests/imports tests/example
+python -m pytest -q -n auto --dist loadfile --durations=12 tests/fmpy tests/imports tests/example
