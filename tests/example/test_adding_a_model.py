@@ -5,6 +5,7 @@ a crate built from exactly the files it lists."""
 from __future__ import annotations
 
 import math
+import os
 import re
 import shutil
 import subprocess
@@ -110,6 +111,9 @@ def test_a_crate_of_the_listed_files_alone_packages_into_archives_fmpy_runs(tmp_
         ["cargo", "run", "--quiet", "--release", "-p", "fmu-package", "--", "--crate", str(copy),
          "--out", str(out), "--platform", "linux64"],
         cwd=ROOT, capture_output=True, text=True,
+        # the workspace's build cache: the dependencies the example built are reused, only
+        # the copy itself compiles
+        env={**os.environ, "CARGO_TARGET_DIR": str(ROOT / "target")},
     )
     assert packaged.returncode == 0, packaged.stderr[-3000:]
     for fmi in (2, 3):
