@@ -2,13 +2,23 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="SwitchedManipulator"
-  guid="{5e992ba0-9739-198e-2d71-ca7a322cd83e}"
+  guid="{f2824a18-88f6-b8e1-3ceb-9c06af5c32bd}"
   description="Single-link robot joint as a switched plant of 1 to 8 modes, mode i chosen by a switching signal sigma(t): the lumped theta'' = -b_i theta' + a_i u - f_i(t) of eq. (3), or the manipulator of eq. (1)"
   author="smc-fmu contributors"
   version="0.1.0"
   generationTool="smc-fmu fmu-package"
   variableNamingConvention="flat"
   numberOfEventIndicators="0">
+
+  <ModelExchange
+    modelIdentifier="SwitchedManipulator"
+    needsExecutionTool="false"
+    completedIntegratorStepNotNeeded="true"
+    canBeInstantiatedOnlyOncePerProcess="false"
+    canNotUseMemoryManagementFunctions="true"
+    canGetAndSetFMUstate="true"
+    canSerializeFMUstate="true"
+    providesDirectionalDerivative="false"/>
 
   <CoSimulation
     modelIdentifier="SwitchedManipulator"
@@ -579,6 +589,14 @@
     <ScalarVariable name="plant_model_code" valueReference="127" causality="parameter" variability="fixed" initial="exact" description="plant_model as a plain Integer, for tools that do not read Enumerations: 0 = as plant_model says (default), 1 = lumped, 2 = physical; any other value overrides plant_model">
       <Integer start="0" min="0" max="2"/>
     </ScalarVariable>
+    <!-- index 129 -->
+    <ScalarVariable name="der(theta)" valueReference="128" causality="local" variability="continuous" initial="calculated" description="theta' = omega (Model Exchange's derivative of the state theta)">
+      <Real unit="rad/s" derivative="4"/>
+    </ScalarVariable>
+    <!-- index 130 -->
+    <ScalarVariable name="der(omega)" valueReference="129" causality="local" variability="continuous" initial="calculated" description="theta'' of the active mode under the torque u (Model Exchange's derivative of the state omega)">
+      <Real unit="rad/s2" derivative="5"/>
+    </ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>
@@ -588,11 +606,17 @@
       <Unknown index="6" dependencies="3"/>
       <Unknown index="7" dependencies="2 3"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="129" dependencies="5"/>
+      <Unknown index="130" dependencies="2 3 4 5"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="4" dependencies="17"/>
       <Unknown index="5" dependencies="18"/>
       <Unknown index="6" dependencies="3 19 20 25"/>
       <Unknown index="7" dependencies="2 3 12 13 14 15 16 17 18 19 20 25 27 40 41 42 43 44 45 46 47 48 49 50 51 52 53 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128"/>
+      <Unknown index="129" dependencies="18"/>
+      <Unknown index="130" dependencies="2 3 8 9 10 11 12 13 14 15 16 17 18 19 20 25 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128"/>
     </InitialUnknowns>
   </ModelStructure>
 

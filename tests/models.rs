@@ -1,13 +1,14 @@
 //! What the three models compute and declare, through the exported C functions as a host calls
 //! them: the plant against its closed form and on the switching instants, its parameter
 //! checks, FMU states continuing the loop's richest runs, a retuned gain acting at once, the
-//! mode switches as events, and the `dependencies` of every output and initial unknown
-//! checked against the binary. What holds for any model is the conformance suite's
+//! mode switches as events, and the `dependencies` of every output, derivative and initial
+//! unknown checked against the binary. What holds for any model is the conformance suite's
 //! (`tests/conformance.rs`).
 
 mod subject;
 
-use fmi_conformance::{Instance, Model, Standard, ERROR, OK};
+use fmi_conformance::host::Array;
+use fmi_conformance::{Instance, Interface, Model, Standard, ERROR, OK};
 use fmi_description::{Causality, Kind, Variable};
 use std::collections::BTreeSet;
 
@@ -401,6 +402,98 @@ fn model_structure_dependencies_are_exactly_what_the_outputs_compute_from() {
     }
 }
 
+/// The derivatives of a Model Exchange instance in Continuous-Time Mode after `change`,
+/// which may leave and re-enter it through an event.
+fn derivatives_after(model: &Model, base: &[(&str, f64)], change: impl Fn(&Instance)) -> Vec<u64> {
+    let host = subject::subject().host();
+    let instance = host.instantiate_interface(Interface::ModelExchange, FMI2, model, "probe");
+    for &(name, value) in base {
+        assert_eq!(instance.set_number(name, value), OK, "{name}");
+    }
+    instance.initialize(0.0, None);
+    assert_eq!(instance.update_discrete_states().0, OK);
+    assert_eq!(instance.enter_continuous_time_mode(), OK);
+    assert_eq!(instance.set_time(0.3), OK);
+    change(&instance);
+    let (status, derivatives) = instance.array(Array::Derivatives);
+    assert_eq!(status, OK, "{:?}", host.lines());
+    derivatives.iter().map(|d| d.to_bits()).collect()
+}
+
+#[test]
+fn derivatives_depend_on_exactly_the_inputs_and_states_their_description_declares() {
+    for model in subject::subject()
+        .models
+        .iter()
+        .filter(|m| m.model_exchange())
+    {
+        let variables = model.variables();
+        let states: Vec<usize> = model
+            .fmi2
+            .derivatives
+            .iter()
+            .map(|d| variables[d.variable].derivative.expect("a state"))
+            .collect();
+        let inputs = variables
+            .iter()
+            .enumerate()
+            .filter(|(_, v)| v.causality == Causality::Input)
+            .map(|(i, _)| i);
+        let knowns: Vec<usize> = inputs.chain(states.iter().copied()).collect();
+        let mut moved = vec![BTreeSet::new(); states.len()];
+        // both plant models under the external law, in a state gravity and friction act on
+        for plant_model in [1.0, 2.0] {
+            let base = [
+                ("plant_model", plant_model),
+                ("switching_law", 3.0),
+                ("u", 0.7),
+                ("theta_start", 0.4),
+                ("omega_start", 0.003),
+            ];
+            let baseline = derivatives_after(model, &base, |_| {});
+            for &known in &knowns {
+                let variable = &variables[known];
+                let after = derivatives_after(model, &base, |instance| {
+                    if let Some(position) = states.iter().position(|&s| s == known) {
+                        let (_, mut x) = instance.array(Array::States);
+                        x[position] += 0.25;
+                        assert_eq!(instance.set_continuous_states(&x), OK);
+                    } else if variable.kind == Kind::Real {
+                        assert_eq!(instance.set_real(&variable.name, -1.3), OK);
+                    } else {
+                        // a discrete input changes in Event Mode
+                        assert_eq!(instance.enter_event_mode(), OK);
+                        assert_eq!(instance.set_number(&variable.name, 2.0), OK);
+                        assert_eq!(instance.update_discrete_states().0, OK);
+                        assert_eq!(instance.enter_continuous_time_mode(), OK);
+                    }
+                });
+                for (k, (new, old)) in after.iter().zip(&baseline).enumerate() {
+                    if new != old {
+                        moved[k].insert(known);
+                    }
+                }
+            }
+        }
+        for (k, unknown) in model.fmi2.derivatives.iter().enumerate() {
+            let name = |i: &usize| variables[*i].name.clone();
+            let declared: BTreeSet<usize> = unknown
+                .dependencies
+                .clone()
+                .expect("every derivative declares its dependencies")
+                .into_iter()
+                .collect();
+            assert_eq!(
+                moved[k].iter().map(name).collect::<Vec<_>>(),
+                declared.iter().map(name).collect::<Vec<_>>(),
+                "{}: what {} depends on",
+                model.identifier,
+                variables[unknown.variable].name
+            );
+        }
+    }
+}
+
 /// Other admissible values: a flipped Boolean or mode, the last item of an Enumeration or
 /// away from it (the external switching law, super-twisting), moved numbers (far enough,
 /// too, to flip the sign of `s` in `k_f sgn(s)`).
@@ -455,9 +548,10 @@ fn dependency_bases(model: &Model) -> Vec<Vec<(&'static str, f64)>> {
                 vec![("mode_in", 2.0), ("switching_law", 3.0)],
             ];
             // every mode of both models, with a state that gravity, the spring and the
-            // friction all act on
+            // friction all act on, and a torque that the input gains scale
             for (mode, plant_model) in modes_of_both_models() {
                 bases.push(vec![
+                    ("u", 0.7),
                     ("n_modes", 8.0),
                     ("switching_law", 3.0),
                     ("mode_in", mode),

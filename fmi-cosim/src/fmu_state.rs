@@ -12,7 +12,7 @@
 
 use crate::model::Model;
 use crate::parameters;
-use crate::standard::Phase;
+use crate::standard::{InterfaceType, Phase};
 use crate::variables::{Causality, Variable, VariableValue};
 use serde::{Deserialize, Serialize};
 use std::any::Any;
@@ -24,8 +24,11 @@ const FORMAT_VERSION: u32 = 1;
 #[derive(Clone, Serialize, Deserialize)]
 #[serde(bound = "M: Model")]
 pub struct Snapshot<M> {
+    pub interface: InterfaceType,
     pub phase: Phase,
     pub time: f64,
+    /// Model Exchange: the instant of the last event, before which time cannot be set.
+    pub event_time: f64,
     pub start_time: f64,
     pub stop_time: Option<f64>,
     pub model: M,
@@ -167,7 +170,20 @@ pub fn snapshot_problem<M: Model>(snapshot: &Snapshot<M>) -> Option<String> {
     if snapshot.phase == Phase::Fatal {
         return Some("it was taken in state Fatal".into());
     }
+    let model_exchange_phase =
+        matches!(snapshot.phase, Phase::EventMode | Phase::ContinuousTimeMode);
+    let co_simulation_phase = snapshot.phase == Phase::StepMode;
+    if (snapshot.interface == InterfaceType::CoSimulation && model_exchange_phase)
+        || (snapshot.interface == InterfaceType::ModelExchange && co_simulation_phase)
+    {
+        return Some(format!(
+            "its state {:?} is not one of {}'s",
+            snapshot.phase,
+            snapshot.interface.name()
+        ));
+    }
     let times_finite = snapshot.time.is_finite()
+        && snapshot.event_time.is_finite()
         && snapshot.start_time.is_finite()
         && snapshot.stop_time.is_none_or(f64::is_finite);
     if !times_finite {
@@ -175,7 +191,7 @@ pub fn snapshot_problem<M: Model>(snapshot: &Snapshot<M>) -> Option<String> {
     }
     // what could have been set must be admissible; outputs are recomputed on restore
     let model = &snapshot.model;
-    let settable = |causality| causality != Causality::Output;
+    let settable = |causality| !matches!(causality, Causality::Output | Causality::Local);
     for &v in M::Integer::ALL {
         let info = v.info();
         if settable(info.causality) {

@@ -27,10 +27,10 @@ mod variables;
 
 pub use abi::{Exports, Logger};
 pub use fmu_state::FmuState;
-pub use instance::{CBoolean, Instance, ModelInstance};
+pub use instance::{CBoolean, DiscreteStates, Instance, ModelInstance};
 pub use logging::{Category, LogSink};
 pub use model::{model_with_start_values, Interface, Model};
 pub use names::qualified_names;
-pub use standard::{Call, Fmi2, Fmi3, Phase, Standard};
+pub use standard::{Call, Fmi2, Fmi3, InterfaceType, Phase, Standard};
 pub use status::Status;
 pub use variables::{Causality, Variability, Variable, VariableInfo, VariableValue};

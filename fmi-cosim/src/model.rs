@@ -17,6 +17,14 @@ pub trait Interface: 'static {
     const INSTANTIATION_TOKEN: &'static str;
     const TIME_VALUE_REFERENCE: u32;
     const LOG_CATEGORIES: &'static [&'static str];
+    /// Whether the description offers Model Exchange beside co-simulation.
+    const MODEL_EXCHANGE: bool;
+    /// The continuous states, in the order of the description's derivatives: the order of
+    /// the vectors of `GetContinuousStates` and `GetDerivatives`.
+    const CONTINUOUS_STATES: &'static [Self::Real];
+    /// The states' derivatives, in the same order.
+    const DERIVATIVES: &'static [Self::Real];
+    const EVENT_INDICATORS: usize;
     type Real: Variable<Value = f64>;
     type Integer: Variable<Value = i32>;
     type Boolean: Variable<Value = bool>;
@@ -67,6 +75,36 @@ pub trait Model: Interface + Default + Clone + Serialize + DeserializeOwned {
 
     /// Computes the outputs at `time` from the inputs and the internal states.
     fn update_outputs(&mut self, time: f64);
+
+    /// Model Exchange: the continuous states, `Interface::CONTINUOUS_STATES` in order.
+    fn continuous_states(&self, _states: &mut [f64]) {}
+
+    /// Model Exchange: sets the continuous states (finite, and as many as declared).
+    fn set_continuous_states(&mut self, _states: &[f64]) {}
+
+    /// The derivative variables (`Interface::DERIVATIVES`) at `time` under the inputs set
+    /// and the states in force. The outputs are current. The layer asks before each read,
+    /// so they need not be kept current otherwise.
+    fn update_derivatives(&mut self, _time: f64) {}
+
+    /// Model Exchange: the event indicators at `time`, whose sign changes are state events.
+    fn event_indicators(&mut self, _time: f64, _indicators: &mut [f64]) {}
+
+    /// Model Exchange: the next time event after the last event handled, if one is due.
+    fn next_time_event(&self) -> Option<f64> {
+        None
+    }
+
+    /// Model Exchange: handles the events due at `time` (time events that have come, the
+    /// discrete inputs' new values), logging each through `events`. Returns whether the
+    /// continuous states jumped. On error nothing has changed.
+    fn update_discrete_states(
+        &mut self,
+        _time: f64,
+        _events: &mut dyn FnMut(fmt::Arguments),
+    ) -> Result<bool, String> {
+        Ok(false)
+    }
 
     /// Advances from `time` to `time + step` with the inputs held. The outputs are current:
     /// the step must use them as the master read them. On error nothing has changed.

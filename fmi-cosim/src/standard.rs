@@ -1,18 +1,38 @@
-//! The two co-simulation state machines: FMI 2.0's (section 4.2.4 of that standard) and FMI
-//! 3.0's (sections 2.3 and 4.2.1 of that one), each encoded once from its own table.
+//! The state machines of both standards, each encoded once from its own tables: FMI 2.0's
+//! co-simulation (section 4.2.4 of that standard) and Model Exchange (3.2.3), and FMI 3.0's
+//! (sections 2.3, 3.2 and 4.2.1 of that one).
 
 use crate::model::Interface;
 use serde::{Deserialize, Serialize};
 
+/// The interface an instance was instantiated for; one binary serves both.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum InterfaceType {
+    CoSimulation,
+    ModelExchange,
+}
+
+impl InterfaceType {
+    pub fn name(self) -> &'static str {
+        match self {
+            InterfaceType::CoSimulation => "co-simulation",
+            InterfaceType::ModelExchange => "Model Exchange",
+        }
+    }
+}
+
 /// The states an instance can be in. Both standards use a subset: steps are synchronous, so
 /// FMI 2.0's `StepInProgress`, `StepFailed` and `StepCanceled` never occur, and FMI 3.0's
-/// configuration, event and intermediate-update modes are not offered.
+/// configuration and intermediate-update modes, and co-simulation's Event Mode, are not
+/// offered. Event Mode and Continuous-Time Mode are Model Exchange's.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Phase {
     Instantiated,
     InitializationMode,
     /// FMI 2.0's `stepComplete`, FMI 3.0's Step Mode.
     StepMode,
+    EventMode,
+    ContinuousTimeMode,
     Terminated,
     /// FMI 2.0 only: after a failed step. FMI 3.0 goes to `Terminated` instead.
     Error,
@@ -35,6 +55,17 @@ pub enum Call {
     DoStep,
     /// `fmi2Get*Status`; FMI 3.0 returns the same facts from `fmi3DoStep`.
     GetStatus,
+    EnterEventMode,
+    /// `fmi2NewDiscreteStates`, `fmi3UpdateDiscreteStates`.
+    UpdateDiscreteStates,
+    EnterContinuousTimeMode,
+    CompletedIntegratorStep,
+    SetTime,
+    SetContinuousStates,
+    GetDerivatives,
+    /// `GetEventIndicators` and `GetContinuousStates`.
+    GetContinuousStates,
+    GetNominalsOfContinuousStates,
 }
 
 /// One of the two standards, as a type, so that an instance is compiled for the one it was
@@ -48,6 +79,11 @@ pub trait Standard: Copy + Default + 'static {
     const AFTER_FAILURE: Phase;
     /// FMI 3.0 reads and writes Enumerations as `Int64`; FMI 2.0 as `Integer`.
     const ENUMERATIONS_AS_INT64: bool;
+    /// Model Exchange: the call that makes an instance for it, and the names of the
+    /// arguments that count states and event indicators, for messages.
+    const MODEL_EXCHANGE_INSTANTIATION: &'static str;
+    const STATE_COUNT: &'static str;
+    const EVENT_INDICATOR_COUNT: &'static str;
 
     fn allows(call: Call, phase: Phase) -> bool;
 
@@ -69,6 +105,10 @@ impl Standard for Fmi2 {
     const PREFIX: &'static str = "fmi2";
     const AFTER_FAILURE: Phase = Phase::Error;
     const ENUMERATIONS_AS_INT64: bool = false;
+    const MODEL_EXCHANGE_INSTANTIATION: &'static str =
+        "fmi2Instantiate with fmuType = fmi2ModelExchange";
+    const STATE_COUNT: &'static str = "nx";
+    const EVENT_INDICATOR_COUNT: &'static str = "ni";
 
     #[inline]
     fn allows(call: Call, phase: Phase) -> bool {
@@ -77,10 +117,31 @@ impl Standard for Fmi2 {
             Call::SetDebugLogging | Call::Reset | Call::FmuState => phase != Fatal,
             Call::SetupExperiment | Call::EnterInitializationMode => phase == Instantiated,
             Call::ExitInitializationMode => phase == InitializationMode,
-            Call::Terminate | Call::DoStep => phase == StepMode,
-            Call::GetValues => matches!(phase, InitializationMode | StepMode | Terminated | Error),
-            Call::SetValues => matches!(phase, Instantiated | InitializationMode | StepMode),
+            Call::DoStep => phase == StepMode,
+            Call::Terminate => matches!(phase, StepMode | EventMode | ContinuousTimeMode),
+            Call::GetValues => matches!(
+                phase,
+                InitializationMode | StepMode | EventMode | ContinuousTimeMode | Terminated | Error
+            ),
+            Call::SetValues => matches!(
+                phase,
+                Instantiated | InitializationMode | StepMode | EventMode | ContinuousTimeMode
+            ),
             Call::GetStatus => matches!(phase, StepMode | Terminated),
+            Call::EnterEventMode | Call::SetTime => matches!(phase, EventMode | ContinuousTimeMode),
+            Call::UpdateDiscreteStates | Call::EnterContinuousTimeMode => phase == EventMode,
+            Call::CompletedIntegratorStep | Call::SetContinuousStates => {
+                phase == ContinuousTimeMode
+            }
+            Call::GetDerivatives => matches!(phase, EventMode | ContinuousTimeMode | Terminated),
+            Call::GetContinuousStates => matches!(
+                phase,
+                InitializationMode | EventMode | ContinuousTimeMode | Terminated
+            ),
+            Call::GetNominalsOfContinuousStates => matches!(
+                phase,
+                Instantiated | EventMode | ContinuousTimeMode | Terminated
+            ),
         }
     }
 
@@ -89,6 +150,8 @@ impl Standard for Fmi2 {
             Phase::Instantiated => "Instantiated",
             Phase::InitializationMode => "InitializationMode",
             Phase::StepMode => "StepComplete",
+            Phase::EventMode => "EventMode",
+            Phase::ContinuousTimeMode => "ContinuousTimeMode",
             Phase::Terminated => "Terminated",
             Phase::Error => "Error",
             Phase::Fatal => "Fatal",
@@ -105,6 +168,9 @@ impl Standard for Fmi3 {
     const PREFIX: &'static str = "fmi3";
     const AFTER_FAILURE: Phase = Phase::Terminated;
     const ENUMERATIONS_AS_INT64: bool = true;
+    const MODEL_EXCHANGE_INSTANTIATION: &'static str = "fmi3InstantiateModelExchange";
+    const STATE_COUNT: &'static str = "nContinuousStates";
+    const EVENT_INDICATOR_COUNT: &'static str = "nEventIndicators";
 
     /// Getting is allowed from instantiation on (it returns the start values there) and in
     /// Terminated, where a failed run also ends; setting until the run ends.
@@ -115,13 +181,33 @@ impl Standard for Fmi3 {
             Call::SetDebugLogging | Call::Reset | Call::FmuState => phase != Fatal,
             Call::EnterInitializationMode => phase == Instantiated,
             Call::ExitInitializationMode => phase == InitializationMode,
-            Call::Terminate | Call::DoStep => phase == StepMode,
+            Call::DoStep => phase == StepMode,
+            Call::Terminate => matches!(phase, StepMode | EventMode | ContinuousTimeMode),
             Call::GetValues => matches!(
                 phase,
-                Instantiated | InitializationMode | StepMode | Terminated
+                Instantiated
+                    | InitializationMode
+                    | StepMode
+                    | EventMode
+                    | ContinuousTimeMode
+                    | Terminated
             ),
-            Call::SetValues => matches!(phase, Instantiated | InitializationMode | StepMode),
+            Call::SetValues => matches!(
+                phase,
+                Instantiated | InitializationMode | StepMode | EventMode | ContinuousTimeMode
+            ),
             Call::SetupExperiment | Call::GetStatus => false,
+            Call::EnterEventMode | Call::CompletedIntegratorStep | Call::SetContinuousStates => {
+                phase == ContinuousTimeMode
+            }
+            Call::UpdateDiscreteStates | Call::EnterContinuousTimeMode => phase == EventMode,
+            Call::SetTime => matches!(phase, EventMode | ContinuousTimeMode),
+            Call::GetDerivatives
+            | Call::GetContinuousStates
+            | Call::GetNominalsOfContinuousStates => matches!(
+                phase,
+                InitializationMode | EventMode | ContinuousTimeMode | Terminated
+            ),
         }
     }
 
@@ -130,6 +216,8 @@ impl Standard for Fmi3 {
             Phase::Instantiated => "Instantiated",
             Phase::InitializationMode => "Initialization Mode",
             Phase::StepMode => "Step Mode",
+            Phase::EventMode => "Event Mode",
+            Phase::ContinuousTimeMode => "Continuous-Time Mode",
             Phase::Terminated => "Terminated",
             Phase::Error => "Error",
             Phase::Fatal => "Fatal",

@@ -8,6 +8,8 @@ pub enum Causality {
     Parameter,
     Input,
     Output,
+    /// Computed by the FMU and readable, but not an output: Model Exchange's derivatives.
+    Local,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -103,6 +103,12 @@ fn checked(layout: &Layout, model: &str) -> (Description, String) {
         description.co_simulation.model_identifier, model,
         "{shown}: file name and modelIdentifier differ"
     );
+    if let Some(model_exchange) = &description.model_exchange {
+        assert_eq!(
+            model_exchange.model_identifier, model,
+            "{shown}: Model Exchange and co-simulation share one binary, so one modelIdentifier"
+        );
+    }
     let token = crate::fmi3::fmi3_description(&xml)
         .ok()
         .and_then(|fmi3| crate::identity::stated_token(&fmi3).map(str::to_owned))
@@ -196,6 +202,14 @@ fn generate(description: &Description, token: &str) -> String {
         .iter()
         .map(|c| c.name.as_str())
         .collect();
+    let (states, derivatives) = continuous_states(description);
+    let indicators: usize = description
+        .number_of_event_indicators
+        .as_deref()
+        .map_or(0, |n| {
+            n.parse()
+                .unwrap_or_else(|_| panic!("{model}: numberOfEventIndicators = {n:?}"))
+        });
     let _ = write!(
         code,
         "impl fmi_cosim::Interface for super::{model} {{\n    \
@@ -204,11 +218,39 @@ fn generate(description: &Description, token: &str) -> String {
          const INSTANTIATION_TOKEN: &'static str = {token:?};\n    \
          const TIME_VALUE_REFERENCE: u32 = {time};\n    \
          const LOG_CATEGORIES: &'static [&'static str] = &{categories:?};\n    \
+         const MODEL_EXCHANGE: bool = {model_exchange};\n    \
+         const CONTINUOUS_STATES: &'static [Real] = &[{states}];\n    \
+         const DERIVATIVES: &'static [Real] = &[{derivatives}];\n    \
+         const EVENT_INDICATORS: usize = {indicators};\n    \
          type Real = Real;\n    type Integer = Integer;\n    type Boolean = Boolean;\n}}\n",
         guid = description.token,
         time = time.value_reference,
+        model_exchange = description.model_exchange.is_some(),
     );
     code
+}
+
+/// The continuous states and their derivatives (as `Real` variants), in the order of the
+/// description's `Derivatives`.
+fn continuous_states(description: &Description) -> (String, String) {
+    let model = &description.co_simulation.model_identifier;
+    let mut states = Vec::new();
+    let mut derivatives = Vec::new();
+    for unknown in &description.derivatives {
+        let derivative = &description.variables[unknown.variable];
+        let state = derivative.derivative.unwrap_or_else(|| {
+            panic!(
+                "{model}: {} is listed as a derivative but has no derivative attribute",
+                derivative.name
+            )
+        });
+        states.push(format!(
+            "Real::{}",
+            variant_name(&description.variables[state].name)
+        ));
+        derivatives.push(format!("Real::{}", variant_name(&derivative.name)));
+    }
+    (states.join(", "), derivatives.join(", "))
 }
 
 /// The positions of the variables some output's dependencies list; an output whose
@@ -619,12 +661,16 @@ fn capitalized(word: &str) -> String {
     }
 }
 
-/// `f_hat` -> `FHat`, `tau_D` -> `TauD`, `N0` -> `N0`, `plant.theta` -> `PlantTheta`.
+/// `f_hat` -> `FHat`, `tau_D` -> `TauD`, `N0` -> `N0`, `plant.theta` -> `PlantTheta`,
+/// `der(omega)` -> `DerOmega`.
 fn variant_name(name: &str) -> String {
+    if let Some(state) = name.strip_prefix("der(").and_then(|n| n.strip_suffix(')')) {
+        return format!("Der{}", variant_name(state));
+    }
     assert!(
         name.chars()
             .all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '.'),
-        "variable name {name} must be a Rust identifier or <component>.<identifier>"
+        "variable name {name} must be a Rust identifier, <component>.<identifier> or der(<one of those>)"
     );
     name.split(['_', '.'])
         .filter(|part| !part.is_empty())

@@ -41,6 +41,8 @@ pub struct Description {
     pub variable_naming_convention: Option<String>,
     /// FMI 2.0 only; FMI 3.0 has no counterpart.
     pub number_of_event_indicators: Option<String>,
+    /// Absent for a model that is co-simulation only.
+    pub model_exchange: Option<ModelExchange>,
     pub co_simulation: CoSimulation,
     pub units: Vec<Unit>,
     pub types: Vec<SimpleType>,
@@ -139,6 +141,28 @@ pub struct CoSimulation {
     pub can_return_early_after_intermediate_update: bool,
     /// FMI 3.0 only.
     pub provides_intermediate_update: bool,
+}
+
+/// The `<ModelExchange>` element: the model identifier (the same binary as co-simulation's)
+/// and the capability flags. A flag one version has and the other lacks is read and written
+/// only in its own version.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct ModelExchange {
+    pub model_identifier: String,
+    pub needs_execution_tool: bool,
+    /// FMI 2.0's `completedIntegratorStepNotNeeded`; FMI 3.0 states the opposite,
+    /// `needsCompletedIntegratorStep`.
+    pub completed_integrator_step_not_needed: bool,
+    pub can_be_instantiated_only_once_per_process: bool,
+    pub can_get_and_set_fmu_state: bool,
+    pub can_serialize_fmu_state: bool,
+    pub provides_directional_derivatives: bool,
+    /// FMI 2.0 only.
+    pub can_not_use_memory_management_functions: bool,
+    /// FMI 3.0 only.
+    pub provides_adjoint_derivatives: bool,
+    /// FMI 3.0 only.
+    pub provides_evaluate_discrete_states: bool,
 }
 
 #[derive(Clone, Debug, PartialEq)]

@@ -56,6 +56,7 @@ pub fn parse(xml: &str) -> Result<Description, String> {
         generation_date_and_time: text("generationDateAndTime"),
         variable_naming_convention: text("variableNamingConvention"),
         number_of_event_indicators: text("numberOfEventIndicators"),
+        model_exchange: None,
         co_simulation: CoSimulation::default(),
         units: Vec::new(),
         types: Vec::new(),
@@ -70,6 +71,9 @@ pub fn parse(xml: &str) -> Result<Description, String> {
     let mut structure = None;
     for section in root.children().filter(Node::is_element) {
         match section.tag_name().name() {
+            "ModelExchange" => {
+                description.model_exchange = Some(read_model_exchange(section, version)?)
+            }
             "CoSimulation" => co_simulation = Some(read_co_simulation(section, version)?),
             "UnitDefinitions" => description.units = read_units(section)?,
             "TypeDefinitions" => description.types = read_types(section, version)?,
@@ -134,6 +138,64 @@ fn flag(node: Node, name: &str) -> Result<bool, String> {
             element_name(node)
         )),
     }
+}
+
+fn read_model_exchange(node: Node, version: FmiVersion) -> Result<ModelExchange, String> {
+    no_children(node)?;
+    let (state, serialize, derivatives, integrator_step) = match version {
+        FmiVersion::Fmi2 => (
+            "canGetAndSetFMUstate",
+            "canSerializeFMUstate",
+            "providesDirectionalDerivative",
+            "completedIntegratorStepNotNeeded",
+        ),
+        FmiVersion::Fmi3 => (
+            "canGetAndSetFMUState",
+            "canSerializeFMUState",
+            "providesDirectionalDerivatives",
+            "needsCompletedIntegratorStep",
+        ),
+    };
+    let mut allowed = vec![
+        "modelIdentifier",
+        "needsExecutionTool",
+        "canBeInstantiatedOnlyOncePerProcess",
+        state,
+        serialize,
+        derivatives,
+        integrator_step,
+    ];
+    allowed.extend(match version {
+        FmiVersion::Fmi2 => ["canNotUseMemoryManagementFunctions"].as_slice(),
+        FmiVersion::Fmi3 => [
+            "providesAdjointDerivatives",
+            "providesEvaluateDiscreteStates",
+        ]
+        .as_slice(),
+    });
+    only_attributes(node, &allowed)?;
+    let step_not_needed = match version {
+        FmiVersion::Fmi2 => flag(node, integrator_step)?,
+        // the FMI 3.0 default is true: an integrator step is needed unless stated otherwise
+        FmiVersion::Fmi3 => {
+            node.attribute(integrator_step).is_some() && !flag(node, integrator_step)?
+        }
+    };
+    Ok(ModelExchange {
+        model_identifier: required(node, "modelIdentifier")?.to_owned(),
+        needs_execution_tool: flag(node, "needsExecutionTool")?,
+        completed_integrator_step_not_needed: step_not_needed,
+        can_be_instantiated_only_once_per_process: flag(
+            node,
+            "canBeInstantiatedOnlyOncePerProcess",
+        )?,
+        can_get_and_set_fmu_state: flag(node, state)?,
+        can_serialize_fmu_state: flag(node, serialize)?,
+        provides_directional_derivatives: flag(node, derivatives)?,
+        can_not_use_memory_management_functions: flag(node, "canNotUseMemoryManagementFunctions")?,
+        provides_adjoint_derivatives: flag(node, "providesAdjointDerivatives")?,
+        provides_evaluate_discrete_states: flag(node, "providesEvaluateDiscreteStates")?,
+    })
 }
 
 fn read_co_simulation(node: Node, version: FmiVersion) -> Result<CoSimulation, String> {

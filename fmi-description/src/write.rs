@@ -13,6 +13,9 @@ pub fn write(description: &Description, origin: &str) -> String {
         let _ = writeln!(xml, "<!-- {} -->", origin.replace("--", "- -"));
     }
     write_root(&mut xml, description);
+    if let Some(model_exchange) = &description.model_exchange {
+        write_model_exchange(&mut xml, model_exchange, version);
+    }
     write_co_simulation(&mut xml, &description.co_simulation, version);
     write_units(&mut xml, &description.units);
     write_types(&mut xml, &description.types, version);
@@ -65,6 +68,65 @@ fn write_root(xml: &mut String, d: &Description) {
         line("numberOfEventIndicators", &d.number_of_event_indicators);
     }
     xml.push_str(">\n\n");
+}
+
+fn write_model_exchange(xml: &mut String, m: &ModelExchange, version: FmiVersion) {
+    let flag = |value: bool| if value { "true" } else { "false" }.to_owned();
+    let attributes: Vec<(&str, String)> = match version {
+        FmiVersion::Fmi2 => vec![
+            ("modelIdentifier", m.model_identifier.clone()),
+            ("needsExecutionTool", flag(m.needs_execution_tool)),
+            (
+                "completedIntegratorStepNotNeeded",
+                flag(m.completed_integrator_step_not_needed),
+            ),
+            (
+                "canBeInstantiatedOnlyOncePerProcess",
+                flag(m.can_be_instantiated_only_once_per_process),
+            ),
+            (
+                "canNotUseMemoryManagementFunctions",
+                flag(m.can_not_use_memory_management_functions),
+            ),
+            ("canGetAndSetFMUstate", flag(m.can_get_and_set_fmu_state)),
+            ("canSerializeFMUstate", flag(m.can_serialize_fmu_state)),
+            (
+                "providesDirectionalDerivative",
+                flag(m.provides_directional_derivatives),
+            ),
+        ],
+        FmiVersion::Fmi3 => vec![
+            ("modelIdentifier", m.model_identifier.clone()),
+            ("needsExecutionTool", flag(m.needs_execution_tool)),
+            (
+                "canBeInstantiatedOnlyOncePerProcess",
+                flag(m.can_be_instantiated_only_once_per_process),
+            ),
+            ("canGetAndSetFMUState", flag(m.can_get_and_set_fmu_state)),
+            ("canSerializeFMUState", flag(m.can_serialize_fmu_state)),
+            (
+                "providesDirectionalDerivatives",
+                flag(m.provides_directional_derivatives),
+            ),
+            (
+                "providesAdjointDerivatives",
+                flag(m.provides_adjoint_derivatives),
+            ),
+            (
+                "needsCompletedIntegratorStep",
+                flag(!m.completed_integrator_step_not_needed),
+            ),
+            (
+                "providesEvaluateDiscreteStates",
+                flag(m.provides_evaluate_discrete_states),
+            ),
+        ],
+    };
+    xml.push_str("  <ModelExchange");
+    for (name, value) in attributes {
+        let _ = write!(xml, "\n    {name}=\"{}\"", escape(&value));
+    }
+    xml.push_str("/>\n\n");
 }
 
 fn write_co_simulation(xml: &mut String, c: &CoSimulation, version: FmiVersion) {

@@ -77,11 +77,19 @@ fn every_variable_appears_once_with_its_type_value_reference_and_attributes() {
             );
             // the ScalarVariable's attributes and its type element's, on one element, with
             // a Real's unit as the Float64Type of that name
+            // and `derivative` naming the state by its value reference, not its 1-based index
             let mut expected = attributes(scalar);
             let own_unit = typed.has_tag_name("Real") && typed.attribute("declaredType").is_none();
+            let value_reference_of = |index: &str| {
+                let index: usize = index.parse().unwrap();
+                let state = fmi2_variables(&fmi2)[index - 1];
+                state.attribute("valueReference").unwrap().to_owned()
+            };
             expected.extend(attributes(typed).into_iter().map(|(key, value)| {
                 if own_unit && key == "unit" {
                     ("declaredType".to_owned(), value)
+                } else if key == "derivative" {
+                    (key, value_reference_of(&value))
                 } else {
                     (key, value)
                 }

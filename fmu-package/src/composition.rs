@@ -262,6 +262,7 @@ impl<'a> Composer<'a> {
             generation_date_and_time: None,
             variable_naming_convention: Some("structured".into()),
             number_of_event_indicators: Some("0".into()),
+            model_exchange: None,
             co_simulation,
             units: self.union(|d| &d.units, |u| &u.name, "UnitDefinitions")?,
             types: self.union(|d| &d.types, |t| &t.name, "TypeDefinitions")?,

@@ -41,6 +41,11 @@ pub struct ModeDynamics {
 }
 
 impl ModeDynamics {
+    /// `theta''` at `t` in `state` under the torque `u`.
+    pub fn acceleration(&self, state: JointState, u: f64, t: f64) -> f64 {
+        -self.b * state.omega + self.a * u - self.disturbance.at(t)
+    }
+
     /// The state at `t0 + dt` reached from `state` at `t0` with the torque `u` held.
     pub fn advance(&self, state: JointState, u: f64, t0: f64, dt: f64) -> JointState {
         let x = self.b * dt;

@@ -100,6 +100,8 @@ pub struct SwitchedManipulator {
     stiction_velocity: f64,
     rtol: f64,
     atol: f64,
+    theta_derivative: f64,
+    omega_derivative: f64,
     joint: JointState,
     signal: SwitchingSignal,
 }
@@ -203,6 +205,16 @@ impl SwitchedManipulator {
                         self.stiction_velocity
                     )
                 }),
+        }
+    }
+
+    /// `theta''` of `mode` at `time` in the current state and torque.
+    fn acceleration(&self, mode: Mode, time: f64) -> f64 {
+        match self.dynamics(mode) {
+            Dynamics::Lumped(lumped) => lumped.acceleration(self.joint, self.u, time),
+            Dynamics::Physical(physical, _) => {
+                physical.acceleration(self.joint.theta, self.joint.omega, self.u)
+            }
         }
     }
 
@@ -366,6 +378,8 @@ impl Model for SwitchedManipulator {
             VS => stiction_velocity,
             Rtol => rtol,
             Atol => atol,
+            DerTheta => theta_derivative,
+            DerOmega => omega_derivative,
         }
         Integer {
             ModeIn => mode_in,
@@ -487,6 +501,60 @@ impl Model for SwitchedManipulator {
         self.omega = self.joint.omega;
         self.sigma = active.number();
         self.f = self.disturbance(active, time);
+    }
+
+    fn continuous_states(&self, states: &mut [f64]) {
+        if let [theta, omega] = states {
+            (*theta, *omega) = (self.joint.theta, self.joint.omega);
+        }
+    }
+
+    fn set_continuous_states(&mut self, states: &[f64]) {
+        if let &[theta, omega] = states {
+            self.joint = JointState { theta, omega };
+        }
+    }
+
+    fn update_derivatives(&mut self, time: f64) {
+        self.theta_derivative = self.joint.omega;
+        self.omega_derivative = self.acceleration(self.signal.mode(), time);
+    }
+
+    /// The periodic and random laws' next switching instant; the external law's mode
+    /// changes only when `mode_in` is set, in Event Mode.
+    fn next_time_event(&self) -> Option<f64> {
+        let next = self.signal.next_switch();
+        next.is_finite().then_some(next)
+    }
+
+    /// Performs the switches due by `time` (within rounding of it), drawing from the same
+    /// stream as co-simulation, so that a seed gives the same instants in both interfaces.
+    /// The joint state is continuous across a switch.
+    fn update_discrete_states(
+        &mut self,
+        time: f64,
+        events: &mut dyn FnMut(fmt::Arguments),
+    ) -> Result<bool, String> {
+        let tolerance = same_instant_tolerance(time, f64::INFINITY);
+        let mut signal = self.signal.clone();
+        let mut switches = 0;
+        while signal.next_switch() <= time + tolerance {
+            let at = signal.next_switch();
+            signal.switch();
+            events(format_args!(
+                "switched to mode {} at t = {at:?} (event at t = {time:?})",
+                signal.mode().number()
+            ));
+            switches += 1;
+            if switches > MAX_SWITCHES_PER_STEP {
+                return Err(format!(
+                    "more than {MAX_SWITCHES_PER_STEP} switching instants due at once; tau_a                      = {:?} is too small",
+                    self.tau_a
+                ));
+            }
+        }
+        self.signal = signal;
+        Ok(false)
     }
 
     /// Integrates mode by mode, landing on every switching instant inside the step. A switch

@@ -85,6 +85,22 @@ functions! {
 }
 
 functions! {
+    /// The FMI 2.0 Model Exchange functions, which a co-simulation-only binary may lack.
+    Fmi2ModelExchangeFunctions {
+        fmi2EnterEventMode: fmi2EnterEventModeTYPE,
+        fmi2NewDiscreteStates: fmi2NewDiscreteStatesTYPE,
+        fmi2EnterContinuousTimeMode: fmi2EnterContinuousTimeModeTYPE,
+        fmi2CompletedIntegratorStep: fmi2CompletedIntegratorStepTYPE,
+        fmi2SetTime: fmi2SetTimeTYPE,
+        fmi2SetContinuousStates: fmi2SetContinuousStatesTYPE,
+        fmi2GetDerivatives: fmi2GetDerivativesTYPE,
+        fmi2GetEventIndicators: fmi2GetEventIndicatorsTYPE,
+        fmi2GetContinuousStates: fmi2GetContinuousStatesTYPE,
+        fmi2GetNominalsOfContinuousStates: fmi2GetNominalsOfContinuousStatesTYPE,
+    }
+}
+
+functions! {
     /// Every FMI 3.0 function, as the header types it.
     Fmi3Functions {
         fmi3GetVersion: fmi3GetVersionTYPE,
@@ -170,6 +186,7 @@ functions! {
 pub struct Binary {
     pub path: PathBuf,
     pub fmi2: Option<Fmi2Functions>,
+    pub fmi2_model_exchange: Option<Fmi2ModelExchangeFunctions>,
     pub fmi3: Option<Fmi3Functions>,
     // last, so that the tables go before the library is unloaded
     _library: Library,
@@ -192,6 +209,7 @@ impl Binary {
         Ok(Binary {
             path: path.to_path_buf(),
             fmi2: fmi2.ok(),
+            fmi2_model_exchange: Fmi2ModelExchangeFunctions::load(&library).ok(),
             fmi3: fmi3.ok(),
             _library: library,
         })
@@ -201,6 +219,15 @@ impl Binary {
         self.fmi2
             .as_ref()
             .unwrap_or_else(|| panic!("{} exports no FMI 2.0 functions", self.path.display()))
+    }
+
+    pub fn fmi2_model_exchange(&self) -> &Fmi2ModelExchangeFunctions {
+        self.fmi2_model_exchange.as_ref().unwrap_or_else(|| {
+            panic!(
+                "{} exports no FMI 2.0 Model Exchange functions",
+                self.path.display()
+            )
+        })
     }
 
     pub fn fmi3(&self) -> &Fmi3Functions {

@@ -9,10 +9,12 @@
     clippy::not_unsafe_ptr_arg_deref
 )]
 
-use crate::binary::{Binary, Fmi2Functions, Fmi3Functions};
+use crate::binary::{Binary, Fmi2Functions, Fmi2ModelExchangeFunctions, Fmi3Functions};
 use crate::model::Model;
-use crate::standard::Standard;
-use fmi_cosim::abi::headers::fmi2::{fmi2CallbackFunctions, fmi2CallbackLogger, fmi2Status};
+use crate::standard::{Interface, Standard};
+use fmi_cosim::abi::headers::fmi2::{
+    fmi2CallbackFunctions, fmi2CallbackLogger, fmi2EventInfo, fmi2Status,
+};
 use fmi_cosim::abi::headers::fmi3::{fmi3LogMessageCallback, fmi3Status};
 use std::cell::Cell;
 use std::collections::HashSet;
@@ -137,6 +139,10 @@ impl Host {
         self.binary.fmi3()
     }
 
+    pub fn fmi2_model_exchange(&self) -> &Fmi2ModelExchangeFunctions {
+        self.binary.fmi2_model_exchange()
+    }
+
     pub fn callbacks(&self) -> *const fmi2CallbackFunctions {
         &*self.callbacks
     }
@@ -186,34 +192,61 @@ impl Host {
         token: &str,
         logging_on: bool,
     ) -> *mut c_void {
+        self.instantiate_for(Interface::CoSimulation, standard, name, token, logging_on)
+    }
+
+    pub fn instantiate_for(
+        &self,
+        interface: Interface,
+        standard: Standard,
+        name: Option<&str>,
+        token: &str,
+        logging_on: bool,
+    ) -> *mut c_void {
         let name = name.map(|n| CString::new(n).unwrap());
         let name = name.as_ref().map_or(null(), |n| n.as_ptr());
         let token = CString::new(token).unwrap();
         unsafe {
-            match standard {
-                Standard::Fmi2 => (self.fmi2().fmi2Instantiate)(
+            match (standard, interface) {
+                (Standard::Fmi3, Interface::ModelExchange) => {
+                    (self.fmi3().fmi3InstantiateModelExchange)(
+                        name,
+                        token.as_ptr(),
+                        c"/tmp/resources/".as_ptr(),
+                        false,
+                        logging_on,
+                        self.environment(),
+                        self.logger3(),
+                    )
+                }
+                (Standard::Fmi2, _) => (self.fmi2().fmi2Instantiate)(
                     name,
-                    1,
+                    match interface {
+                        Interface::CoSimulation => 1,
+                        Interface::ModelExchange => 0,
+                    },
                     token.as_ptr(),
                     c"file:///tmp/resources".as_ptr(),
                     self.callbacks(),
                     0,
                     c_int::from(logging_on),
                 ),
-                Standard::Fmi3 => (self.fmi3().fmi3InstantiateCoSimulation)(
-                    name,
-                    token.as_ptr(),
-                    c"/tmp/resources/".as_ptr(),
-                    false,
-                    logging_on,
-                    false,
-                    false,
-                    null(),
-                    0,
-                    self.environment(),
-                    self.logger3(),
-                    None,
-                ),
+                (Standard::Fmi3, Interface::CoSimulation) => {
+                    (self.fmi3().fmi3InstantiateCoSimulation)(
+                        name,
+                        token.as_ptr(),
+                        c"/tmp/resources/".as_ptr(),
+                        false,
+                        logging_on,
+                        false,
+                        false,
+                        null(),
+                        0,
+                        self.environment(),
+                        self.logger3(),
+                        None,
+                    )
+                }
             }
         }
     }
@@ -233,16 +266,33 @@ impl Host {
         model: &Model,
         name: &str,
     ) -> Instance<'h> {
-        let component = self.instantiate_raw(standard, Some(name), model.token(standard), false);
+        self.instantiate_interface(Interface::CoSimulation, standard, model, name)
+    }
+
+    pub fn instantiate_interface<'h>(
+        &'h self,
+        interface: Interface,
+        standard: Standard,
+        model: &Model,
+        name: &str,
+    ) -> Instance<'h> {
+        let component = self.instantiate_for(
+            interface,
+            standard,
+            Some(name),
+            model.token(standard),
+            false,
+        );
         assert!(
             !component.is_null(),
-            "instantiation of {} through {standard:?} failed: {:?}",
+            "instantiation of {} for {interface:?} through {standard:?} failed: {:?}",
             model.identifier,
             self.lines()
         );
         Instance {
             component,
             host: self,
+            interface,
             standard,
             model: model.clone(),
             name: name.to_owned(),
@@ -255,6 +305,7 @@ impl Host {
 pub struct Instance<'h> {
     pub component: *mut c_void,
     pub host: &'h Host,
+    pub interface: Interface,
     pub standard: Standard,
     pub model: Model,
     pub name: String,
@@ -655,6 +706,191 @@ impl Instance<'_> {
     pub fn logged_error(&self, pieces: &[&str]) -> bool {
         self.host.logged_error(&self.name, pieces)
     }
+}
+
+/// What an event update returned (`fmi2EventInfo`, `fmi3UpdateDiscreteStates`'s outputs).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct EventUpdate {
+    pub needs_update: bool,
+    pub terminate: bool,
+    pub nominals_changed: bool,
+    pub values_changed: bool,
+    pub next_event_time: Option<f64>,
+}
+
+/// Model Exchange, through either standard.
+impl Instance<'_> {
+    fn me2(&self) -> &Fmi2ModelExchangeFunctions {
+        self.host.fmi2_model_exchange()
+    }
+
+    pub fn enter_event_mode(&self) -> u32 {
+        match self.standard {
+            Standard::Fmi2 => unsafe { (self.me2().fmi2EnterEventMode)(self.component) },
+            Standard::Fmi3 => unsafe { (self.f3().fmi3EnterEventMode)(self.component) },
+        }
+    }
+
+    pub fn update_discrete_states(&self) -> (u32, EventUpdate) {
+        match self.standard {
+            Standard::Fmi2 => {
+                let mut info = fmi2EventInfo {
+                    newDiscreteStatesNeeded: 7,
+                    terminateSimulation: 7,
+                    nominalsOfContinuousStatesChanged: 7,
+                    valuesOfContinuousStatesChanged: 7,
+                    nextEventTimeDefined: 7,
+                    nextEventTime: f64::NAN,
+                };
+                let status =
+                    unsafe { (self.me2().fmi2NewDiscreteStates)(self.component, &mut info) };
+                let update = EventUpdate {
+                    needs_update: info.newDiscreteStatesNeeded != 0,
+                    terminate: info.terminateSimulation != 0,
+                    nominals_changed: info.nominalsOfContinuousStatesChanged != 0,
+                    values_changed: info.valuesOfContinuousStatesChanged != 0,
+                    next_event_time: (info.nextEventTimeDefined != 0).then_some(info.nextEventTime),
+                };
+                (status, update)
+            }
+            Standard::Fmi3 => {
+                let (mut needs, mut terminate, mut nominals, mut values, mut defined) =
+                    (true, true, true, true, true);
+                let mut next = f64::NAN;
+                let status = unsafe {
+                    (self.f3().fmi3UpdateDiscreteStates)(
+                        self.component,
+                        &mut needs,
+                        &mut terminate,
+                        &mut nominals,
+                        &mut values,
+                        &mut defined,
+                        &mut next,
+                    )
+                };
+                let update = EventUpdate {
+                    needs_update: needs,
+                    terminate,
+                    nominals_changed: nominals,
+                    values_changed: values,
+                    next_event_time: defined.then_some(next),
+                };
+                (status, update)
+            }
+        }
+    }
+
+    pub fn enter_continuous_time_mode(&self) -> u32 {
+        match self.standard {
+            Standard::Fmi2 => unsafe { (self.me2().fmi2EnterContinuousTimeMode)(self.component) },
+            Standard::Fmi3 => unsafe { (self.f3().fmi3EnterContinuousTimeMode)(self.component) },
+        }
+    }
+
+    /// Returns the status and whether the FMU asked for Event Mode or the end.
+    pub fn completed_integrator_step(&self) -> (u32, bool, bool) {
+        match self.standard {
+            Standard::Fmi2 => {
+                let (mut enter, mut terminate) = (7, 7);
+                let status = unsafe {
+                    (self.me2().fmi2CompletedIntegratorStep)(
+                        self.component,
+                        1,
+                        &mut enter,
+                        &mut terminate,
+                    )
+                };
+                (status, enter != 0, terminate != 0)
+            }
+            Standard::Fmi3 => {
+                let (mut enter, mut terminate) = (true, true);
+                let status = unsafe {
+                    (self.f3().fmi3CompletedIntegratorStep)(
+                        self.component,
+                        true,
+                        &mut enter,
+                        &mut terminate,
+                    )
+                };
+                (status, enter, terminate)
+            }
+        }
+    }
+
+    pub fn set_time(&self, time: f64) -> u32 {
+        match self.standard {
+            Standard::Fmi2 => unsafe { (self.me2().fmi2SetTime)(self.component, time) },
+            Standard::Fmi3 => unsafe { (self.f3().fmi3SetTime)(self.component, time) },
+        }
+    }
+
+    pub fn set_continuous_states(&self, states: &[f64]) -> u32 {
+        self.set_continuous_states_raw(states.as_ptr(), states.len())
+    }
+
+    pub fn set_continuous_states_raw(&self, states: *const f64, n: usize) -> u32 {
+        match self.standard {
+            Standard::Fmi2 => unsafe {
+                (self.me2().fmi2SetContinuousStates)(self.component, states, n)
+            },
+            Standard::Fmi3 => unsafe {
+                (self.f3().fmi3SetContinuousStates)(self.component, states, n)
+            },
+        }
+    }
+
+    /// One of the four array getters of Model Exchange into `values`.
+    pub fn get_array(&self, array: Array, values: *mut f64, n: usize) -> u32 {
+        let c = self.component;
+        unsafe {
+            match (self.standard, array) {
+                (Standard::Fmi2, Array::States) => {
+                    (self.me2().fmi2GetContinuousStates)(c, values, n)
+                }
+                (Standard::Fmi2, Array::Derivatives) => {
+                    (self.me2().fmi2GetDerivatives)(c, values, n)
+                }
+                (Standard::Fmi2, Array::EventIndicators) => {
+                    (self.me2().fmi2GetEventIndicators)(c, values, n)
+                }
+                (Standard::Fmi2, Array::Nominals) => {
+                    (self.me2().fmi2GetNominalsOfContinuousStates)(c, values, n)
+                }
+                (Standard::Fmi3, Array::States) => {
+                    (self.f3().fmi3GetContinuousStates)(c, values, n)
+                }
+                (Standard::Fmi3, Array::Derivatives) => {
+                    (self.f3().fmi3GetContinuousStateDerivatives)(c, values, n)
+                }
+                (Standard::Fmi3, Array::EventIndicators) => {
+                    (self.f3().fmi3GetEventIndicators)(c, values, n)
+                }
+                (Standard::Fmi3, Array::Nominals) => {
+                    (self.f3().fmi3GetNominalsOfContinuousStates)(c, values, n)
+                }
+            }
+        }
+    }
+
+    /// The array of the model's size, or the status that refused it.
+    pub fn array(&self, array: Array) -> (u32, Vec<f64>) {
+        let n = match array {
+            Array::EventIndicators => self.model.event_indicators(),
+            _ => self.model.continuous_states(),
+        };
+        let mut values = vec![f64::NAN; n];
+        let status = self.get_array(array, values.as_mut_ptr(), n);
+        (status, values)
+    }
+}
+
+/// The arrays Model Exchange reads.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Array {
+    States,
+    Derivatives,
+    EventIndicators,
+    Nominals,
 }
 
 impl Drop for Instance<'_> {

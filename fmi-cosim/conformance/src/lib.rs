@@ -5,7 +5,8 @@
 //! keeps beside it ([`facts`]). The [`host`] calls the binary's C functions of either
 //! standard with a logger that records every line. The [`groups`] run on every model: the
 //! hostile callers (instantiation, NULL instances, every call in every state, bad arrays,
-//! references, values, steps, times and parameters, numerical faults, FMU-state misuse),
+//! references, values, steps, times and parameters, numerical faults, FMU-state misuse,
+//! and for the models that offer Model Exchange its state table and a solver's misuses),
 //! FMU states continuing runs bit for bit, fuzzing of states and call sequences, instances
 //! sharing nothing in one thread and on sixteen, allocations per step ([`allocations`]
 //! counts them, the binary's included) and log lines that read as sentences. The variables
@@ -33,7 +34,7 @@ mod subject;
 pub use cases::Cases;
 pub use host::{Host, Instance, LogLine, DISCARD, ERROR, FATAL, OK, WARNING};
 pub use model::Model;
-pub use standard::Standard;
+pub use standard::{Interface, Standard};
 pub use subject::Subject;
 
 /// One `#[test]` per group and standard of the suite on the subject `$subject` builds (once,
@@ -81,6 +82,14 @@ macro_rules! conformance_tests {
             real_frames_are_accepted: real_frames_are_accepted();
             fuzzed_states_are_refused_without_harm: fuzzed_states();
             fuzzed_call_sequences_never_panic_or_fail_silently: fuzzed_calls();
+            fmi2_model_exchange_in_every_state: model_exchange_in_every_state(Fmi2);
+            fmi3_model_exchange_in_every_state: model_exchange_in_every_state(Fmi3);
+            fmi2_model_exchange_misuse: model_exchange_misuse(Fmi2);
+            fmi3_model_exchange_misuse: model_exchange_misuse(Fmi3);
+            fmi2_model_exchange_states_continue_bit_for_bit:
+                model_exchange_states_continue_bit_for_bit(Fmi2);
+            fmi3_model_exchange_states_continue_bit_for_bit:
+                model_exchange_states_continue_bit_for_bit(Fmi3);
         }
     };
 }

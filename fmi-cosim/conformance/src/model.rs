@@ -21,6 +21,24 @@ pub struct Model {
 }
 
 impl Model {
+    /// Whether the description offers Model Exchange.
+    pub fn model_exchange(&self) -> bool {
+        self.fmi2.model_exchange.is_some()
+    }
+
+    /// The number of continuous states: the derivatives of the model structure.
+    pub fn continuous_states(&self) -> usize {
+        self.fmi2.derivatives.len()
+    }
+
+    pub fn event_indicators(&self) -> usize {
+        self.fmi2
+            .number_of_event_indicators
+            .as_deref()
+            .and_then(|n| n.parse().ok())
+            .unwrap_or(0)
+    }
+
     pub fn new(fmi2: Description, fmi3: Description, facts: Facts) -> Result<Model, String> {
         let identifier = fmi2.co_simulation.model_identifier.clone();
         if fmi2.fmi_version != FmiVersion::Fmi2 || fmi3.fmi_version != FmiVersion::Fmi3 {

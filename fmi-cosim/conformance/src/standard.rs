@@ -1,4 +1,11 @@
-//! The two standards an instance can be driven through.
+//! The two standards an instance can be driven through, and its two interfaces.
+
+/// The interface an instance is instantiated for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Interface {
+    CoSimulation,
+    ModelExchange,
+}
 
 /// The standard an instance is driven through.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -3,9 +3,11 @@
 
 use crate::instance::Instance;
 use crate::logging::LogSink;
+use crate::standard::InterfaceType;
 
-/// How an instance is made: from the sink its log lines go to and the host's `loggingOn`.
-pub type Constructor<I> = fn(Box<dyn LogSink>, bool) -> I;
+/// How an instance is made: from the sink its log lines go to, the host's `loggingOn` and
+/// the interface it is instantiated for.
+pub type Constructor<I> = fn(Box<dyn LogSink>, bool, InterfaceType) -> I;
 
 /// The models one binary exports, as seen by one standard's instantiate function: which token
 /// picks which model. [`export_fmus!`] implements it for the instance enum it declares.
@@ -16,6 +18,8 @@ pub trait Exports: Instance + Sized {
     /// instantiationToken) is `token`, if one has it; the instance logs to the sink it is
     /// given.
     fn constructor(token: &str) -> Option<Constructor<Self>>;
+    /// Whether the model whose token is `token` offers Model Exchange.
+    fn offers_model_exchange(token: &str) -> bool;
     /// The models and their tokens, for the message when no token matches.
     fn describe() -> String;
 }
@@ -54,12 +58,23 @@ macro_rules! export_fmus {
             fn constructor(token: &str) -> Option<$crate::abi::Constructor<Self>> {
                 $(
                     if token == <S as $crate::Standard>::token::<$model>() {
-                        return Some(|sink, logging_on| {
-                            AnyInstance::$model($crate::ModelInstance::new(sink, logging_on))
+                        return Some(|sink, logging_on, interface| {
+                            AnyInstance::$model($crate::ModelInstance::new(
+                                sink, logging_on, interface,
+                            ))
                         });
                     }
                 )+
                 None
+            }
+
+            fn offers_model_exchange(token: &str) -> bool {
+                $(
+                    if token == <S as $crate::Standard>::token::<$model>() {
+                        return <$model as $crate::Interface>::MODEL_EXCHANGE;
+                    }
+                )+
+                false
             }
 
             fn describe() -> String {
@@ -128,6 +143,32 @@ macro_rules! export_fmus {
                 fn do_step(
                     function: &'static str, time: f64, step: f64
                 ) -> Result<(), $crate::Status>;
+                fn enter_event_mode(function: &'static str) -> Result<(), $crate::Status>;
+                fn update_discrete_states(
+                    function: &'static str
+                ) -> Result<$crate::DiscreteStates, $crate::Status>;
+                fn enter_continuous_time_mode(
+                    function: &'static str
+                ) -> Result<(), $crate::Status>;
+                fn completed_integrator_step(
+                    function: &'static str
+                ) -> Result<(), $crate::Status>;
+                fn set_time(function: &'static str, time: f64) -> Result<(), $crate::Status>;
+                fn set_continuous_states(
+                    function: &'static str, states: &[f64]
+                ) -> Result<(), $crate::Status>;
+                fn get_derivatives(
+                    function: &'static str, derivatives: &mut [f64]
+                ) -> Result<(), $crate::Status>;
+                fn get_event_indicators(
+                    function: &'static str, indicators: &mut [f64]
+                ) -> Result<(), $crate::Status>;
+                fn get_continuous_states(
+                    function: &'static str, states: &mut [f64]
+                ) -> Result<(), $crate::Status>;
+                fn get_nominals_of_continuous_states(
+                    function: &'static str, nominals: &mut [f64]
+                ) -> Result<(), $crate::Status>;
                 fn check_call(
                     function: &'static str, call: $crate::Call
                 ) -> Result<(), $crate::Status>;
@@ -139,13 +180,15 @@ macro_rules! export_fmus {
             );
             $crate::__forward_instance!(ref [$($model),+]
                 fn time() -> f64;
+                fn number_of_continuous_states() -> usize;
+                fn number_of_event_indicators() -> usize;
                 fn traces_calls() -> bool;
                 fn trace(message: ::std::fmt::Arguments) -> ();
             );
         }
 
-        /// The C functions of FMI 2.0 and FMI 3.0 co-simulation, in the types of the official
-        /// headers.
+        /// The C functions of FMI 2.0 and FMI 3.0, co-simulation and Model Exchange, in the
+        /// types of the official headers.
         #[allow(unsafe_code, non_snake_case, clippy::missing_safety_doc)]
         #[allow(clippy::too_many_arguments)]
         pub mod exports {
@@ -245,6 +288,25 @@ macro_rules! export_fmus {
                     value: *mut fmi2Boolean) -> fmi2Status;
                 [fmi2GetStringStatusTYPE] fn fmi2GetStringStatus(c: fmi2Component, s: fmi2StatusKind,
                     value: *mut fmi2String) -> fmi2Status;
+                [fmi2EnterEventModeTYPE] fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status;
+                [fmi2NewDiscreteStatesTYPE] fn fmi2NewDiscreteStates(c: fmi2Component,
+                    fmi2eventInfo: *mut fmi2EventInfo) -> fmi2Status;
+                [fmi2EnterContinuousTimeModeTYPE] fn fmi2EnterContinuousTimeMode(c: fmi2Component) ->
+                    fmi2Status;
+                [fmi2CompletedIntegratorStepTYPE] fn fmi2CompletedIntegratorStep(c: fmi2Component,
+                    noSetFMUStatePriorToCurrentPoint: fmi2Boolean, enterEventMode: *mut fmi2Boolean,
+                    terminateSimulation: *mut fmi2Boolean) -> fmi2Status;
+                [fmi2SetTimeTYPE] fn fmi2SetTime(c: fmi2Component, time: fmi2Real) -> fmi2Status;
+                [fmi2SetContinuousStatesTYPE] fn fmi2SetContinuousStates(c: fmi2Component, x: *const
+                    fmi2Real, nx: usize) -> fmi2Status;
+                [fmi2GetDerivativesTYPE] fn fmi2GetDerivatives(c: fmi2Component, derivatives: *mut
+                    fmi2Real, nx: usize) -> fmi2Status;
+                [fmi2GetEventIndicatorsTYPE] fn fmi2GetEventIndicators(c: fmi2Component,
+                    eventIndicators: *mut fmi2Real, ni: usize) -> fmi2Status;
+                [fmi2GetContinuousStatesTYPE] fn fmi2GetContinuousStates(c: fmi2Component, x: *mut
+                    fmi2Real, nx: usize) -> fmi2Status;
+                [fmi2GetNominalsOfContinuousStatesTYPE] fn fmi2GetNominalsOfContinuousStates(c:
+                    fmi2Component, x_nominal: *mut fmi2Real, nx: usize) -> fmi2Status;
             );
 
             $crate::__forward_c!(fmi3, Fmi3;

@@ -1,5 +1,5 @@
-//! The 34 functions of FMI 2.0 co-simulation (and its common part), generic over the
-//! binary's instance type. [`export_fmus!`](crate::export_fmus) exports each under its C
+//! The functions of FMI 2.0, co-simulation, Model Exchange and their common part, generic
+//! over the binary's instance type. [`export_fmus!`](crate::export_fmus) exports each under its C
 //! name; the `# Safety` of each is the standard's contract on its arguments.
 
 use super::exports::Exports;
@@ -8,7 +8,7 @@ use super::logger::Logger;
 use super::shared;
 use super::{free, guarded, trace, CStatus};
 use crate::instance::Instance;
-use crate::standard::Call;
+use crate::standard::{Call, InterfaceType};
 use crate::status::Status;
 use std::ffi::c_char;
 
@@ -47,11 +47,16 @@ pub unsafe fn fmi2Instantiate<I: Exports>(
         return std::ptr::null_mut();
     }
     let (callback, environment) = (functions.logger, functions.componentEnvironment);
-    let refusal = (fmu_type != fmi2CoSimulation).then(|| {
-        format!(
-            "fmuType = {fmu_type}: this FMU implements co-simulation (fmi2CoSimulation = 1) only"
-        )
-    });
+    let (interface, refusal) = match fmu_type {
+        fmi2CoSimulation => (InterfaceType::CoSimulation, None),
+        fmi2ModelExchange => (InterfaceType::ModelExchange, None),
+        other => (
+            InterfaceType::CoSimulation,
+            Some(format!(
+                "fmuType = {other} is neither fmi2ModelExchange (0) nor fmi2CoSimulation (1)"
+            )),
+        ),
+    };
     // SAFETY: as the host promises, for all three strings.
     unsafe {
         shared::instantiate::<I>(
@@ -61,6 +66,7 @@ pub unsafe fn fmi2Instantiate<I: Exports>(
             instance_name,
             fmu_guid,
             logging_on != 0,
+            interface,
             refusal,
             || {
                 format!(
@@ -593,6 +599,167 @@ pub unsafe fn fmi2GetStringStatus<I: Instance>(
     unsafe {
         status::<I, fmi2String>(c, function, kind, value, |instance| {
             Err(not_provided(instance, function, kind))
+        })
+    }
+}
+
+/// # Safety
+/// `c` is NULL or a live component.
+pub unsafe fn fmi2EnterEventMode<I: Instance>(c: Component) -> CStatus {
+    let function = "fmi2EnterEventMode";
+    // SAFETY: as the host promises.
+    unsafe { shared::model_exchange::<I>(c, function, |i| i.enter_event_mode(function)) }
+}
+
+/// # Safety
+/// `c` is NULL or a live component; `event_info` is NULL or writable.
+pub unsafe fn fmi2NewDiscreteStates<I: Instance>(
+    c: Component,
+    event_info: *mut fmi2EventInfo,
+) -> CStatus {
+    let function = "fmi2NewDiscreteStates";
+    // SAFETY: as the host promises.
+    unsafe {
+        shared::model_exchange::<I>(c, function, |instance| {
+            let Some(info) = event_info.as_mut() else {
+                return Err(instance.refuse(format_args!("{function}: fmi2eventInfo is NULL")));
+            };
+            let update = instance.update_discrete_states(function)?;
+            info.newDiscreteStatesNeeded = Boolean::from(update.needs_update);
+            info.terminateSimulation = Boolean::from(update.terminate);
+            info.nominalsOfContinuousStatesChanged = Boolean::from(update.nominals_changed);
+            info.valuesOfContinuousStatesChanged = Boolean::from(update.values_changed);
+            info.nextEventTimeDefined = Boolean::from(update.next_event_time.is_some());
+            info.nextEventTime = update.next_event_time.unwrap_or(0.0);
+            Ok(())
+        })
+    }
+}
+
+/// # Safety
+/// `c` is NULL or a live component.
+pub unsafe fn fmi2EnterContinuousTimeMode<I: Instance>(c: Component) -> CStatus {
+    let function = "fmi2EnterContinuousTimeMode";
+    // SAFETY: as the host promises.
+    unsafe { shared::model_exchange::<I>(c, function, |i| i.enter_continuous_time_mode(function)) }
+}
+
+/// # Safety
+/// `c` is NULL or a live component; both flags are NULL or writable.
+pub unsafe fn fmi2CompletedIntegratorStep<I: Instance>(
+    c: Component,
+    _no_set_fmu_state_prior_to_current_point: Boolean,
+    enter_event_mode: *mut Boolean,
+    terminate_simulation: *mut Boolean,
+) -> CStatus {
+    let function = "fmi2CompletedIntegratorStep";
+    // SAFETY: as the host promises.
+    unsafe {
+        shared::model_exchange::<I>(c, function, |instance| {
+            let (Some(enter), Some(terminate)) =
+                (enter_event_mode.as_mut(), terminate_simulation.as_mut())
+            else {
+                return Err(instance.refuse(format_args!(
+                    "{function}: enterEventMode or terminateSimulation is NULL"
+                )));
+            };
+            instance.completed_integrator_step(function)?;
+            *enter = 0;
+            *terminate = 0;
+            Ok(())
+        })
+    }
+}
+
+/// # Safety
+/// `c` is NULL or a live component.
+pub unsafe fn fmi2SetTime<I: Instance>(c: Component, time: fmi2Real) -> CStatus {
+    let function = "fmi2SetTime";
+    // SAFETY: as the host promises.
+    unsafe {
+        guarded::<I>(c, function, |component| {
+            trace!(component, "{function}(time = {time:?})");
+            component.instance.set_time(function, time)
+        })
+    }
+}
+
+/// # Safety
+/// `c` is NULL or a live component; `x` holds `nx` values.
+pub unsafe fn fmi2SetContinuousStates<I: Instance>(
+    c: Component,
+    x: *const fmi2Real,
+    nx: usize,
+) -> CStatus {
+    let function = "fmi2SetContinuousStates";
+    // SAFETY: as the host promises.
+    unsafe {
+        shared::model_exchange_in::<I>(c, function, "nx", x, nx, |i, x| {
+            i.set_continuous_states(function, x)
+        })
+    }
+}
+
+/// # Safety
+/// `c` is NULL or a live component; `derivatives` holds `nx` values.
+pub unsafe fn fmi2GetDerivatives<I: Instance>(
+    c: Component,
+    derivatives: *mut fmi2Real,
+    nx: usize,
+) -> CStatus {
+    let function = "fmi2GetDerivatives";
+    // SAFETY: as the host promises.
+    unsafe {
+        shared::model_exchange_out::<I>(c, function, "nx", derivatives, nx, |i, dx| {
+            i.get_derivatives(function, dx)
+        })
+    }
+}
+
+/// # Safety
+/// `c` is NULL or a live component; `indicators` holds `ni` values.
+pub unsafe fn fmi2GetEventIndicators<I: Instance>(
+    c: Component,
+    indicators: *mut fmi2Real,
+    ni: usize,
+) -> CStatus {
+    let function = "fmi2GetEventIndicators";
+    // SAFETY: as the host promises.
+    unsafe {
+        shared::model_exchange_out::<I>(c, function, "ni", indicators, ni, |i, z| {
+            i.get_event_indicators(function, z)
+        })
+    }
+}
+
+/// # Safety
+/// `c` is NULL or a live component; `x` holds `nx` values.
+pub unsafe fn fmi2GetContinuousStates<I: Instance>(
+    c: Component,
+    x: *mut fmi2Real,
+    nx: usize,
+) -> CStatus {
+    let function = "fmi2GetContinuousStates";
+    // SAFETY: as the host promises.
+    unsafe {
+        shared::model_exchange_out::<I>(c, function, "nx", x, nx, |i, x| {
+            i.get_continuous_states(function, x)
+        })
+    }
+}
+
+/// # Safety
+/// `c` is NULL or a live component; `nominals` holds `nx` values.
+pub unsafe fn fmi2GetNominalsOfContinuousStates<I: Instance>(
+    c: Component,
+    nominals: *mut fmi2Real,
+    nx: usize,
+) -> CStatus {
+    let function = "fmi2GetNominalsOfContinuousStates";
+    // SAFETY: as the host promises.
+    unsafe {
+        shared::model_exchange_out::<I>(c, function, "nx", nominals, nx, |i, n| {
+            i.get_nominals_of_continuous_states(function, n)
         })
     }
 }

@@ -1,7 +1,7 @@
-//! The functions of FMI 3.0 co-simulation (and the common part), generic over the binary's
-//! instance type. [`export_fmus!`](crate::export_fmus) exports each under its C name, with
-//! the Model Exchange, Scheduled Execution, clock and event functions too: importers bind
-//! every symbol of the header, and those refuse with a reason.
+//! The functions of FMI 3.0, co-simulation, Model Exchange and the common part, generic over
+//! the binary's instance type. [`export_fmus!`](crate::export_fmus) exports each under its C
+//! name, with the Scheduled Execution and clock functions too: importers bind every symbol
+//! of the header, and those refuse with a reason.
 //!
 //! The `# Safety` of each is the standard's contract on its arguments: `instance` is NULL
 //! or a live instance of this binary, arrays hold the counts given with them, strings are
@@ -13,7 +13,7 @@ use super::logger::Logger;
 use super::shared;
 use super::{free, guarded, trace, CStatus};
 use crate::instance::Instance;
-use crate::standard::Call;
+use crate::standard::{Call, InterfaceType};
 use crate::status::Status;
 use std::ffi::c_char;
 
@@ -55,39 +55,9 @@ pub unsafe fn fmi3InstantiateCoSimulation<I: Exports>(
             instance_name,
             instantiation_token,
             logging_on,
+            InterfaceType::CoSimulation,
             refusal,
             || format!("resourcePath = {}", super::pointers::quoted(resource_path)),
-        )
-    }
-}
-
-/// Another interface type than co-simulation: NULL and the reason.
-///
-/// # Safety
-/// See the module.
-unsafe fn other_interface<I: Exports>(
-    function: &'static str,
-    instance_name: *const c_char,
-    instantiation_token: *const c_char,
-    instance_environment: fmi3InstanceEnvironment,
-    log_message: fmi3LogMessageCallback,
-) -> Instance3 {
-    let refusal = Some(
-        "this FMU implements co-simulation only (its description has no <ModelExchange> or \
-         <ScheduledExecution>)"
-            .to_owned(),
-    );
-    // SAFETY: as the host promises.
-    unsafe {
-        shared::instantiate::<I>(
-            function,
-            "instantiationToken",
-            |name| Logger::fmi3(log_message, instance_environment, name),
-            instance_name,
-            instantiation_token,
-            false,
-            refusal,
-            String::new,
         )
     }
 }
@@ -97,20 +67,24 @@ unsafe fn other_interface<I: Exports>(
 pub unsafe fn fmi3InstantiateModelExchange<I: Exports>(
     instance_name: *const c_char,
     instantiation_token: *const c_char,
-    _resource_path: *const c_char,
+    resource_path: *const c_char,
     _visible: bool,
-    _logging_on: bool,
+    logging_on: bool,
     instance_environment: fmi3InstanceEnvironment,
     log_message: fmi3LogMessageCallback,
 ) -> Instance3 {
-    // SAFETY: as the host promises.
+    // SAFETY: as the host promises, for all three strings.
     unsafe {
-        other_interface::<I>(
+        shared::instantiate::<I>(
             "fmi3InstantiateModelExchange",
+            "instantiationToken",
+            |name| Logger::fmi3(log_message, instance_environment, name),
             instance_name,
             instantiation_token,
-            instance_environment,
-            log_message,
+            logging_on,
+            InterfaceType::ModelExchange,
+            None,
+            || format!("resourcePath = {}", super::pointers::quoted(resource_path)),
         )
     }
 }
@@ -130,14 +104,23 @@ pub unsafe fn fmi3InstantiateScheduledExecution<I: Exports>(
     _lock_preemption: fmi3LockPreemptionCallback,
     _unlock_preemption: fmi3UnlockPreemptionCallback,
 ) -> Instance3 {
+    let refusal = Some(
+        "this FMU does not implement Scheduled Execution (its \
+         description has no <ScheduledExecution>)"
+            .to_owned(),
+    );
     // SAFETY: as the host promises.
     unsafe {
-        other_interface::<I>(
+        shared::instantiate::<I>(
             "fmi3InstantiateScheduledExecution",
+            "instantiationToken",
+            |name| Logger::fmi3(log_message, instance_environment, name),
             instance_name,
             instantiation_token,
-            instance_environment,
-            log_message,
+            false,
+            InterfaceType::CoSimulation,
+            refusal,
+            String::new,
         )
     }
 }
@@ -595,20 +578,10 @@ macro_rules! unsupported {
 
 const NO_EVENT_MODE: &str = "this FMU has no Event Mode (hasEventMode=\"false\")";
 const NO_CLOCKS: &str = "this FMU has no clocks";
-const CO_SIMULATION_ONLY: &str =
-    "this FMU implements co-simulation only, not Model Exchange or Scheduled Execution";
+const NO_SCHEDULED_EXECUTION: &str = "this FMU does not implement Scheduled Execution";
 
 unsupported! {
-    fmi3EnterEventMode() => NO_EVENT_MODE;
     fmi3EvaluateDiscreteStates() => NO_EVENT_MODE;
-    fmi3UpdateDiscreteStates(
-        _discrete_states_need_update: *mut bool,
-        _terminate_simulation: *mut bool,
-        _nominals_of_continuous_states_changed: *mut bool,
-        _values_of_continuous_states_changed: *mut bool,
-        _next_event_time_defined: *mut bool,
-        _next_event_time: *mut f64
-    ) => NO_EVENT_MODE;
     fmi3EnterConfigurationMode() => "this FMU has no structural parameters";
     fmi3ExitConfigurationMode() => "this FMU has no structural parameters";
     fmi3GetNumberOfVariableDependencies(_value_reference: u32, _n_dependencies: *mut usize)
@@ -673,21 +646,268 @@ unsupported! {
         _vr: *const u32, _nvr: usize, _counters: *const u64, _resolutions: *const u64
     ) => NO_CLOCKS;
     fmi3ActivateModelPartition(_clock_reference: u32, _activation_time: f64)
-        => CO_SIMULATION_ONLY;
-    fmi3EnterContinuousTimeMode() => CO_SIMULATION_ONLY;
-    fmi3CompletedIntegratorStep(
-        _no_set_fmu_state_prior_to_current_point: bool,
-        _enter_event_mode: *mut bool,
-        _terminate_simulation: *mut bool
-    ) => CO_SIMULATION_ONLY;
-    fmi3SetTime(_time: f64) => CO_SIMULATION_ONLY;
-    fmi3SetContinuousStates(_states: *const f64, _n_states: usize) => CO_SIMULATION_ONLY;
-    fmi3GetContinuousStateDerivatives(_derivatives: *mut f64, _n_states: usize)
-        => CO_SIMULATION_ONLY;
-    fmi3GetEventIndicators(_indicators: *mut f64, _n_indicators: usize) => CO_SIMULATION_ONLY;
-    fmi3GetContinuousStates(_states: *mut f64, _n_states: usize) => CO_SIMULATION_ONLY;
-    fmi3GetNominalsOfContinuousStates(_nominals: *mut f64, _n_states: usize)
-        => CO_SIMULATION_ONLY;
-    fmi3GetNumberOfEventIndicators(_n_indicators: *mut usize) => CO_SIMULATION_ONLY;
-    fmi3GetNumberOfContinuousStates(_n_states: *mut usize) => CO_SIMULATION_ONLY;
+        => NO_SCHEDULED_EXECUTION;
+}
+
+/// # Safety
+/// See the module.
+pub unsafe fn fmi3EnterEventMode<I: Instance>(instance: Instance3) -> CStatus {
+    let function = "fmi3EnterEventMode";
+    // SAFETY: as the host promises.
+    unsafe { shared::model_exchange::<I>(instance, function, |i| i.enter_event_mode(function)) }
+}
+
+/// # Safety
+/// See the module.
+pub unsafe fn fmi3UpdateDiscreteStates<I: Instance>(
+    instance: Instance3,
+    discrete_states_need_update: *mut bool,
+    terminate_simulation: *mut bool,
+    nominals_of_continuous_states_changed: *mut bool,
+    values_of_continuous_states_changed: *mut bool,
+    next_event_time_defined: *mut bool,
+    next_event_time: *mut f64,
+) -> CStatus {
+    let function = "fmi3UpdateDiscreteStates";
+    // SAFETY: as the host promises.
+    unsafe {
+        shared::model_exchange::<I>(instance, function, |instance| {
+            let (
+                Some(needs),
+                Some(terminate),
+                Some(nominals),
+                Some(values),
+                Some(defined),
+                Some(next),
+            ) = (
+                discrete_states_need_update.as_mut(),
+                terminate_simulation.as_mut(),
+                nominals_of_continuous_states_changed.as_mut(),
+                values_of_continuous_states_changed.as_mut(),
+                next_event_time_defined.as_mut(),
+                next_event_time.as_mut(),
+            )
+            else {
+                return Err(instance.refuse(format_args!(
+                    "{function}: one of its six output arguments is NULL"
+                )));
+            };
+            let update = instance.update_discrete_states(function)?;
+            *needs = update.needs_update;
+            *terminate = update.terminate;
+            *nominals = update.nominals_changed;
+            *values = update.values_changed;
+            *defined = update.next_event_time.is_some();
+            *next = update.next_event_time.unwrap_or(0.0);
+            Ok(())
+        })
+    }
+}
+
+/// # Safety
+/// See the module.
+pub unsafe fn fmi3EnterContinuousTimeMode<I: Instance>(instance: Instance3) -> CStatus {
+    let function = "fmi3EnterContinuousTimeMode";
+    // SAFETY: as the host promises.
+    unsafe {
+        shared::model_exchange::<I>(instance, function, |i| {
+            i.enter_continuous_time_mode(function)
+        })
+    }
+}
+
+/// # Safety
+/// See the module.
+pub unsafe fn fmi3CompletedIntegratorStep<I: Instance>(
+    instance: Instance3,
+    _no_set_fmu_state_prior_to_current_point: bool,
+    enter_event_mode: *mut bool,
+    terminate_simulation: *mut bool,
+) -> CStatus {
+    let function = "fmi3CompletedIntegratorStep";
+    // SAFETY: as the host promises.
+    unsafe {
+        shared::model_exchange::<I>(instance, function, |instance| {
+            let (Some(enter), Some(terminate)) =
+                (enter_event_mode.as_mut(), terminate_simulation.as_mut())
+            else {
+                return Err(instance.refuse(format_args!(
+                    "{function}: enterEventMode or terminateSimulation is NULL"
+                )));
+            };
+            instance.completed_integrator_step(function)?;
+            *enter = false;
+            *terminate = false;
+            Ok(())
+        })
+    }
+}
+
+/// # Safety
+/// See the module.
+pub unsafe fn fmi3SetTime<I: Instance>(instance: Instance3, time: f64) -> CStatus {
+    let function = "fmi3SetTime";
+    // SAFETY: as the host promises.
+    unsafe {
+        guarded::<I>(instance, function, |component| {
+            trace!(component, "{function}(time = {time:?})");
+            component.instance.set_time(function, time)
+        })
+    }
+}
+
+/// # Safety
+/// See the module.
+pub unsafe fn fmi3SetContinuousStates<I: Instance>(
+    instance: Instance3,
+    states: *const f64,
+    n_states: usize,
+) -> CStatus {
+    let function = "fmi3SetContinuousStates";
+    // SAFETY: as the host promises.
+    unsafe {
+        shared::model_exchange_in::<I>(
+            instance,
+            function,
+            "nContinuousStates",
+            states,
+            n_states,
+            |i, x| i.set_continuous_states(function, x),
+        )
+    }
+}
+
+/// # Safety
+/// See the module.
+pub unsafe fn fmi3GetContinuousStateDerivatives<I: Instance>(
+    instance: Instance3,
+    derivatives: *mut f64,
+    n_states: usize,
+) -> CStatus {
+    let function = "fmi3GetContinuousStateDerivatives";
+    // SAFETY: as the host promises.
+    unsafe {
+        shared::model_exchange_out::<I>(
+            instance,
+            function,
+            "nContinuousStates",
+            derivatives,
+            n_states,
+            |i, dx| i.get_derivatives(function, dx),
+        )
+    }
+}
+
+/// # Safety
+/// See the module.
+pub unsafe fn fmi3GetEventIndicators<I: Instance>(
+    instance: Instance3,
+    indicators: *mut f64,
+    n_indicators: usize,
+) -> CStatus {
+    let function = "fmi3GetEventIndicators";
+    // SAFETY: as the host promises.
+    unsafe {
+        shared::model_exchange_out::<I>(
+            instance,
+            function,
+            "nEventIndicators",
+            indicators,
+            n_indicators,
+            |i, z| i.get_event_indicators(function, z),
+        )
+    }
+}
+
+/// # Safety
+/// See the module.
+pub unsafe fn fmi3GetContinuousStates<I: Instance>(
+    instance: Instance3,
+    states: *mut f64,
+    n_states: usize,
+) -> CStatus {
+    let function = "fmi3GetContinuousStates";
+    // SAFETY: as the host promises.
+    unsafe {
+        shared::model_exchange_out::<I>(
+            instance,
+            function,
+            "nContinuousStates",
+            states,
+            n_states,
+            |i, x| i.get_continuous_states(function, x),
+        )
+    }
+}
+
+/// # Safety
+/// See the module.
+pub unsafe fn fmi3GetNominalsOfContinuousStates<I: Instance>(
+    instance: Instance3,
+    nominals: *mut f64,
+    n_states: usize,
+) -> CStatus {
+    let function = "fmi3GetNominalsOfContinuousStates";
+    // SAFETY: as the host promises.
+    unsafe {
+        shared::model_exchange_out::<I>(
+            instance,
+            function,
+            "nContinuousStates",
+            nominals,
+            n_states,
+            |i, n| i.get_nominals_of_continuous_states(function, n),
+        )
+    }
+}
+
+/// # Safety
+/// See the module.
+pub unsafe fn fmi3GetNumberOfEventIndicators<I: Instance>(
+    instance: Instance3,
+    n_indicators: *mut usize,
+) -> CStatus {
+    let function = "fmi3GetNumberOfEventIndicators";
+    // SAFETY: as the host promises.
+    unsafe {
+        number_of::<I>(
+            instance,
+            function,
+            n_indicators,
+            I::number_of_event_indicators,
+        )
+    }
+}
+
+/// # Safety
+/// See the module.
+pub unsafe fn fmi3GetNumberOfContinuousStates<I: Instance>(
+    instance: Instance3,
+    n_states: *mut usize,
+) -> CStatus {
+    let function = "fmi3GetNumberOfContinuousStates";
+    // SAFETY: as the host promises.
+    unsafe { number_of::<I>(instance, function, n_states, I::number_of_continuous_states) }
+}
+
+/// A count of the model's, in any state.
+///
+/// # Safety
+/// See the module.
+unsafe fn number_of<I: Instance>(
+    instance: Instance3,
+    function: &'static str,
+    count: *mut usize,
+    of: fn(&I) -> usize,
+) -> CStatus {
+    // SAFETY: as the host promises.
+    unsafe {
+        shared::model_exchange::<I>(instance, function, |instance| match count.as_mut() {
+            Some(count) => {
+                *count = of(instance);
+                Ok(())
+            }
+            None => Err(instance.refuse(format_args!("{function}: the count's pointer is NULL"))),
+        })
+    }
 }

@@ -1,6 +1,6 @@
 //! The shapes both standards' functions share: instantiation, the getters and setters, the
-//! debug-logging switch and the six FMU-state functions. Each takes the C function's name
-//! for its messages.
+//! debug-logging switch, the six FMU-state functions and Model Exchange's arrays of states,
+//! derivatives and event indicators. Each takes the C function's name for its messages.
 
 use super::exports::Exports;
 use super::pointers::{getter_arrays, input_slice, output_slice, setter_arrays, text};
@@ -8,7 +8,7 @@ use super::{guarded, trace, CStatus, Component, Logger};
 use crate::fmu_state::FmuState;
 use crate::instance::Instance;
 use crate::logging::{Category, LogSink};
-use crate::standard::Call;
+use crate::standard::{Call, InterfaceType};
 use crate::status::Status;
 use std::ffi::{c_char, c_void};
 use std::panic::catch_unwind;
@@ -25,6 +25,7 @@ pub(super) unsafe fn instantiate<I: Exports>(
     instance_name: *const c_char,
     token: *const c_char,
     logging_on: bool,
+    interface: InterfaceType,
     refusal: Option<String>,
     trace_arguments: impl FnOnce() -> String,
 ) -> *mut c_void {
@@ -64,7 +65,16 @@ pub(super) unsafe fn instantiate<I: Exports>(
                 ),
             );
         };
-        let component = Component::new(new(Box::new(logger), logging_on));
+        if interface == InterfaceType::ModelExchange && !I::offers_model_exchange(token) {
+            return refuse(
+                logger,
+                &format!(
+                    "the model of {token_name} {token} implements co-simulation only (its \
+                     description has no <ModelExchange>)"
+                ),
+            );
+        }
+        let component = Component::new(new(Box::new(logger), logging_on, interface));
         trace!(
             component,
             "{function}(instanceName = {name:?}, {})",
@@ -442,6 +452,78 @@ pub(super) unsafe fn deserialize_fmu_state<I: Instance>(
             let snapshot = component.instance.deserialize_fmu_state(function, bytes)?;
             store_state(state, snapshot, false);
             Ok(())
+        })
+    }
+}
+
+/// A Model Exchange call that takes no array.
+///
+/// # Safety
+/// `handle` is NULL or a live handle of `I`.
+pub(super) unsafe fn model_exchange<I: Instance>(
+    handle: *mut c_void,
+    function: &'static str,
+    call: impl FnOnce(&mut I) -> Result<(), Status>,
+) -> CStatus {
+    // SAFETY: as the caller promises.
+    unsafe {
+        guarded::<I>(handle, function, |component| {
+            trace!(component, "{function}()");
+            call(&mut component.instance)
+        })
+    }
+}
+
+/// A Model Exchange call that reads an array of `n` values (`argument` names the count).
+///
+/// # Safety
+/// `handle` is NULL or a live handle of `I`; `values` points to `n` readable values when
+/// `n > 0`.
+pub(super) unsafe fn model_exchange_in<I: Instance>(
+    handle: *mut c_void,
+    function: &'static str,
+    argument: &str,
+    values: *const f64,
+    n: usize,
+    call: impl FnOnce(&mut I, &[f64]) -> Result<(), Status>,
+) -> CStatus {
+    // SAFETY: as the caller promises.
+    unsafe {
+        guarded::<I>(handle, function, |component| {
+            trace!(component, "{function}({argument} = {n})");
+            match input_slice(values, n) {
+                Some(values) => call(&mut component.instance, values),
+                None => Err(component.instance.refuse(format_args!(
+                    "{function}: the array is NULL with {argument} = {n}"
+                ))),
+            }
+        })
+    }
+}
+
+/// A Model Exchange call that fills an array of `n` values (`argument` names the count).
+///
+/// # Safety
+/// `handle` is NULL or a live handle of `I`; `values` points to `n` writable values when
+/// `n > 0`.
+pub(super) unsafe fn model_exchange_out<I: Instance>(
+    handle: *mut c_void,
+    function: &'static str,
+    argument: &str,
+    values: *mut f64,
+    n: usize,
+    call: impl FnOnce(&mut I, &mut [f64]) -> Result<(), Status>,
+) -> CStatus {
+    // SAFETY: as the caller promises.
+    unsafe {
+        guarded::<I>(handle, function, |component| {
+            trace!(component, "{function}({argument} = {n})");
+            match output_slice(values, n) {
+                Some(values) => call(&mut component.instance, values),
+                None => Err(component.instance.refuse(format_args!(
+                    "{function}: the array is NULL with {argument} = {n}"
+                ))),
+            }
         })
     }
 }

@@ -1,13 +1,14 @@
 //! The calls an instance answers, as the C ABI makes them ([`Instance`]), and how a
 //! [`ModelInstance`] answers each.
 
+use super::model_exchange::DiscreteStates;
 use super::state::ModelInstance;
 use super::variables::{Booleans, CBoolean, Integers, Reals};
 use crate::fmu_state::{self, FmuState};
 use crate::logging::Category;
 use crate::model::{model_with_start_values, Model};
 use crate::parameters;
-use crate::standard::{Call, Phase, Standard};
+use crate::standard::{Call, InterfaceType, Phase, Standard};
 use crate::status::Status;
 use crate::variables::Variable;
 use std::any::Any;
@@ -111,6 +112,40 @@ pub trait Instance {
         bytes: &[u8],
     ) -> Result<FmuState, Status>;
     fn do_step(&mut self, function: &'static str, time: f64, step: f64) -> Result<(), Status>;
+    fn enter_event_mode(&mut self, function: &'static str) -> Result<(), Status>;
+    fn update_discrete_states(&mut self, function: &'static str) -> Result<DiscreteStates, Status>;
+    fn enter_continuous_time_mode(&mut self, function: &'static str) -> Result<(), Status>;
+    /// No step event is ever asked for: enterEventMode and terminateSimulation are false.
+    fn completed_integrator_step(&mut self, function: &'static str) -> Result<(), Status>;
+    fn set_time(&mut self, function: &'static str, time: f64) -> Result<(), Status>;
+    fn set_continuous_states(
+        &mut self,
+        function: &'static str,
+        states: &[f64],
+    ) -> Result<(), Status>;
+    fn get_derivatives(
+        &mut self,
+        function: &'static str,
+        derivatives: &mut [f64],
+    ) -> Result<(), Status>;
+    fn get_event_indicators(
+        &mut self,
+        function: &'static str,
+        indicators: &mut [f64],
+    ) -> Result<(), Status>;
+    fn get_continuous_states(
+        &mut self,
+        function: &'static str,
+        states: &mut [f64],
+    ) -> Result<(), Status>;
+    fn get_nominals_of_continuous_states(
+        &mut self,
+        function: &'static str,
+        nominals: &mut [f64],
+    ) -> Result<(), Status>;
+    /// The model's counts, whatever the interface and state.
+    fn number_of_continuous_states(&self) -> usize;
+    fn number_of_event_indicators(&self) -> usize;
     /// Whether `call` is allowed in the current state; logs why not.
     fn check_call(&mut self, function: &'static str, call: Call) -> Result<(), Status>;
     /// The time the instance has reached.
@@ -190,7 +225,11 @@ impl<M: Model, S: Standard> Instance for ModelInstance<M, S> {
         }
         self.model.initialize(self.start_time);
         self.outputs_stale = true;
-        self.phase = Phase::StepMode;
+        self.phase = match self.interface {
+            InterfaceType::CoSimulation => Phase::StepMode,
+            InterfaceType::ModelExchange => Phase::EventMode,
+        };
+        self.event_time = self.time;
         if let Err(status) = self.refresh_finite(function) {
             self.phase = Phase::InitializationMode;
             return Err(status);
@@ -219,6 +258,7 @@ impl<M: Model, S: Standard> Instance for ModelInstance<M, S> {
         self.check(Call::Reset, function)?;
         self.phase = Phase::Instantiated;
         self.time = 0.0;
+        self.event_time = 0.0;
         self.start_time = 0.0;
         self.stop_time = None;
         self.outputs_stale = true;
@@ -336,6 +376,7 @@ impl<M: Model, S: Standard> Instance for ModelInstance<M, S> {
         let snapshot = self.own_snapshot(function, state)?.clone();
         self.phase = snapshot.phase;
         self.time = snapshot.time;
+        self.event_time = snapshot.event_time;
         self.start_time = snapshot.start_time;
         self.stop_time = snapshot.stop_time;
         self.model = snapshot.model;
@@ -368,6 +409,7 @@ impl<M: Model, S: Standard> Instance for ModelInstance<M, S> {
                 "{function}: refused the serialized state: {why}"
             ))
         })?;
+        self.same_interface(function, &snapshot)?;
         if let Some(problem) = fmu_state::snapshot_problem(&snapshot) {
             return Err(self.log.error(format_args!(
                 "{function}: refused the serialized state: {problem}"
@@ -378,6 +420,74 @@ impl<M: Model, S: Standard> Instance for ModelInstance<M, S> {
 
     fn do_step(&mut self, function: &'static str, time: f64, step: f64) -> Result<(), Status> {
         self.step(function, time, step)
+    }
+
+    fn enter_event_mode(&mut self, function: &'static str) -> Result<(), Status> {
+        self.enter_event_mode_checked(function)
+    }
+
+    fn update_discrete_states(&mut self, function: &'static str) -> Result<DiscreteStates, Status> {
+        self.update_discrete_states_checked(function)
+    }
+
+    fn enter_continuous_time_mode(&mut self, function: &'static str) -> Result<(), Status> {
+        self.enter_continuous_time_mode_checked(function)
+    }
+
+    fn completed_integrator_step(&mut self, function: &'static str) -> Result<(), Status> {
+        self.completed_integrator_step_checked(function)
+    }
+
+    fn set_time(&mut self, function: &'static str, time: f64) -> Result<(), Status> {
+        self.set_time_checked(function, time)
+    }
+
+    fn set_continuous_states(
+        &mut self,
+        function: &'static str,
+        states: &[f64],
+    ) -> Result<(), Status> {
+        self.set_continuous_states_checked(function, states)
+    }
+
+    fn get_derivatives(
+        &mut self,
+        function: &'static str,
+        derivatives: &mut [f64],
+    ) -> Result<(), Status> {
+        self.get_derivatives_checked(function, derivatives)
+    }
+
+    fn get_event_indicators(
+        &mut self,
+        function: &'static str,
+        indicators: &mut [f64],
+    ) -> Result<(), Status> {
+        self.get_event_indicators_checked(function, indicators)
+    }
+
+    fn get_continuous_states(
+        &mut self,
+        function: &'static str,
+        states: &mut [f64],
+    ) -> Result<(), Status> {
+        self.get_continuous_states_checked(function, states)
+    }
+
+    fn get_nominals_of_continuous_states(
+        &mut self,
+        function: &'static str,
+        nominals: &mut [f64],
+    ) -> Result<(), Status> {
+        self.get_nominals_checked(function, nominals)
+    }
+
+    fn number_of_continuous_states(&self) -> usize {
+        M::CONTINUOUS_STATES.len()
+    }
+
+    fn number_of_event_indicators(&self) -> usize {
+        M::EVENT_INDICATORS
     }
 
     fn check_call(&mut self, function: &'static str, call: Call) -> Result<(), Status> {

@@ -5,7 +5,7 @@
 use crate::fmu_state::{FmuState, Snapshot};
 use crate::logging::{Category, InstanceLog, LogSink};
 use crate::model::{model_with_start_values, Model};
-use crate::standard::{Call, Phase, Standard};
+use crate::standard::{Call, InterfaceType, Phase, Standard};
 use crate::status::Status;
 use crate::variables::Variable;
 use std::fmt;
@@ -16,8 +16,12 @@ use std::marker::PhantomData;
 #[repr(C)]
 pub struct ModelInstance<M: Model, S: Standard> {
     pub(super) log: InstanceLog,
+    pub(super) interface: InterfaceType,
     pub(super) phase: Phase,
     pub(super) time: f64,
+    /// Model Exchange: the instant of the last event (or of initialization), before which
+    /// time cannot be set.
+    pub(super) event_time: f64,
     pub(super) start_time: f64,
     pub(super) stop_time: Option<f64>,
     /// Set by anything that may change the outputs; they are recomputed on the next read.
@@ -30,13 +34,15 @@ pub struct ModelInstance<M: Model, S: Standard> {
 }
 
 impl<M: Model, S: Standard> ModelInstance<M, S> {
-    /// A new instance whose log lines go to `sink`; `logging_on` is the host's
-    /// `loggingOn`, which turns on the events' category.
-    pub fn new(sink: Box<dyn LogSink>, logging_on: bool) -> Self {
+    /// A new instance for `interface` whose log lines go to `sink`; `logging_on` is the
+    /// host's `loggingOn`, which turns on the events' category.
+    pub fn new(sink: Box<dyn LogSink>, logging_on: bool, interface: InterfaceType) -> Self {
         let instance = ModelInstance {
             log: InstanceLog::new(sink, logging_on),
+            interface,
             phase: Phase::Instantiated,
             time: 0.0,
+            event_time: 0.0,
             start_time: 0.0,
             stop_time: None,
             outputs_stale: true,
@@ -45,8 +51,9 @@ impl<M: Model, S: Standard> ModelInstance<M, S> {
             standard: PhantomData,
         };
         instance.event(format_args!(
-            "instantiated {} through {} ({})",
+            "instantiated {} for {} through {} ({})",
             M::MODEL_IDENTIFIER,
+            interface.name(),
             S::NAME,
             S::token::<M>()
         ));
@@ -143,6 +150,7 @@ impl<M: Model, S: Standard> ModelInstance<M, S> {
         }
         self.start_time = start_time;
         self.time = start_time;
+        self.event_time = start_time;
         self.stop_time = stop_time;
         self.outputs_stale = true;
         Ok(())
@@ -150,8 +158,10 @@ impl<M: Model, S: Standard> ModelInstance<M, S> {
 
     pub(super) fn snapshot(&self) -> Snapshot<M> {
         Snapshot {
+            interface: self.interface,
             phase: self.phase,
             time: self.time,
+            event_time: self.event_time,
             start_time: self.start_time,
             stop_time: self.stop_time,
             model: self.model.clone(),
@@ -163,7 +173,7 @@ impl<M: Model, S: Standard> ModelInstance<M, S> {
         function: &str,
         state: &'a FmuState,
     ) -> Result<&'a Snapshot<M>, Status> {
-        state.snapshot::<M>(S::token::<M>()).ok_or_else(|| {
+        let snapshot = state.snapshot::<M>(S::token::<M>()).ok_or_else(|| {
             self.log.error(format_args!(
                 "{function}: the FMU state belongs to {} ({}), not to {} through {}",
                 state.model_identifier(),
@@ -171,6 +181,25 @@ impl<M: Model, S: Standard> ModelInstance<M, S> {
                 M::MODEL_IDENTIFIER,
                 S::NAME
             ))
-        })
+        })?;
+        self.same_interface(function, snapshot)?;
+        Ok(snapshot)
+    }
+
+    /// A state of the other interface's instance cannot be restored: its phase and its
+    /// event bookkeeping mean nothing here.
+    pub(super) fn same_interface(
+        &self,
+        function: &str,
+        snapshot: &Snapshot<M>,
+    ) -> Result<(), Status> {
+        if snapshot.interface == self.interface {
+            return Ok(());
+        }
+        Err(self.log.error(format_args!(
+            "{function}: the FMU state was taken by a {} instance and this one is {}; a              state is restored only into the interface that took it",
+            snapshot.interface.name(),
+            self.interface.name()
+        )))
     }
 }

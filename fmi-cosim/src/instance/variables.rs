@@ -121,6 +121,15 @@ impl<M: Model, S: Standard> ModelInstance<M, S> {
         vrs: &[u32],
         values: &mut [f64],
     ) -> Result<(), Status> {
+        if !M::DERIVATIVES.is_empty()
+            && S::allows(Call::GetValues, self.phase)
+            && M::DERIVATIVES
+                .iter()
+                .any(|d| vrs.contains(&d.info().value_reference))
+        {
+            self.refresh();
+            self.model.update_derivatives(self.time);
+        }
         // the variables first: time is read far less often than the outputs
         self.get_values(
             function,
@@ -176,6 +185,11 @@ impl<M: Model, S: Standard> ModelInstance<M, S> {
     fn set_refusal(&self, causality: Causality, variability: Variability) -> Option<&str> {
         match (causality, self.phase) {
             (Causality::Output, _) => Some("it is an output, computed by the FMU"),
+            (Causality::Local, _) => Some("it is a local variable, computed by the FMU"),
+            (_, Phase::ContinuousTimeMode) if variability != Variability::Continuous => Some(
+                "in Continuous-Time Mode only continuous-time inputs can be set; discrete \
+                 inputs and tunable parameters change in Event Mode",
+            ),
             (Causality::Input, _) => None,
             (Causality::Parameter, Phase::Instantiated | Phase::InitializationMode) => None,
             (Causality::Parameter, _) if variability == Variability::Tunable => None,
@@ -238,6 +252,8 @@ impl<M: Model, S: Standard> ModelInstance<M, S> {
         let variable = A::Variable::from_value_reference(vr)?;
         let info = variable.info();
         let accepted = info.causality == Causality::Input
+            && (self.phase != Phase::ContinuousTimeMode
+                || info.variability == Variability::Continuous)
             && reaches(info)
             && value.admissible(info)
             && !(self.initialized() && A::refusal(&self.model, variable, value).is_some());
@@ -299,7 +315,7 @@ impl<M: Model, S: Standard> ModelInstance<M, S> {
                     *A::slot(&mut self.model, variable)
                 )));
             }
-            retunes |= info.causality == Causality::Parameter && self.phase == Phase::StepMode;
+            retunes |= info.causality == Causality::Parameter && self.initialized();
             stales |= info.causality != Causality::Input
                 || info.affects_outputs && A::affects_outputs(&self.model, variable);
         }

@@ -431,7 +431,7 @@ pub fn fmi3_bad_arrays(subject: &Subject, cases: &mut Cases) {
         // what the description does not declare refuses with the reason, and changes nothing
         let capabilities = &model.fmi3.co_simulation;
         type Unsupported = fn(&Host, *mut c_void) -> u32;
-        let unsupported: [(&str, bool, Unsupported); 7] = [
+        let unsupported: [(&str, bool, Unsupported); 6] = [
             ("event mode", !capabilities.has_event_mode, |h, i| unsafe {
                 (h.fmi3().fmi3EnterEventMode)(i)
             }),
@@ -465,9 +465,6 @@ pub fn fmi3_bad_arrays(subject: &Subject, cases: &mut Cases) {
             ("variable dependencies", true, |h, i| unsafe {
                 (h.fmi3().fmi3GetNumberOfVariableDependencies)(i, 1, &mut 0)
             }),
-            ("model exchange", true, |h, i| unsafe {
-                (h.fmi3().fmi3SetTime)(i, 0.0)
-            }),
             ("clocks", true, |h, i| unsafe {
                 (h.fmi3().fmi3GetShiftDecimal)(i, null(), 0, null_mut())
             }),
@@ -477,6 +474,16 @@ pub fn fmi3_bad_arrays(subject: &Subject, cases: &mut Cases) {
                 cases.check(host, "", label, call(host, i), ERROR, "is not supported");
             }
         }
+        // Model Exchange's functions on a co-simulation instance
+        let status = unsafe { (f.fmi3SetTime)(i, 0.0) };
+        cases.check(
+            host,
+            "",
+            "fmi3SetTime on co-simulation",
+            status,
+            ERROR,
+            "instantiated for co-simulation",
+        );
         // still in Step Mode after all that
         assert_eq!(instance.step(0.0, 1e-3), OK, "{:?}", host.lines());
         let unknown_category = [c"logNothing".as_ptr()];

@@ -1,5 +1,5 @@
 //! Instantiation refused: wrong, near and NULL tokens, the other standard's token, NULL,
-//! empty and blank names, the interface types a co-simulation FMU does not offer, missing
+//! empty and blank names, the interface types the model does not offer, missing
 //! callbacks or logger; and accepted: odd resource locations, a host without a logger where
 //! FMI 3.0 allows that.
 
@@ -65,6 +65,7 @@ pub fn fmi2_instantiation(subject: &Subject, cases: &mut Cases) {
         let callbacks = host.callbacks();
         // model exchange, and values no fmi2Type has
         for fmu_type in [0, 2, u32::MAX] {
+            let offered = fmu_type == 0 && model.model_exchange();
             let component = unsafe {
                 (f2.fmi2Instantiate)(
                     c"t".as_ptr(),
@@ -77,7 +78,15 @@ pub fn fmi2_instantiation(subject: &Subject, cases: &mut Cases) {
                 )
             };
             let label = format!("fmuType {fmu_type}");
-            check_null(cases, &label, component, "t", "co-simulation");
+            if offered {
+                assert!(!component.is_null(), "{label}: {:?}", host.lines());
+                host.free_raw(Standard::Fmi2, component);
+                cases.passed();
+            } else if fmu_type == 0 {
+                check_null(cases, &label, component, "t", "co-simulation only");
+            } else {
+                check_null(cases, &label, component, "t", "neither fmi2ModelExchange");
+            }
         }
         let component =
             unsafe { (f2.fmi2Instantiate)(c"g".as_ptr(), 1, null(), null(), callbacks, 0, 0) };
@@ -206,12 +215,18 @@ pub fn fmi3_instantiation(subject: &Subject, cases: &mut Cases) {
                 host.logger3(),
             )
         };
-        refused(
-            cases,
-            "Model Exchange",
-            model_exchange,
-            "co-simulation only",
-        );
+        if model.model_exchange() {
+            assert!(!model_exchange.is_null(), "{:?}", host.lines());
+            host.free_raw(Standard::Fmi3, model_exchange);
+            cases.passed();
+        } else {
+            refused(
+                cases,
+                "Model Exchange",
+                model_exchange,
+                "co-simulation only",
+            );
+        }
         let scheduled = unsafe {
             (f3.fmi3InstantiateScheduledExecution)(
                 c"se".as_ptr(),
@@ -230,7 +245,7 @@ pub fn fmi3_instantiation(subject: &Subject, cases: &mut Cases) {
             cases,
             "Scheduled Execution",
             scheduled,
-            "co-simulation only",
+            "does not implement Scheduled Execution",
         );
         // FMI 3.0 lets the host pass no logger: the instance works and says nothing
         let silent = instantiate(host, Some("silent"), Some(token), false, false);

@@ -9,6 +9,7 @@ mod instances;
 mod instantiation;
 mod log_lines;
 mod logging;
+mod model_exchange;
 mod null;
 mod parameters;
 mod runs;
@@ -24,6 +25,10 @@ pub use instances::{allocations_per_step, instances_share_nothing, threads_equal
 pub use instantiation::{fmi2_instantiation, fmi3_instantiation};
 pub use log_lines::log_lines_read_as_sentences;
 pub use logging::{debug_logging, fmi2_status_queries};
+pub use model_exchange::{
+    model_exchange_in_every_state, model_exchange_misuse,
+    model_exchange_states_continue_bit_for_bit,
+};
 pub use null::{fmi2_null_component, fmi3_null_instance};
 pub use parameters::{bad_parameters, refused_inputs, retuned_parameters};
 pub use setup::{for_every_model, instance_in, State, NAME, STATES};

@@ -1,0 +1,239 @@
+//! Model Exchange: the importer's solver owns time and the continuous states; the instance
+//! evaluates derivatives and event indicators at what it is given, and handles the events
+//! (time events, discrete inputs) in Event Mode.
+
+use super::state::ModelInstance;
+use crate::logging::Category;
+use crate::model::Model;
+use crate::standard::{Call, InterfaceType, Phase, Standard};
+use crate::status::Status;
+use crate::variables::Variable;
+use std::fmt;
+
+/// What the event iteration's update tells the importer (`fmi2EventInfo`, and the outputs
+/// of `fmi3UpdateDiscreteStates`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DiscreteStates {
+    /// The update reached a fixed point in one call, so this is always `false`.
+    pub needs_update: bool,
+    pub terminate: bool,
+    pub nominals_changed: bool,
+    pub values_changed: bool,
+    pub next_event_time: Option<f64>,
+}
+
+impl<M: Model, S: Standard> ModelInstance<M, S> {
+    /// The state check for a Model Exchange function: first that this instance is one.
+    #[inline]
+    pub(super) fn check_model_exchange(&self, call: Call, function: &str) -> Result<(), Status> {
+        if self.interface != InterfaceType::ModelExchange {
+            return Err(self.log.error(format_args!(
+                "{function}: this instance was instantiated for co-simulation, where \
+                 {function} is not supported; Model Exchange needs an instance from {}",
+                S::MODEL_EXCHANGE_INSTANTIATION
+            )));
+        }
+        self.check(call, function)
+    }
+
+    /// An array of the size the model declares, or an error naming both.
+    fn check_length(
+        &self,
+        function: &str,
+        argument: &str,
+        given: usize,
+        declared: usize,
+        what: &str,
+    ) -> Result<(), Status> {
+        if given == declared {
+            return Ok(());
+        }
+        Err(self.log.error(format_args!(
+            "{function}: {argument} = {given}, but {} has {declared} {what}",
+            M::MODEL_IDENTIFIER
+        )))
+    }
+
+    pub(super) fn enter_event_mode_checked(&mut self, function: &str) -> Result<(), Status> {
+        self.check_model_exchange(Call::EnterEventMode, function)?;
+        self.phase = Phase::EventMode;
+        self.event_time = self.time;
+        Ok(())
+    }
+
+    pub(super) fn update_discrete_states_checked(
+        &mut self,
+        function: &str,
+    ) -> Result<DiscreteStates, Status> {
+        self.check_model_exchange(Call::UpdateDiscreteStates, function)?;
+        self.refresh_finite(function)?;
+        let time = self.time;
+        let ModelInstance { model, log, .. } = self;
+        let mut events = |message: fmt::Arguments| log.emit(Category::Events, Status::Ok, message);
+        let values_changed = model
+            .update_discrete_states(time, &mut events)
+            .map_err(|why| {
+                self.log.error(format_args!(
+                    "{function}: the event at t = {time:?} failed: {why}"
+                ))
+            })?;
+        self.event_time = time;
+        self.outputs_stale = true;
+        Ok(DiscreteStates {
+            needs_update: false,
+            terminate: false,
+            nominals_changed: false,
+            values_changed,
+            next_event_time: self.model.next_time_event(),
+        })
+    }
+
+    pub(super) fn enter_continuous_time_mode_checked(
+        &mut self,
+        function: &str,
+    ) -> Result<(), Status> {
+        self.check_model_exchange(Call::EnterContinuousTimeMode, function)?;
+        self.phase = Phase::ContinuousTimeMode;
+        Ok(())
+    }
+
+    /// No step events: the integrator never has to stop for this FMU's sake.
+    pub(super) fn completed_integrator_step_checked(
+        &mut self,
+        function: &str,
+    ) -> Result<(), Status> {
+        self.check_model_exchange(Call::CompletedIntegratorStep, function)
+    }
+
+    /// Time may go back within a step (an integrator retrying it) but never before the last
+    /// event, whose discrete states would then be wrong.
+    pub(super) fn set_time_checked(&mut self, function: &str, time: f64) -> Result<(), Status> {
+        self.check_model_exchange(Call::SetTime, function)?;
+        if !time.is_finite() {
+            return Err(self.log.error(format_args!(
+                "{function}: time = {time:?} is not finite; the FMU keeps t = {:?}",
+                self.time
+            )));
+        }
+        if time < self.event_time {
+            return Err(self.log.error(format_args!(
+                "{function}: time = {time:?} is before the last event at t = {:?}; the FMU \
+                 keeps t = {:?} (restore an FMU state to go back further)",
+                self.event_time, self.time
+            )));
+        }
+        if time != self.time {
+            self.time = time;
+            self.outputs_stale = true;
+        }
+        Ok(())
+    }
+
+    pub(super) fn set_continuous_states_checked(
+        &mut self,
+        function: &str,
+        states: &[f64],
+    ) -> Result<(), Status> {
+        self.check_model_exchange(Call::SetContinuousStates, function)?;
+        self.check_length(
+            function,
+            S::STATE_COUNT,
+            states.len(),
+            M::CONTINUOUS_STATES.len(),
+            "continuous states",
+        )?;
+        if let Some((i, value)) = states.iter().enumerate().find(|(_, x)| !x.is_finite()) {
+            return Err(self.log.error(format_args!(
+                "{function}: state {} = {value:?} is not finite; the states keep their values",
+                M::CONTINUOUS_STATES[i].info().name
+            )));
+        }
+        self.model.set_continuous_states(states);
+        self.outputs_stale = true;
+        Ok(())
+    }
+
+    pub(super) fn get_derivatives_checked(
+        &mut self,
+        function: &str,
+        derivatives: &mut [f64],
+    ) -> Result<(), Status> {
+        self.check_model_exchange(Call::GetDerivatives, function)?;
+        self.check_length(
+            function,
+            S::STATE_COUNT,
+            derivatives.len(),
+            M::CONTINUOUS_STATES.len(),
+            "continuous states",
+        )?;
+        self.refresh_finite(function)?;
+        self.model.update_derivatives(self.time);
+        for (value, &variable) in derivatives.iter_mut().zip(M::DERIVATIVES) {
+            *value = self.model.real_value(variable);
+        }
+        if let Some((i, value)) = derivatives.iter().enumerate().find(|(_, d)| !d.is_finite()) {
+            return Err(self.log.error(format_args!(
+                "{function}: the derivative of {} = {value:?} at t = {:?} is not finite; \
+                 check the states, inputs and parameters",
+                M::CONTINUOUS_STATES[i].info().name,
+                self.time
+            )));
+        }
+        Ok(())
+    }
+
+    pub(super) fn get_event_indicators_checked(
+        &mut self,
+        function: &str,
+        indicators: &mut [f64],
+    ) -> Result<(), Status> {
+        self.check_model_exchange(Call::GetContinuousStates, function)?;
+        self.check_length(
+            function,
+            S::EVENT_INDICATOR_COUNT,
+            indicators.len(),
+            M::EVENT_INDICATORS,
+            "event indicators",
+        )?;
+        self.refresh_finite(function)?;
+        self.model.event_indicators(self.time, indicators);
+        Ok(())
+    }
+
+    pub(super) fn get_continuous_states_checked(
+        &mut self,
+        function: &str,
+        states: &mut [f64],
+    ) -> Result<(), Status> {
+        self.check_model_exchange(Call::GetContinuousStates, function)?;
+        self.check_length(
+            function,
+            S::STATE_COUNT,
+            states.len(),
+            M::CONTINUOUS_STATES.len(),
+            "continuous states",
+        )?;
+        // in Initialization Mode the states follow the parameters set so far
+        self.refresh();
+        self.model.continuous_states(states);
+        Ok(())
+    }
+
+    /// The descriptions declare no `nominal` for the states, so each is the standard's 1.
+    pub(super) fn get_nominals_checked(
+        &mut self,
+        function: &str,
+        nominals: &mut [f64],
+    ) -> Result<(), Status> {
+        self.check_model_exchange(Call::GetNominalsOfContinuousStates, function)?;
+        self.check_length(
+            function,
+            S::STATE_COUNT,
+            nominals.len(),
+            M::CONTINUOUS_STATES.len(),
+            "continuous states",
+        )?;
+        nominals.fill(1.0);
+        Ok(())
+    }
+}

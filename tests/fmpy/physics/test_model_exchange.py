@@ -1,0 +1,112 @@
+"""SwitchedManipulator as Model Exchange, in the importer's own solver: fmpy's CVode and
+Euler against the co-simulation plant driven by the same torque, held over each 1 ms step
+as co-simulation holds it (the paper loop's u, recorded by the master). The switching
+instants are time events: periodic ones land on k tau_D, random ones on the co-simulation
+plant's own instants (both read from the plant's log)."""
+
+import functools
+import re
+
+import numpy as np
+import pytest
+from fmpy import simulate_fmu
+
+from .. import runs
+from ..archives import archive
+
+STEP = 1e-3
+# the Enumerations' items, which fmpy sets by value
+PLANT_MODELS = {"lumped": 1, "physical": 2}
+RANDOM = 2
+SWITCHED = re.compile(r"switched to mode (\d+) at t = ([-+0-9.e]+)")
+
+
+@functools.cache
+def held_torque() -> np.ndarray:
+    """The paper loop's u as an fmpy input table that holds each u_k over [t_k, t_k+1): each
+    instant but the first twice, the value jumping between the two rows."""
+    loop = runs.scenario("paper-with-observer")
+    time, torque = loop["time"], loop["u"]
+    rows = list(zip(np.repeat(time, 2)[1:], np.repeat(torque, 2)[:-1], strict=True))
+    return np.array(rows, dtype=[("time", np.float64), ("u", np.float64)])
+
+
+def simulate(fmi: int, interface: str, start_values: dict, switches: list | None = None, stop=20.0, **options):
+    """The plant under the held torque until `stop`; the switching instants it logs go to
+    `switches`."""
+
+    def logger(*arguments):
+        match = SWITCHED.search(arguments[-1].decode())
+        if match and switches is not None:
+            switches.append(float(match.group(2)))
+
+    return simulate_fmu(
+        archive("SwitchedManipulator", fmi),
+        fmi_type=interface,
+        stop_time=stop,
+        output_interval=STEP,
+        input=held_torque(),
+        output=["theta", "omega", "sigma"],
+        start_values=start_values,
+        debug_logging=switches is not None,
+        logger=logger if switches is not None else None,
+        **options,
+    )
+
+
+def on_the_grid(result) -> np.ndarray:
+    """The rows at t_k = k h, the last one where an event repeats an instant."""
+    last = {round(t / STEP): i for i, t in enumerate(result["time"])}
+    return result[[last[k] for k in range(round(result["time"][-1] / STEP) + 1)]]
+
+
+@functools.cache
+def co_simulation(fmi: int, plant_model: str):
+    return simulate(fmi, "CoSimulation", {"plant_model": PLANT_MODELS[plant_model]}, step_size=STEP)
+
+
+# CVode's own error at rtol = 1e-10 stays within 1e-8 rad on the lumped plant; on the
+# physical one, whose friction tanh(omega / v_s) is stiff near rest, it reaches 7e-8, so that
+# plant runs at 1e-11 (at 1e-12 the two interfaces agree within 7e-10 rad).
+@pytest.mark.parametrize("plant_model, rtol", [("lumped", 1e-10), ("physical", 1e-11)])
+@pytest.mark.parametrize("fmi", [2, 3])
+def test_the_plant_under_cvode_matches_the_co_simulation_plant(fmi, plant_model, rtol):
+    reference = co_simulation(fmi, plant_model)
+    values = {"plant_model": PLANT_MODELS[plant_model]}
+    exchanged = on_the_grid(simulate(fmi, "ModelExchange", values, solver="CVode", relative_tolerance=rtol))
+    assert np.max(np.abs(exchanged["theta"] - reference["theta"])) <= 1e-8
+    assert np.max(np.abs(exchanged["omega"] - reference["omega"])) <= 1e-6
+    assert np.array_equal(exchanged["sigma"], reference["sigma"])
+
+
+@pytest.mark.parametrize("fmi", [2, 3])
+def test_the_periodic_switches_are_time_events_at_k_tau_d(fmi):
+    switches = []
+    result = simulate(fmi, "ModelExchange", {}, switches, solver="CVode", relative_tolerance=1e-10)
+    assert switches == [2.0 * k for k in range(1, 11)]
+    # the event's two rows: the old mode before, the new one after, at the same instant
+    for instant in switches:
+        rows = result[result["time"] == instant]
+        assert len(rows) == 2 and rows["sigma"][0] != rows["sigma"][1]
+
+
+@pytest.mark.parametrize("fmi", [2, 3])
+def test_the_random_laws_instants_are_the_co_simulation_ones(fmi):
+    values = {"switching_law": RANDOM, "tau_a": 0.5, "seed": 7}
+    in_co_simulation, in_model_exchange = [], []
+    simulate(fmi, "CoSimulation", values, in_co_simulation, step_size=STEP)
+    simulate(fmi, "ModelExchange", values, in_model_exchange, solver="CVode", relative_tolerance=1e-10)
+    assert len(in_co_simulation) > 10
+    assert in_model_exchange == in_co_simulation
+
+
+@pytest.mark.parametrize("fmi", [2, 3])
+def test_the_plant_under_fmpys_euler_stays_within_its_first_order_error(fmi):
+    reference = co_simulation(fmi, "lumped")
+    # 6 s, three switches: fmpy's Euler loop is Python's, 10,000 steps a second
+    values = {"plant_model": PLANT_MODELS["lumped"]}
+    exchanged = on_the_grid(simulate(fmi, "ModelExchange", values, stop=6.0, solver="Euler", step_size=1e-4))
+    reference = reference[: len(exchanged)]
+    # forward Euler's global error at 1e-4 s (1.0e-4 rad when run over all 20 s)
+    assert np.max(np.abs(exchanged["theta"] - reference["theta"])) <= 2e-4
+    assert np.array_equal(exchanged["sigma"], reference["sigma"])
