@@ -9,8 +9,9 @@ source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 # header bindings (fmi-headers); binutils: nm/objdump for the
 # binary checks; libtbb12: the ecos engine; gcc and valgrind: the C host and the leak check;
 # wine64: the Windows binaries under a C host built with MinGW-w64 (which the packager
-# installs).
-ensure_debian_packages libclang-dev binutils libtbb12 gcc valgrind wine64
+# installs); libxml2, libminizip1, zlib1g and libsundials-cvode6: the prebuilt fmusim.
+ensure_debian_packages libclang-dev binutils libtbb12 gcc valgrind wine64 \
+  libxml2 libminizip1 zlib1g libsundials-cvode6
 ensure_python
 ensure_fmi_sim
 

@@ -97,7 +97,11 @@ pub trait Model: Interface + Default + Clone + Serialize + DeserializeOwned {
 
     /// Model Exchange: handles the events due at `time` (time events that have come, the
     /// discrete inputs' new values), logging each through `events`. Returns whether the
-    /// continuous states jumped. On error nothing has changed.
+    /// importer's integrator must restart here: the continuous states jumped, or the
+    /// equations of their derivatives changed (a switch of mode). FMI says either with one
+    /// flag, `valuesOfContinuousStatesChanged`, on which some importers (fmusim's CVode)
+    /// restart and without which they carry the old equations' history past the event. On
+    /// error nothing has changed.
     fn update_discrete_states(
         &mut self,
         _time: f64,

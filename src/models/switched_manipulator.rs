@@ -529,7 +529,8 @@ impl Model for SwitchedManipulator {
 
     /// Performs the switches due by `time` (within rounding of it), drawing from the same
     /// stream as co-simulation, so that a seed gives the same instants in both interfaces.
-    /// The joint state is continuous across a switch.
+    /// The joint state is continuous across a switch, its acceleration is not: a switch
+    /// restarts the importer's integrator.
     fn update_discrete_states(
         &mut self,
         time: f64,
@@ -553,8 +554,10 @@ impl Model for SwitchedManipulator {
                 ));
             }
         }
+        // under the external law an event is where mode_in may have changed the mode
+        let restart = switches > 0 || self.law() == SwitchingLaw::External;
         self.signal = signal;
-        Ok(false)
+        Ok(restart)
     }
 
     /// Integrates mode by mode, landing on every switching instant inside the step. A switch
