@@ -31,9 +31,11 @@ def held_torque() -> np.ndarray:
     return np.array(rows, dtype=[("time", np.float64), ("u", np.float64)])
 
 
-def simulate(fmi: int, interface: str, start_values: dict, switches: list | None = None, stop=20.0, **options):
-    """The plant under the held torque until `stop`; the switching instants it logs go to
-    `switches`."""
+def simulate(
+    fmi: int, interface: str, start_values: dict, switches: list | None = None, stop=20.0, held=True, **options
+):
+    """The plant under the held torque (or, not `held`, under its start value) until `stop`;
+    the switching instants it logs go to `switches`."""
 
     def logger(*arguments):
         match = SWITCHED.search(arguments[-1].decode())
@@ -45,7 +47,7 @@ def simulate(fmi: int, interface: str, start_values: dict, switches: list | None
         fmi_type=interface,
         stop_time=stop,
         output_interval=STEP,
-        input=held_torque(),
+        input=held_torque() if held else None,
         output=["theta", "omega", "sigma"],
         start_values=start_values,
         debug_logging=switches is not None,
@@ -82,7 +84,7 @@ def test_the_plant_under_cvode_matches_the_co_simulation_plant(fmi, plant_model,
 @pytest.mark.parametrize("fmi", [2, 3])
 def test_the_periodic_switches_are_time_events_at_k_tau_d(fmi):
     switches = []
-    result = simulate(fmi, "ModelExchange", {}, switches, solver="CVode", relative_tolerance=1e-10)
+    result = simulate(fmi, "ModelExchange", {}, switches, held=False, solver="CVode", relative_tolerance=1e-10)
     assert switches == [2.0 * k for k in range(1, 11)]
     # the event's two rows: the old mode before, the new one after, at the same instant
     for instant in switches:
@@ -94,8 +96,8 @@ def test_the_periodic_switches_are_time_events_at_k_tau_d(fmi):
 def test_the_random_laws_instants_are_the_co_simulation_ones(fmi):
     values = {"switching_law": RANDOM, "tau_a": 0.5, "seed": 7}
     in_co_simulation, in_model_exchange = [], []
-    simulate(fmi, "CoSimulation", values, in_co_simulation, step_size=STEP)
-    simulate(fmi, "ModelExchange", values, in_model_exchange, solver="CVode", relative_tolerance=1e-10)
+    simulate(fmi, "CoSimulation", values, in_co_simulation, held=False, step_size=STEP)
+    simulate(fmi, "ModelExchange", values, in_model_exchange, held=False, solver="CVode", relative_tolerance=1e-10)
     assert len(in_co_simulation) > 10
     assert in_model_exchange == in_co_simulation
 
