@@ -3,7 +3,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="ClosedLoop"
-  guid="{f7efca25-792a-84c9-6682-370f934acdc7}"
+  guid="{279dce9c-022b-83dc-253e-f3c414dc2871}"
   description="SwitchedManipulator and SmcDoController in one FMU, coupled Gauss-Seidel at every internal step: the paper's closed loop (defaults: with observer, periodic switching tau_D = 2 s)"
   author="smc-fmu contributors"
   version="0.1.0"
@@ -618,27 +618,27 @@
       <Real unit="rad/s2" start="0"/>
     </ScalarVariable>
     <!-- index 132 -->
-    <ScalarVariable name="controller.u" valueReference="131" description="Control torque of the sliding-mode law (eq. 6), direct feedthrough of the inputs" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="controller.u" valueReference="131" description="Control torque of the sliding-mode law (eq. 6), direct feedthrough of the inputs" causality="output" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 133 -->
-    <ScalarVariable name="controller.e" valueReference="132" description="Tracking error e = r - theta" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="controller.e" valueReference="132" description="Tracking error e = r - theta" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 134 -->
-    <ScalarVariable name="controller.e_dot" valueReference="133" description="Tracking error rate e' = r' - theta'" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="controller.e_dot" valueReference="133" description="Tracking error rate e' = r' - theta'" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 135 -->
-    <ScalarVariable name="controller.s" valueReference="134" description="Sliding variable s = c e + e' (eq. 5)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="controller.s" valueReference="134" description="Sliding variable s = c e + e' (eq. 5)" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 136 -->
-    <ScalarVariable name="controller.f_hat" valueReference="135" description="Observer estimate of the lumped disturbance f (eq. 10)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="controller.f_hat" valueReference="135" description="Observer estimate of the lumped disturbance f (eq. 10)" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
     <!-- index 137 -->
-    <ScalarVariable name="controller.x_hat" valueReference="136" description="Observer estimate of e' (eq. 11)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="controller.x_hat" valueReference="136" description="Observer estimate of e' (eq. 11)" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 138 -->
@@ -742,7 +742,7 @@
       <Enumeration declaredType="ObserverMode" start="1"/>
     </ScalarVariable>
     <!-- index 163 -->
-    <ScalarVariable name="controller.u_demand" valueReference="162" description="The torque the law demands, before the actuator's rate and range limits" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="controller.u_demand" valueReference="162" description="The torque the law demands, before the actuator's rate and range limits" causality="output" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 164 -->
@@ -754,15 +754,15 @@
       <Real unit="s" min="0" start="2.0"/>
     </ScalarVariable>
     <!-- index 166 -->
-    <ScalarVariable name="controller.e_rms" valueReference="165" description="Rms of e over the controller's samples from monitor_start to now, this point included (0 before monitor_start)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="controller.e_rms" valueReference="165" description="Rms of e over the controller's samples from monitor_start to now, this point included (0 before monitor_start)" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 167 -->
-    <ScalarVariable name="controller.e_abs_max" valueReference="166" description="Largest |e| over the controller's samples from monitor_start to now, this point included (0 before monitor_start)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="controller.e_abs_max" valueReference="166" description="Largest |e| over the controller's samples from monitor_start to now, this point included (0 before monitor_start)" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 168 -->
-    <ScalarVariable name="controller.u_variation_per_s" valueReference="167" description="Total variation of the applied u over consecutive samples from monitor_start to now, divided by the time since monitor_start: the chattering index (0 until then)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="controller.u_variation_per_s" valueReference="167" description="Total variation of the applied u over consecutive samples from monitor_start to now, divided by the time since monitor_start: the chattering index (0 until then)" causality="output" variability="discrete" initial="calculated">
       <Real unit="N.m/s"/>
     </ScalarVariable>
     <!-- index 169 -->
@@ -816,6 +816,10 @@
     <!-- index 181 -->
     <ScalarVariable name="controller.b8" valueReference="180" description="Nominal damping b of mode 8" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0" start="6"/>
+    </ScalarVariable>
+    <!-- index 182 -->
+    <ScalarVariable name="controller.sample_period" valueReference="181" description="Model Exchange only: the controller samples its inputs and updates its outputs and states at the time events t0 + k sample_period (in co-simulation each communication point is a sample; sample_period &gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="1e-60" start="0.001"/>
     </ScalarVariable>
   </ModelVariables>
 

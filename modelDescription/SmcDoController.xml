@@ -2,13 +2,23 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="SmcDoController"
-  guid="{66c827aa-5242-061f-b24d-6b50966dcd38}"
+  guid="{25ae878b-95a2-dfc4-eb09-2a17d6bb2540}"
   description="Sliding-mode switching controller u = (c e' + r'' + b_i theta' + f_hat + k_f sgn(s)) / a_i, s = c e + e', with a disturbance observer that estimates the lumped disturbance f"
   author="smc-fmu contributors"
   version="0.1.0"
   generationTool="smc-fmu fmu-package"
   variableNamingConvention="flat"
   numberOfEventIndicators="0">
+
+  <ModelExchange
+    modelIdentifier="SmcDoController"
+    needsExecutionTool="false"
+    completedIntegratorStepNotNeeded="true"
+    canBeInstantiatedOnlyOncePerProcess="false"
+    canNotUseMemoryManagementFunctions="true"
+    canGetAndSetFMUstate="true"
+    canSerializeFMUstate="true"
+    providesDirectionalDerivative="false"/>
 
   <CoSimulation
     modelIdentifier="SmcDoController"
@@ -102,27 +112,27 @@
       <Real unit="rad/s2" start="0"/>
     </ScalarVariable>
     <!-- index 8 -->
-    <ScalarVariable name="u" valueReference="7" causality="output" variability="continuous" initial="calculated" description="Control torque of the sliding-mode law (eq. 6), direct feedthrough of the inputs">
+    <ScalarVariable name="u" valueReference="7" causality="output" variability="discrete" initial="calculated" description="Control torque of the sliding-mode law (eq. 6), direct feedthrough of the inputs">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 9 -->
-    <ScalarVariable name="e" valueReference="8" causality="output" variability="continuous" initial="calculated" description="Tracking error e = r - theta">
+    <ScalarVariable name="e" valueReference="8" causality="output" variability="discrete" initial="calculated" description="Tracking error e = r - theta">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 10 -->
-    <ScalarVariable name="e_dot" valueReference="9" causality="output" variability="continuous" initial="calculated" description="Tracking error rate e' = r' - theta'">
+    <ScalarVariable name="e_dot" valueReference="9" causality="output" variability="discrete" initial="calculated" description="Tracking error rate e' = r' - theta'">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 11 -->
-    <ScalarVariable name="s" valueReference="10" causality="output" variability="continuous" initial="calculated" description="Sliding variable s = c e + e' (eq. 5)">
+    <ScalarVariable name="s" valueReference="10" causality="output" variability="discrete" initial="calculated" description="Sliding variable s = c e + e' (eq. 5)">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 12 -->
-    <ScalarVariable name="f_hat" valueReference="11" causality="output" variability="continuous" initial="calculated" description="Observer estimate of the lumped disturbance f (eq. 10)">
+    <ScalarVariable name="f_hat" valueReference="11" causality="output" variability="discrete" initial="calculated" description="Observer estimate of the lumped disturbance f (eq. 10)">
       <Real unit="rad/s2"/>
     </ScalarVariable>
     <!-- index 13 -->
-    <ScalarVariable name="x_hat" valueReference="12" causality="output" variability="continuous" initial="calculated" description="Observer estimate of e' (eq. 11)">
+    <ScalarVariable name="x_hat" valueReference="12" causality="output" variability="discrete" initial="calculated" description="Observer estimate of e' (eq. 11)">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 14 -->
@@ -226,7 +236,7 @@
       <Enumeration declaredType="ObserverMode" start="1"/>
     </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="u_demand" valueReference="38" causality="output" variability="continuous" initial="calculated" description="The torque the law demands, before the actuator's rate and range limits">
+    <ScalarVariable name="u_demand" valueReference="38" causality="output" variability="discrete" initial="calculated" description="The torque the law demands, before the actuator's rate and range limits">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 40 -->
@@ -238,15 +248,15 @@
       <Real unit="s" min="0" start="2.0"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="e_rms" valueReference="41" causality="output" variability="continuous" initial="calculated" description="Rms of e over the controller's samples from monitor_start to now, this point included (0 before monitor_start)">
+    <ScalarVariable name="e_rms" valueReference="41" causality="output" variability="discrete" initial="calculated" description="Rms of e over the controller's samples from monitor_start to now, this point included (0 before monitor_start)">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="e_abs_max" valueReference="42" causality="output" variability="continuous" initial="calculated" description="Largest |e| over the controller's samples from monitor_start to now, this point included (0 before monitor_start)">
+    <ScalarVariable name="e_abs_max" valueReference="42" causality="output" variability="discrete" initial="calculated" description="Largest |e| over the controller's samples from monitor_start to now, this point included (0 before monitor_start)">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 44 -->
-    <ScalarVariable name="u_variation_per_s" valueReference="43" causality="output" variability="continuous" initial="calculated" description="Total variation of the applied u over consecutive samples from monitor_start to now, divided by the time since monitor_start: the chattering index (0 until then)">
+    <ScalarVariable name="u_variation_per_s" valueReference="43" causality="output" variability="discrete" initial="calculated" description="Total variation of the applied u over consecutive samples from monitor_start to now, divided by the time since monitor_start: the chattering index (0 until then)">
       <Real unit="N.m/s"/>
     </ScalarVariable>
     <!-- index 45 -->
@@ -300,6 +310,10 @@
     <!-- index 57 -->
     <ScalarVariable name="b8" valueReference="56" causality="parameter" variability="fixed" initial="exact" description="Nominal damping b of mode 8">
       <Real unit="1/s" min="0" start="6"/>
+    </ScalarVariable>
+    <!-- index 58 -->
+    <ScalarVariable name="sample_period" valueReference="57" causality="parameter" variability="fixed" initial="exact" description="Model Exchange only: the controller samples its inputs and updates its outputs and states at the time events t0 + k sample_period (in co-simulation each communication point is a sample; sample_period > 0)">
+      <Real unit="s" min="1e-60" start="0.001"/>
     </ScalarVariable>
   </ModelVariables>
 

@@ -422,10 +422,11 @@ fn derivatives_after(model: &Model, base: &[(&str, f64)], change: impl Fn(&Insta
 
 #[test]
 fn derivatives_depend_on_exactly_the_inputs_and_states_their_description_declares() {
+    // the models with continuous states; a sampled-data model has no derivatives
     for model in subject::subject()
         .models
         .iter()
-        .filter(|m| m.model_exchange())
+        .filter(|m| m.model_exchange() && m.continuous_states() > 0)
     {
         let variables = model.variables();
         let states: Vec<usize> = model
@@ -732,6 +733,96 @@ fn initial_unknowns_depend_on_exactly_the_knowns_their_description_declares() {
                 "{}: what {} depends on at initialization",
                 model.identifier, variables[*index].name
             );
+        }
+    }
+}
+
+/// The paper's loop in co-simulation, Gauss-Seidel as the master couples it, for `steps`
+/// steps of 1 ms: what the controller sampled at each t_k (theta, omega, sigma) and the u
+/// it answered.
+fn co_simulated_loop(
+    plant_settings: &[(&str, f64)],
+    controller_settings: &[(&str, f64)],
+    steps: usize,
+) -> Vec<(f64, f64, i32, u64)> {
+    let host = subject::subject().host();
+    let plant = host.instantiate(FMI2, subject::plant(), "plant");
+    let controller = host.instantiate(FMI2, subject::controller(), "controller");
+    for &(name, value) in plant_settings {
+        assert_eq!(plant.set_number(name, value), OK, "{name}");
+    }
+    for &(name, value) in controller_settings {
+        assert_eq!(controller.set_number(name, value), OK, "{name}");
+    }
+    plant.initialize(0.0, None);
+    controller.initialize(0.0, None);
+    let h = 1e-3;
+    let mut samples = Vec::new();
+    for k in 0..steps {
+        let (theta, omega, sigma) = (
+            plant.real("theta"),
+            plant.real("omega"),
+            plant.integer("sigma"),
+        );
+        assert_eq!(controller.set_real("theta", theta), OK);
+        assert_eq!(controller.set_real("omega", omega), OK);
+        assert_eq!(controller.set_integer("sigma", sigma), OK);
+        let u = controller.real("u");
+        samples.push((theta, omega, sigma, u.to_bits()));
+        assert_eq!(plant.set_real("u", u), OK);
+        let t = k as f64 * h;
+        assert_eq!(plant.step(t, h), OK);
+        assert_eq!(controller.step(t, h), OK);
+    }
+    samples
+}
+
+#[test]
+fn the_model_exchange_controller_gives_the_co_simulation_u_bit_for_bit() {
+    let options = [
+        ("reaching_law", 5.0),
+        ("observer_mode", 2.0),
+        ("du_max", 40.0),
+        ("u_max", 2.2),
+    ];
+    for (plant_settings, controller_settings) in [
+        (&[][..], &[][..]),
+        (&[("switching_law", 2.0), ("tau_a", 0.2)][..], &options[..]),
+    ] {
+        let samples = co_simulated_loop(plant_settings, controller_settings, 3000);
+        for standard in Standard::BOTH {
+            let host = subject::subject().host();
+            let controller = host.instantiate_interface(
+                Interface::ModelExchange,
+                standard,
+                subject::controller(),
+                "sampled",
+            );
+            for &(name, value) in controller_settings {
+                assert_eq!(controller.set_number(name, value), OK, "{name}");
+            }
+            controller.initialize(0.0, None);
+            let mut time = 0.0;
+            for (k, &(theta, omega, sigma, u)) in samples.iter().enumerate() {
+                if k > 0 {
+                    assert_eq!(controller.enter_continuous_time_mode(), OK);
+                    assert_eq!(controller.set_time(time), OK);
+                    assert_eq!(controller.completed_integrator_step().0, OK);
+                    assert_eq!(controller.enter_event_mode(), OK);
+                }
+                assert_eq!(controller.set_real("theta", theta), OK);
+                assert_eq!(controller.set_real("omega", omega), OK);
+                assert_eq!(controller.set_integer("sigma", sigma), OK);
+                let (status, update) = controller.update_discrete_states();
+                assert_eq!(status, OK, "{:?}", host.lines());
+                assert_eq!(
+                    controller.real("u").to_bits(),
+                    u,
+                    "{standard:?}: u at sample {k}"
+                );
+                // between samples u holds, whatever the inputs do
+                time = update.next_event_time.expect("the next sample");
+            }
         }
     }
 }

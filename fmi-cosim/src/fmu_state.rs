@@ -10,6 +10,7 @@
 //! corruption before any field is read; every length is checked against the bytes actually
 //! there, so nothing is read out of bounds.
 
+use crate::instance::Sampling;
 use crate::model::Model;
 use crate::parameters;
 use crate::standard::{InterfaceType, Phase};
@@ -29,6 +30,8 @@ pub struct Snapshot<M> {
     pub time: f64,
     /// Model Exchange: the instant of the last event, before which time cannot be set.
     pub event_time: f64,
+    /// Model Exchange of a sampled-data model: the samples taken so far.
+    pub sampling: Option<Sampling<M>>,
     pub start_time: f64,
     pub stop_time: Option<f64>,
     pub model: M,
@@ -210,6 +213,11 @@ pub fn snapshot_problem<M: Model>(snapshot: &Snapshot<M>) -> Option<String> {
     }
     if let Err(problem) = model.check_states() {
         return Some(problem);
+    }
+    if let Some(sampling) = &snapshot.sampling {
+        if let Some(problem) = sampling.problem() {
+            return Some(problem);
+        }
     }
     let initialized = !matches!(
         snapshot.phase,

@@ -110,6 +110,14 @@ pub trait Model: Interface + Default + Clone + Serialize + DeserializeOwned {
         Ok(false)
     }
 
+    /// Model Exchange as a sampled-data system, for a model without continuous states: the
+    /// period at which it samples its inputs, steps and updates its outputs, from its
+    /// parameters. The layer then runs it as co-simulation with that period inside time
+    /// events (see the module `instance::model_exchange`); `None` offers no such sampling.
+    fn sample_period(&self) -> Option<f64> {
+        None
+    }
+
     /// Advances from `time` to `time + step` with the inputs held. The outputs are current:
     /// the step must use them as the master read them. On error nothing has changed.
     fn do_step(

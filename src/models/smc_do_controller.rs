@@ -70,6 +70,7 @@ pub struct SmcDoController {
     observer_init: i32,
     observer_mode: i32,
     monitor_start: f64,
+    sample_period: f64,
     e_rms: f64,
     e_abs_max: f64,
     u_variation_per_s: f64,
@@ -231,6 +232,7 @@ impl Model for SmcDoController {
             DuMax => du_max,
             UDemand => u_demand,
             MonitorStart => monitor_start,
+            SamplePeriod => sample_period,
             ERms => e_rms,
             EAbsMax => e_abs_max,
             UVariationPerS => u_variation_per_s,
@@ -313,6 +315,11 @@ impl Model for SmcDoController {
         self.twisting = 0.0;
         self.last_applied = None;
         self.monitor = TrackingMonitor::default();
+    }
+
+    /// In Model Exchange the controller is the sampled-data system co-simulation steps.
+    fn sample_period(&self) -> Option<f64> {
+        Some(self.sample_period)
     }
 
     fn update_outputs(&mut self, time: f64) {

@@ -234,6 +234,7 @@ impl<M: Model, S: Standard> Instance for ModelInstance<M, S> {
             self.phase = Phase::InitializationMode;
             return Err(status);
         }
+        self.start_sampling();
         match self.stop_time {
             Some(stop) => self.event(format_args!(
                 "initialized at t = {:?}, stop time {stop:?}",
@@ -259,6 +260,7 @@ impl<M: Model, S: Standard> Instance for ModelInstance<M, S> {
         self.phase = Phase::Instantiated;
         self.time = 0.0;
         self.event_time = 0.0;
+        self.sampling = None;
         self.start_time = 0.0;
         self.stop_time = None;
         self.outputs_stale = true;
@@ -377,6 +379,7 @@ impl<M: Model, S: Standard> Instance for ModelInstance<M, S> {
         self.phase = snapshot.phase;
         self.time = snapshot.time;
         self.event_time = snapshot.event_time;
+        self.sampling = snapshot.sampling;
         self.start_time = snapshot.start_time;
         self.stop_time = snapshot.stop_time;
         self.model = snapshot.model;

@@ -1,14 +1,87 @@
 //! Model Exchange: the importer's solver owns time and the continuous states; the instance
 //! evaluates derivatives and event indicators at what it is given, and handles the events
 //! (time events, discrete inputs) in Event Mode.
+//!
+//! A model without continuous states that has a sample period ([`Model::sample_period`])
+//! is a sampled-data system, as a Modelica `sample()` block exports: its samples are time
+//! events at `t0 + k T`. At each it steps over the last period exactly as co-simulation
+//! steps (from the inputs it sampled then, with the outputs it computed then), then samples
+//! the inputs in force and computes its outputs from them. Between samples its outputs hold,
+//! whatever its inputs do. Its times are a co-simulation master's: step `k` starts at
+//! `t0 + k T` and ends at `(t0 + k T) + T`, the next sample's instant, so that the same
+//! inputs give the same outputs bit for bit in both interfaces.
 
 use super::state::ModelInstance;
 use crate::logging::Category;
 use crate::model::Model;
 use crate::standard::{Call, InterfaceType, Phase, Standard};
 use crate::status::Status;
-use crate::variables::Variable;
+use crate::variables::{Causality, Variable};
+use serde::{Deserialize, Serialize};
 use std::fmt;
+
+/// The samples of a sampled-data model in Model Exchange.
+#[derive(Clone, Serialize, Deserialize)]
+#[serde(bound = "M: Model")]
+pub struct Sampling<M> {
+    period: f64,
+    start: f64,
+    /// How many samples have been taken, the one at `start` first.
+    taken: u64,
+    /// The model as the last sample left it: its inputs, outputs and states then.
+    last: M,
+}
+
+impl<M: Model> Sampling<M> {
+    /// Where a co-simulation master starts step `k`: `t0 + k T`.
+    fn step_start(&self, k: u64) -> f64 {
+        self.start + k as f64 * self.period
+    }
+
+    /// The instant of sample `k`: where co-simulation's step `k - 1` ends, `(t0 + (k - 1) T)
+    /// + T`, the time its outputs are computed at.
+    fn instant(&self, k: u64) -> f64 {
+        match k {
+            0 => self.start,
+            _ => self.step_start(k - 1) + self.period,
+        }
+    }
+
+    fn next(&self) -> f64 {
+        self.instant(self.taken)
+    }
+
+    /// Why a decoded sampling could not have been made by this model, if it could not.
+    pub(crate) fn problem(&self) -> Option<String> {
+        if !(self.period > 0.0 && self.period.is_finite() && self.start.is_finite()) {
+            return Some(format!(
+                "its sample period {:?} or start {:?} is not a finite time",
+                self.period, self.start
+            ));
+        }
+        self.last.check_states().err()
+    }
+}
+
+/// Copies what the importer sets (inputs, tunable parameters) from `live` into `into`.
+fn copy_settable<M: Model>(live: &M, into: &mut M) {
+    let settable = |causality| matches!(causality, Causality::Input | Causality::Parameter);
+    for &v in M::Real::ALL {
+        if settable(v.info().causality) {
+            *into.real(v) = live.real_value(v);
+        }
+    }
+    for &v in M::Integer::ALL {
+        if settable(v.info().causality) {
+            *into.integer(v) = live.integer_value(v);
+        }
+    }
+    for &v in M::Boolean::ALL {
+        if settable(v.info().causality) {
+            *into.boolean(v) = live.boolean_value(v);
+        }
+    }
+}
 
 /// What the event iteration's update tells the importer (`fmi2EventInfo`, and the outputs
 /// of `fmi3UpdateDiscreteStates`).
@@ -61,11 +134,74 @@ impl<M: Model, S: Standard> ModelInstance<M, S> {
         Ok(())
     }
 
+    /// After initialization, in Model Exchange: a sampled-data model's first sample is due
+    /// at the start.
+    pub(super) fn start_sampling(&mut self) {
+        if self.interface != InterfaceType::ModelExchange || !M::CONTINUOUS_STATES.is_empty() {
+            return;
+        }
+        self.sampling = self.model.sample_period().map(|period| Sampling {
+            period,
+            start: self.start_time,
+            taken: 0,
+            last: self.model.clone(),
+        });
+    }
+
+    /// The sample due at the instance's time, if one is: the step over the last period and
+    /// the new outputs; otherwise nothing changes.
+    fn sample(&mut self, function: &str) -> Result<bool, Status> {
+        let time = self.time;
+        let Some(sampling) = &self.sampling else {
+            return Ok(false);
+        };
+        let due = sampling.next();
+        if time < due - crate::instance::same_instant_tolerance(due) {
+            return Ok(false);
+        }
+        let mut model = sampling.last.clone();
+        if sampling.taken > 0 {
+            let previous = sampling.step_start(sampling.taken - 1);
+            let ModelInstance { log, .. } = self;
+            let mut events =
+                |message: fmt::Arguments| log.emit(Category::Events, Status::Ok, message);
+            model
+                .do_step(previous, sampling.period, &mut events)
+                .map_err(|why| {
+                    self.log.error(format_args!(
+                        "{function}: the sample at t = {time:?} failed: the step from t = \
+                         {previous:?} by {:?} failed: {why}",
+                        sampling.period
+                    ))
+                })?;
+        }
+        copy_settable(&self.model, &mut model);
+        model.update_outputs(time);
+        let model_ref = &model;
+        if let Some(v) = M::Real::OUTPUTS
+            .iter()
+            .copied()
+            .find(|&v| !model_ref.real_value(v).is_finite())
+        {
+            let value = model.real_value(v);
+            return Err(self.non_finite(function, v.info().name, value));
+        }
+        if let Some(sampling) = &mut self.sampling {
+            sampling.taken += 1;
+            sampling.last = model.clone();
+        }
+        self.model = model;
+        self.non_finite_output = None;
+        self.outputs_stale = false;
+        Ok(true)
+    }
+
     pub(super) fn update_discrete_states_checked(
         &mut self,
         function: &str,
     ) -> Result<DiscreteStates, Status> {
         self.check_model_exchange(Call::UpdateDiscreteStates, function)?;
+        let sampled = self.sample(function)?;
         self.refresh_finite(function)?;
         let time = self.time;
         let ModelInstance { model, log, .. } = self;
@@ -79,12 +215,17 @@ impl<M: Model, S: Standard> ModelInstance<M, S> {
             })?;
         self.event_time = time;
         self.outputs_stale = true;
+        let next_sample = self.sampling.as_ref().map(Sampling::next);
+        let next_event_time = match (self.model.next_time_event(), next_sample) {
+            (Some(event), Some(sample)) => Some(event.min(sample)),
+            (event, sample) => event.or(sample),
+        };
         Ok(DiscreteStates {
             needs_update: false,
             terminate: false,
             nominals_changed: false,
-            values_changed,
-            next_event_time: self.model.next_time_event(),
+            values_changed: values_changed || sampled,
+            next_event_time,
         })
     }
 

@@ -2,6 +2,7 @@
 //! its log, with what every call needs of them (the state check, the outputs brought up to
 //! date, the experiment's times, the FMU state's snapshot).
 
+use super::model_exchange::Sampling;
 use crate::fmu_state::{FmuState, Snapshot};
 use crate::logging::{Category, InstanceLog, LogSink};
 use crate::model::{model_with_start_values, Model};
@@ -22,6 +23,8 @@ pub struct ModelInstance<M: Model, S: Standard> {
     /// Model Exchange: the instant of the last event (or of initialization), before which
     /// time cannot be set.
     pub(super) event_time: f64,
+    /// Model Exchange of a sampled-data model, once initialized: the samples taken so far.
+    pub(super) sampling: Option<Sampling<M>>,
     pub(super) start_time: f64,
     pub(super) stop_time: Option<f64>,
     /// Set by anything that may change the outputs; they are recomputed on the next read.
@@ -43,6 +46,7 @@ impl<M: Model, S: Standard> ModelInstance<M, S> {
             phase: Phase::Instantiated,
             time: 0.0,
             event_time: 0.0,
+            sampling: None,
             start_time: 0.0,
             stop_time: None,
             outputs_stale: true,
@@ -83,10 +87,10 @@ impl<M: Model, S: Standard> ModelInstance<M, S> {
     }
 
     /// Brings the outputs up to date; in the initialization phases the internal states
-    /// follow the parameters too.
+    /// follow the parameters too. A sampled-data model's outputs change only at its samples.
     #[inline]
     pub(super) fn refresh(&mut self) {
-        if self.outputs_stale {
+        if self.outputs_stale && self.sampling.is_none() {
             self.recompute_outputs();
         }
     }
@@ -162,6 +166,7 @@ impl<M: Model, S: Standard> ModelInstance<M, S> {
             phase: self.phase,
             time: self.time,
             event_time: self.event_time,
+            sampling: self.sampling.clone(),
             start_time: self.start_time,
             stop_time: self.stop_time,
             model: self.model.clone(),

@@ -434,20 +434,6 @@ pub fn model_exchange_misuse(subject: &Subject, cases: &mut Cases, standard: Sta
         );
         assert_eq!(instance.set_time(1.0), OK, "{:?}", host.lines());
 
-        let (status, before) = instance.array(Array::States);
-        assert_eq!(status, OK);
-        for bad in [f64::NAN, f64::INFINITY] {
-            let mut states = before.clone();
-            states[0] = bad;
-            let label = format!("a state of {bad}");
-            let status = instance.set_continuous_states(&states);
-            cases.check(host, NAME, &label, status, ERROR, "not finite");
-            assert_eq!(
-                instance.array(Array::States).1,
-                before,
-                "{id}: the states kept"
-            );
-        }
         let count = match standard {
             Standard::Fmi2 => "nx",
             Standard::Fmi3 => "nContinuousStates",
@@ -455,9 +441,26 @@ pub fn model_exchange_misuse(subject: &Subject, cases: &mut Cases, standard: Sta
         let more = vec![0.0; nx + 1];
         let status = instance.set_continuous_states(&more);
         cases.check(host, NAME, "one state too many", status, ERROR, count);
-        let mut fewer = vec![0.0; nx.saturating_sub(1)];
-        let status = instance.get_array(Array::Derivatives, fewer.as_mut_ptr(), fewer.len());
-        cases.check(host, NAME, "one derivative too few", status, ERROR, count);
+        // a sampled-data model has no state to spoil or derivative to miss
+        if nx > 0 {
+            let (status, before) = instance.array(Array::States);
+            assert_eq!(status, OK);
+            for bad in [f64::NAN, f64::INFINITY] {
+                let mut states = before.clone();
+                states[0] = bad;
+                let label = format!("a state of {bad}");
+                let status = instance.set_continuous_states(&states);
+                cases.check(host, NAME, &label, status, ERROR, "not finite");
+                assert_eq!(
+                    instance.array(Array::States).1,
+                    before,
+                    "{id}: the states kept"
+                );
+            }
+            let mut fewer = vec![0.0; nx - 1];
+            let status = instance.get_array(Array::Derivatives, fewer.as_mut_ptr(), fewer.len());
+            cases.check(host, NAME, "one derivative too few", status, ERROR, count);
+        }
         let nz = model.event_indicators();
         let mut indicators = vec![0.0; nz + 1];
         let status = instance.get_array(
@@ -473,8 +476,10 @@ pub fn model_exchange_misuse(subject: &Subject, cases: &mut Cases, standard: Sta
             ERROR,
             "event indicators",
         );
+        // NULL with a count: with none, an empty array needs no pointer
+        let some = nx.max(1);
         for array in [Array::States, Array::Derivatives, Array::Nominals] {
-            let status = instance.get_array(array, null_mut(), nx);
+            let status = instance.get_array(array, null_mut(), some);
             cases.check(
                 host,
                 NAME,
@@ -484,7 +489,7 @@ pub fn model_exchange_misuse(subject: &Subject, cases: &mut Cases, standard: Sta
                 "NULL",
             );
         }
-        let status = instance.set_continuous_states_raw(null(), nx);
+        let status = instance.set_continuous_states_raw(null(), some);
         cases.check(host, NAME, "states from NULL", status, ERROR, "NULL");
         let status = instance.step(1.0, 1e-3);
         cases.check(
