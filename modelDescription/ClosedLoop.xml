@@ -3,13 +3,23 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="ClosedLoop"
-  guid="{279dce9c-022b-83dc-253e-f3c414dc2871}"
+  guid="{e53dfcc2-9b59-d909-e339-b05ccb43a4c8}"
   description="SwitchedManipulator and SmcDoController in one FMU, coupled Gauss-Seidel at every internal step: the paper's closed loop (defaults: with observer, periodic switching tau_D = 2 s)"
   author="smc-fmu contributors"
   version="0.1.0"
   generationTool="fmu-package compose"
   variableNamingConvention="structured"
   numberOfEventIndicators="0">
+
+  <ModelExchange
+    modelIdentifier="ClosedLoop"
+    needsExecutionTool="false"
+    completedIntegratorStepNotNeeded="true"
+    canBeInstantiatedOnlyOncePerProcess="false"
+    canNotUseMemoryManagementFunctions="true"
+    canGetAndSetFMUstate="true"
+    canSerializeFMUstate="true"
+    providesDirectionalDerivative="false"/>
 
   <CoSimulation
     modelIdentifier="ClosedLoop"
@@ -821,6 +831,14 @@
     <ScalarVariable name="controller.sample_period" valueReference="181" description="Model Exchange only: the controller samples its inputs and updates its outputs and states at the time events t0 + k sample_period (in co-simulation each communication point is a sample; sample_period &gt; 0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="1e-60" start="0.001"/>
     </ScalarVariable>
+    <!-- index 183 -->
+    <ScalarVariable name="der(plant.theta)" valueReference="182" description="theta' = omega (Model Exchange's derivative of the state theta)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="4"/>
+    </ScalarVariable>
+    <!-- index 184 -->
+    <ScalarVariable name="der(plant.omega)" valueReference="183" description="theta'' of the active mode under the torque u (Model Exchange's derivative of the state omega)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="5"/>
+    </ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>
@@ -841,6 +859,10 @@
       <Unknown index="167" dependencies="129"/>
       <Unknown index="168" dependencies="3 129 130 131"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="183" dependencies="5"/>
+      <Unknown index="184" dependencies="3 4 5"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="4" dependencies="17"/>
       <Unknown index="5" dependencies="18"/>
@@ -857,6 +879,8 @@
       <Unknown index="166" dependencies="17 129 149 150 151 152 165"/>
       <Unknown index="167" dependencies="17 129 149 150 151 152 165"/>
       <Unknown index="168" dependencies=""/>
+      <Unknown index="183" dependencies="18"/>
+      <Unknown index="184" dependencies="3 8 9 10 11 12 13 14 15 16 17 18 19 20 25 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 138 139 142 143 144 145 146 147 149 150 151 152 153 154 155 156 158 159 170 171 172 173 174 175 176 177 178 179 180 181"/>
     </InitialUnknowns>
   </ModelStructure>
 

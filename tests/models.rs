@@ -443,14 +443,23 @@ fn derivatives_depend_on_exactly_the_inputs_and_states_their_description_declare
         let knowns: Vec<usize> = inputs.chain(states.iter().copied()).collect();
         let mut moved = vec![BTreeSet::new(); states.len()];
         // both plant models under the external law, in a state gravity and friction act on
+        // (the loop's plant gets its torque from the controller)
+        let prefix = if model.identifier == "ClosedLoop" {
+            "plant."
+        } else {
+            ""
+        };
         for plant_model in [1.0, 2.0] {
-            let base = [
-                ("plant_model", plant_model),
-                ("switching_law", 3.0),
-                ("u", 0.7),
-                ("theta_start", 0.4),
-                ("omega_start", 0.003),
+            let mut base = vec![
+                (format!("{prefix}plant_model"), plant_model),
+                (format!("{prefix}switching_law"), 3.0),
+                (format!("{prefix}theta_start"), 0.4),
+                (format!("{prefix}omega_start"), 0.003),
             ];
+            if prefix.is_empty() {
+                base.push(("u".to_owned(), 0.7));
+            }
+            let base: Vec<(&str, f64)> = base.iter().map(|(n, v)| (n.as_str(), *v)).collect();
             let baseline = derivatives_after(model, &base, |_| {});
             for &known in &knowns {
                 let variable = &variables[known];

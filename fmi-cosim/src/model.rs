@@ -118,6 +118,10 @@ pub trait Model: Interface + Default + Clone + Serialize + DeserializeOwned {
         None
     }
 
+    /// Model Exchange, for a model with continuous states, once initialized: a model that
+    /// samples a part of itself (a loop with a sampled controller) starts its clock here.
+    fn start_model_exchange(&mut self, _start_time: f64) {}
+
     /// Advances from `time` to `time + step` with the inputs held. The outputs are current:
     /// the step must use them as the master read them. On error nothing has changed.
     fn do_step(

@@ -271,8 +271,25 @@ fn output_dependencies(description: &Description) -> HashSet<usize> {
     found
 }
 
+/// The component a composition's variable lives in and its name there: `plant.theta` is
+/// `theta` of `plant`, `der(plant.theta)` is `der(theta)` of `plant`; a name without a
+/// component is the composition's own.
+fn in_component(name: &str) -> Option<(&str, String)> {
+    match name.strip_prefix("der(").and_then(|n| n.strip_suffix(')')) {
+        Some(state) => {
+            let (component, local) = state.split_once('.')?;
+            Some((component, format!("der({local})")))
+        }
+        None => {
+            let (component, local) = name.split_once('.')?;
+            Some((component, local.to_owned()))
+        }
+    }
+}
+
 /// `Parts` of a composition (see the module), from its variables' names: a variable
-/// `<component>.<name>` lives in that component, any other in `Parts` itself.
+/// `<component>.<name>` (or `der(<component>.<name>)`) lives in that component, any other
+/// in `Parts` itself.
 fn generate_parts(
     code: &mut String,
     topology: &Topology,
@@ -319,7 +336,10 @@ fn generate_parts(
     );
     let _ = writeln!(code, "pub struct Parts {{");
     for (_, value_type, _, kinds) in &typed {
-        for v in variables(kinds).iter().filter(|v| !v.name.contains('.')) {
+        for v in variables(kinds)
+            .iter()
+            .filter(|v| in_component(&v.name).is_none())
+        {
             let _ = writeln!(code, "    pub {}: {value_type},", v.name);
         }
     }
@@ -340,11 +360,11 @@ fn generate_parts(
         );
         let _ = writeln!(code, "        match variable {{");
         for v in &list {
-            let target = match v.name.split_once('.') {
+            let target = match in_component(&v.name) {
                 None => format!("&mut self.{}", v.name),
                 Some((component, name)) => format!(
                     "fmi_cosim::Model::{accessor}(&mut self.{component}, {})",
-                    path(component, type_name, name)
+                    path(component, type_name, &name)
                 ),
             };
             let _ = writeln!(
@@ -361,11 +381,11 @@ fn generate_parts(
         );
         let _ = writeln!(code, "        match variable {{");
         for v in &list {
-            let source = match v.name.split_once('.') {
+            let source = match in_component(&v.name) {
                 None => format!("self.{}", v.name),
                 Some((component, name)) => format!(
                     "fmi_cosim::Model::{accessor}_value(&self.{component}, {})",
-                    path(component, type_name, name)
+                    path(component, type_name, &name)
                 ),
             };
             let _ = writeln!(

@@ -6,6 +6,13 @@
 //! no connection feeds become inputs of the composition; it adds its own `fixed_step`. The
 //! `dependencies` of each output and initial unknown are those of the component, with every
 //! connected input replaced by the dependencies of the output that feeds it.
+//!
+//! When every component offers Model Exchange, so does the composition: the components'
+//! continuous states are its states, with their derivatives as `der(<component>.<state>)`.
+//! A derivative depends on what the component's does, a connected input replaced by the
+//! dependencies of a continuous output that feeds it; a discrete output (a sampled
+//! controller's) changes only at events, so in Continuous-Time Mode nothing passes through
+//! it.
 
 use fmi_description::model::{Attributes, DefaultExperiment, Unknown};
 use fmi_description::{Causality, Description, FmiVersion, Kind, Topology, Variability, Variable};
@@ -246,6 +253,33 @@ impl<'a> Composer<'a> {
             }
             Ok(list)
         };
+        let model_exchange = self.model_exchange();
+        let mut derivatives = Vec::new();
+        let mut initial_unknowns = unknowns(true)?;
+        if model_exchange.is_some() {
+            for (port, state) in self.derivative_ports() {
+                let position = variables.len();
+                let mut variable = self.components[port.0].variables[port.1].clone();
+                variable.name = format!(
+                    "der({}.{})",
+                    self.topology.components[port.0].name,
+                    self.components[port.0].variables[state].name
+                );
+                variable.value_reference = position as u32;
+                variable.derivative = Some(self.exposed[&(port.0, state)]);
+                variables.push(variable);
+                derivatives.push(Unknown {
+                    variable: position,
+                    dependencies: Some(self.derivative_dependencies(port)?),
+                    dependencies_kind: None,
+                });
+                initial_unknowns.push(Unknown {
+                    variable: position,
+                    dependencies: Some(self.dependencies(port, true, &mut Vec::new())?),
+                    dependencies_kind: None,
+                });
+            }
+        }
         let experiment = first.default_experiment.clone().unwrap_or_default();
         let mut co_simulation = first.co_simulation.clone();
         co_simulation.model_identifier = self.topology.model.clone();
@@ -262,7 +296,7 @@ impl<'a> Composer<'a> {
             generation_date_and_time: None,
             variable_naming_convention: Some("structured".into()),
             number_of_event_indicators: Some("0".into()),
-            model_exchange: None,
+            model_exchange,
             co_simulation,
             units: self.union(|d| &d.units, |u| &u.name, "UnitDefinitions")?,
             types: self.union(|d| &d.types, |t| &t.name, "TypeDefinitions")?,
@@ -275,9 +309,66 @@ impl<'a> Composer<'a> {
             }),
             variables,
             outputs: unknowns(false)?,
-            derivatives: Vec::new(),
-            initial_unknowns: unknowns(true)?,
+            derivatives,
+            initial_unknowns,
         })
+    }
+
+    /// The first component's Model Exchange capabilities, for the composition's identifier,
+    /// if every component offers Model Exchange.
+    fn model_exchange(&self) -> Option<fmi_description::model::ModelExchange> {
+        if self.components.iter().any(|c| c.model_exchange.is_none()) {
+            return None;
+        }
+        let mut model_exchange = self.components[0].model_exchange.clone()?;
+        model_exchange.model_identifier = self.topology.model.clone();
+        Some(model_exchange)
+    }
+
+    /// Each component's derivatives, in component order, with the state each is of.
+    fn derivative_ports(&self) -> Vec<(Port, usize)> {
+        let mut ports = Vec::new();
+        for (position, component) in self.components.iter().enumerate() {
+            for unknown in &component.derivatives {
+                if let Some(state) = component.variables[unknown.variable].derivative {
+                    ports.push(((position, unknown.variable), state));
+                }
+            }
+        }
+        ports
+    }
+
+    /// What a derivative depends on in Continuous-Time Mode (see the module).
+    fn derivative_dependencies(&self, port: Port) -> Result<Vec<usize>, String> {
+        let component = &self.components[port.0];
+        let unknown = component
+            .derivatives
+            .iter()
+            .find(|u| u.variable == port.1)
+            .and_then(|u| u.dependencies.as_ref())
+            .ok_or_else(|| format!("{} declares no dependencies", self.name(port)))?;
+        let mut found = Vec::new();
+        for &dependency in unknown {
+            let upstream = (port.0, dependency);
+            match self.feeds.get(&upstream) {
+                Some(&source) => {
+                    let feeding = &self.components[source.0].variables[source.1];
+                    if feeding.variability(FmiVersion::Fmi2) == Variability::Continuous {
+                        found.extend(self.dependencies(source, false, &mut Vec::new())?);
+                    }
+                }
+                None => found.push(*self.exposed.get(&upstream).ok_or_else(|| {
+                    format!(
+                        "dependency {} of {} is not exposed",
+                        self.name(upstream),
+                        self.name(port)
+                    )
+                })?),
+            }
+        }
+        found.sort_unstable();
+        found.dedup();
+        Ok(found)
     }
 
     /// Every component's definitions of one kind, each name once; the components must define

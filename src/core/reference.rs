@@ -1,6 +1,8 @@
 //! The internal reference `r = A sin(w t + phi)` and its first two derivatives.
 
-#[derive(Clone, Copy, Debug, PartialEq, Default)]
+use serde::{Deserialize, Serialize};
+
+#[derive(Clone, Copy, Debug, PartialEq, Default, Serialize, Deserialize)]
 pub struct ReferenceSample {
     pub r: f64,
     pub r_dot: f64,

@@ -4,10 +4,16 @@
 //! The composed variables route to the components through the generated `Parts`
 //! (`modelDescription/ClosedLoop.toml` names the components and the connections), so that the
 //! loop runs the very glue the two archives run.
+//!
+//! In Model Exchange the plant's states are the loop's and the importer's solver integrates
+//! them; the controller is the sampled-data system its own archive is in Model Exchange: at
+//! each sample (a time event every `controller.sample_period`) it steps over the period
+//! from what it sampled then, samples the plant's outputs and hands the new `u` to the
+//! plant, which holds it until the next sample.
 
 use super::smc_do_controller::Integer as ControllerInteger;
 use super::switched_manipulator::Integer as PlantInteger;
-use fmi_cosim::Model;
+use fmi_cosim::{Model, SampleClock};
 use std::fmt;
 
 mod variables {
@@ -21,6 +27,8 @@ const MAX_INTERNAL_STEPS: f64 = 1e7;
 #[derive(Clone, Debug, Default, serde::Serialize, serde::Deserialize)]
 pub struct ClosedLoop {
     parts: Parts,
+    /// Model Exchange: the controller's samples.
+    samples: Option<SampleClock>,
 }
 
 impl ClosedLoop {
@@ -60,7 +68,7 @@ fn qualified(component: &str, result: Result<(), String>) -> Result<(), String> 
     result.map_err(|message| Parts::qualify(component, &message))
 }
 
-fn in_component(component: &str, result: Result<(), String>) -> Result<(), String> {
+fn in_component<T>(component: &str, result: Result<T, String>) -> Result<T, String> {
     result.map_err(|message| format!("{component}: {message}"))
 }
 
@@ -112,7 +120,11 @@ impl Model for ClosedLoop {
 
     fn check_states(&self) -> Result<(), String> {
         in_component("plant", self.parts.plant.check_states())?;
-        in_component("controller", self.parts.controller.check_states())
+        in_component("controller", self.parts.controller.check_states())?;
+        match self.samples.and_then(|clock| clock.problem()) {
+            Some(problem) => Err(format!("the controller's samples: {problem}")),
+            None => Ok(()),
+        }
     }
 
     fn initialize(&mut self, start_time: f64) {
@@ -120,8 +132,72 @@ impl Model for ClosedLoop {
         self.parts.controller.initialize(start_time);
     }
 
+    /// In Model Exchange the controller's outputs hold between its samples.
     fn update_outputs(&mut self, time: f64) {
+        match self.samples {
+            Some(_) => self.parts.plant.update_outputs(time),
+            None => self.exchange(time),
+        }
+    }
+
+    fn continuous_states(&self, states: &mut [f64]) {
+        self.parts.plant.continuous_states(states);
+    }
+
+    fn set_continuous_states(&mut self, states: &[f64]) {
+        self.parts.plant.set_continuous_states(states);
+    }
+
+    fn update_derivatives(&mut self, time: f64) {
+        self.parts.plant.update_derivatives(time);
+    }
+
+    fn start_model_exchange(&mut self, start_time: f64) {
+        self.samples = self
+            .parts
+            .controller
+            .sample_period()
+            .map(|period| SampleClock::new(start_time, period));
+    }
+
+    fn next_time_event(&self) -> Option<f64> {
+        let sample = self.samples.map(|clock| clock.next());
+        match (self.parts.plant.next_time_event(), sample) {
+            (Some(switch), Some(sample)) => Some(switch.min(sample)),
+            (switch, sample) => switch.or(sample),
+        }
+    }
+
+    /// The plant's switches first, then the controller's sample, as co-simulation has the
+    /// plant's outputs after its step reach the controller.
+    fn update_discrete_states(
+        &mut self,
+        time: f64,
+        events: &mut dyn FnMut(fmt::Arguments),
+    ) -> Result<bool, String> {
+        let before = self.clone();
+        // the plant's update changes nothing when it fails
+        let switched = in_component(
+            "plant",
+            self.parts.plant.update_discrete_states(time, events),
+        )?;
+        let Some(mut clock) = self.samples.filter(|clock| clock.is_due(time)) else {
+            return Ok(switched);
+        };
+        if let Some(previous) = clock.take() {
+            let stepped = self
+                .parts
+                .controller
+                .do_step(previous, clock.period(), events);
+            if let Err(message) = in_component("controller", stepped) {
+                *self = before;
+                return Err(message);
+            }
+        }
         self.exchange(time);
+        self.samples = Some(clock);
+        // the new u changes the plant's equations
+        Ok(true)
     }
 
     /// `n = ceil(step / fixed_step)` equal internal steps. The first uses the outputs as the

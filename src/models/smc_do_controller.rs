@@ -78,7 +78,6 @@ pub struct SmcDoController {
     monitor: TrackingMonitor,
     /// The time the outputs were computed at, which the tracking measures' sample carries:
     /// the step may start at the master's reading of that instant, a rounding apart.
-    #[serde(skip)]
     sampled_at: f64,
     /// The running observer: the active mode's under `per_mode`.
     observer: DisturbanceObserver,
@@ -90,13 +89,12 @@ pub struct SmcDoController {
     twisting: f64,
     /// `st_beta` while the law in force is super-twisting: what the step integrates `v`
     /// with. Set with the outputs, which a step always follows.
-    #[serde(skip)]
     twisting_rate: Option<f64>,
     /// The time and the applied torque of the last step, for the rate limit.
     last_applied: Option<(f64, f64)>,
-    /// The reference the outputs were computed from; the step propagates with it. Derived,
-    /// so recomputed after a restore rather than saved.
-    #[serde(skip)]
+    /// The reference the outputs were computed from; the step propagates with it. Saved
+    /// with the FMU state: in Model Exchange the outputs hold between samples, so a restored
+    /// state steps from these, not from outputs computed again.
     reference_used: ReferenceSample,
 }
 

@@ -11,11 +11,5 @@ mod variables;
 
 pub use calls::Instance;
 pub use model_exchange::{DiscreteStates, Sampling};
-
-/// Instants within this distance of a due event are that event's: a solver's time carries
-/// rounding that grows with `|t|`.
-pub(crate) fn same_instant_tolerance(t: f64) -> f64 {
-    1e-10 * t.abs().max(1.0)
-}
 pub use state::ModelInstance;
 pub use variables::CBoolean;

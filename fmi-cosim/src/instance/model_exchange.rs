@@ -14,6 +14,7 @@
 use super::state::ModelInstance;
 use crate::logging::Category;
 use crate::model::Model;
+use crate::sample_clock::SampleClock;
 use crate::standard::{Call, InterfaceType, Phase, Standard};
 use crate::status::Status;
 use crate::variables::{Causality, Variable};
@@ -24,42 +25,17 @@ use std::fmt;
 #[derive(Clone, Serialize, Deserialize)]
 #[serde(bound = "M: Model")]
 pub struct Sampling<M> {
-    period: f64,
-    start: f64,
-    /// How many samples have been taken, the one at `start` first.
-    taken: u64,
+    clock: SampleClock,
     /// The model as the last sample left it: its inputs, outputs and states then.
     last: M,
 }
 
 impl<M: Model> Sampling<M> {
-    /// Where a co-simulation master starts step `k`: `t0 + k T`.
-    fn step_start(&self, k: u64) -> f64 {
-        self.start + k as f64 * self.period
-    }
-
-    /// The instant of sample `k`: where co-simulation's step `k - 1` ends, `(t0 + (k - 1) T)
-    /// + T`, the time its outputs are computed at.
-    fn instant(&self, k: u64) -> f64 {
-        match k {
-            0 => self.start,
-            _ => self.step_start(k - 1) + self.period,
-        }
-    }
-
-    fn next(&self) -> f64 {
-        self.instant(self.taken)
-    }
-
     /// Why a decoded sampling could not have been made by this model, if it could not.
     pub(crate) fn problem(&self) -> Option<String> {
-        if !(self.period > 0.0 && self.period.is_finite() && self.start.is_finite()) {
-            return Some(format!(
-                "its sample period {:?} or start {:?} is not a finite time",
-                self.period, self.start
-            ));
-        }
-        self.last.check_states().err()
+        self.clock
+            .problem()
+            .or_else(|| self.last.check_states().err())
     }
 }
 
@@ -136,14 +112,17 @@ impl<M: Model, S: Standard> ModelInstance<M, S> {
 
     /// After initialization, in Model Exchange: a sampled-data model's first sample is due
     /// at the start.
+    /// A model with continuous states that samples a part of itself starts that clock.
     pub(super) fn start_sampling(&mut self) {
-        if self.interface != InterfaceType::ModelExchange || !M::CONTINUOUS_STATES.is_empty() {
+        if self.interface != InterfaceType::ModelExchange {
+            return;
+        }
+        if !M::CONTINUOUS_STATES.is_empty() {
+            self.model.start_model_exchange(self.start_time);
             return;
         }
         self.sampling = self.model.sample_period().map(|period| Sampling {
-            period,
-            start: self.start_time,
-            taken: 0,
+            clock: SampleClock::new(self.start_time, period),
             last: self.model.clone(),
         });
     }
@@ -155,23 +134,22 @@ impl<M: Model, S: Standard> ModelInstance<M, S> {
         let Some(sampling) = &self.sampling else {
             return Ok(false);
         };
-        let due = sampling.next();
-        if time < due - crate::instance::same_instant_tolerance(due) {
+        if !sampling.clock.is_due(time) {
             return Ok(false);
         }
+        let mut clock = sampling.clock;
+        let period = clock.period();
         let mut model = sampling.last.clone();
-        if sampling.taken > 0 {
-            let previous = sampling.step_start(sampling.taken - 1);
+        if let Some(previous) = clock.take() {
             let ModelInstance { log, .. } = self;
             let mut events =
                 |message: fmt::Arguments| log.emit(Category::Events, Status::Ok, message);
             model
-                .do_step(previous, sampling.period, &mut events)
+                .do_step(previous, period, &mut events)
                 .map_err(|why| {
                     self.log.error(format_args!(
                         "{function}: the sample at t = {time:?} failed: the step from t = \
-                         {previous:?} by {:?} failed: {why}",
-                        sampling.period
+                     {previous:?} by {period:?} failed: {why}"
                     ))
                 })?;
         }
@@ -186,10 +164,10 @@ impl<M: Model, S: Standard> ModelInstance<M, S> {
             let value = model.real_value(v);
             return Err(self.non_finite(function, v.info().name, value));
         }
-        if let Some(sampling) = &mut self.sampling {
-            sampling.taken += 1;
-            sampling.last = model.clone();
-        }
+        self.sampling = Some(Sampling {
+            clock,
+            last: model.clone(),
+        });
         self.model = model;
         self.non_finite_output = None;
         self.outputs_stale = false;
@@ -215,7 +193,7 @@ impl<M: Model, S: Standard> ModelInstance<M, S> {
             })?;
         self.event_time = time;
         self.outputs_stale = true;
-        let next_sample = self.sampling.as_ref().map(Sampling::next);
+        let next_sample = self.sampling.as_ref().map(|s| s.clock.next());
         let next_event_time = match (self.model.next_time_event(), next_sample) {
             (Some(event), Some(sample)) => Some(event.min(sample)),
             (event, sample) => event.or(sample),

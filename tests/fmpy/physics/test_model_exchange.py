@@ -32,7 +32,14 @@ def held_torque() -> np.ndarray:
 
 
 def simulate(
-    fmi: int, interface: str, start_values: dict, switches: list | None = None, stop=20.0, held=True, **options
+    fmi: int,
+    interface: str,
+    start_values: dict,
+    switches: list | None = None,
+    stop=20.0,
+    held=True,
+    interval=STEP,
+    **options,
 ):
     """The plant under the held torque (or, not `held`, under its start value) until `stop`;
     the switching instants it logs go to `switches`."""
@@ -46,7 +53,7 @@ def simulate(
         archive("SwitchedManipulator", fmi),
         fmi_type=interface,
         stop_time=stop,
-        output_interval=STEP,
+        output_interval=interval,
         input=held_torque() if held else None,
         output=["theta", "omega", "sigma"],
         start_values=start_values,
@@ -57,8 +64,12 @@ def simulate(
 
 
 def on_the_grid(result) -> np.ndarray:
-    """The rows at t_k = k h, the last one where an event repeats an instant."""
-    last = {round(t / STEP): i for i, t in enumerate(result["time"])}
+    """The rows at t_k = k h, the last one where an event repeats an instant (a finer
+    output interval's other rows left out)."""
+    last = {}
+    for i, t in enumerate(result["time"]):
+        if abs(t / STEP - round(t / STEP)) < 1e-6:
+            last[round(t / STEP)] = i
     return result[[last[k] for k in range(round(result["time"][-1] / STEP) + 1)]]
 
 
@@ -105,10 +116,62 @@ def test_the_random_laws_instants_are_the_co_simulation_ones(fmi):
 @pytest.mark.parametrize("fmi", [2, 3])
 def test_the_plant_under_fmpys_euler_stays_within_its_first_order_error(fmi):
     reference = co_simulation(fmi, "lumped")
-    # 6 s, three switches: fmpy's Euler loop is Python's, 10,000 steps a second
+    # fmpy's Euler steps by the output interval; 6 s, three switches, its loop is Python's
     values = {"plant_model": PLANT_MODELS["lumped"]}
-    exchanged = on_the_grid(simulate(fmi, "ModelExchange", values, stop=6.0, solver="Euler", step_size=1e-4))
+    exchanged = simulate(fmi, "ModelExchange", values, stop=6.0, interval=1e-4, solver="Euler", step_size=1e-4)
+    exchanged = on_the_grid(exchanged)
     reference = reference[: len(exchanged)]
-    # forward Euler's global error at 1e-4 s (1.0e-4 rad when run over all 20 s)
-    assert np.max(np.abs(exchanged["theta"] - reference["theta"])) <= 2e-4
+    bound = EULER_BOUNDS["plant"]
+    assert np.max(np.abs(exchanged["theta"] - reference["theta"])) <= bound
     assert np.array_equal(exchanged["sigma"], reference["sigma"])
+
+
+# forward Euler's global error at 1e-4 s, measured from co-simulation: the plant under the
+# held torque 1.0e-5 rad over 6 s; the closed loop 1.6e-4 rad with the observer, 9.1e-5
+# without, over 20 s
+EULER_BOUNDS = {"plant": 1e-4, "with observer": 5e-4, "without observer": 5e-4}
+WITHOUT_OBSERVER = {"controller.use_observer": False, "controller.c": 2.85, "controller.k_f": 5.0}
+DESIGNS = {"with observer": {}, "without observer": WITHOUT_OBSERVER}
+
+
+def closed_loop(fmi: int, interface: str, design: str, interval=STEP, **options):
+    return simulate_fmu(
+        archive("ClosedLoop", fmi),
+        fmi_type=interface,
+        stop_time=20.0,
+        output_interval=interval,
+        start_values=DESIGNS[design],
+        output=["plant.theta", "plant.sigma", "controller.u"],
+        **options,
+    )
+
+
+@functools.cache
+def closed_loop_co_simulated(fmi: int, design: str):
+    return closed_loop(fmi, "CoSimulation", design, step_size=STEP)
+
+
+# At rtol = 1e-10 the loop with the observer stays within 6.8e-7 rad, but without it the
+# switching term k_f sgn(s) flips at other samples from t = 6.5 s on, CVode's error large
+# enough to change the sign of s: 1.1e-5 rad. At 1e-12 no sample differs (3.0e-10 and 1.2e-8
+# rad).
+@pytest.mark.parametrize("design", DESIGNS)
+@pytest.mark.parametrize("fmi", [2, 3])
+def test_the_closed_loop_under_cvode_matches_the_co_simulation_loop(fmi, design):
+    reference = closed_loop_co_simulated(fmi, design)
+    exchanged = on_the_grid(closed_loop(fmi, "ModelExchange", design, solver="CVode", relative_tolerance=1e-12))
+    assert np.max(np.abs(exchanged["plant.theta"] - reference["plant.theta"])) <= 1e-6
+    assert np.array_equal(exchanged["plant.sigma"], reference["plant.sigma"])
+    # the controller's samples saw the same plant: the same u at every one
+    assert np.max(np.abs(exchanged["controller.u"] - reference["controller.u"])) <= 1e-6
+
+
+@pytest.mark.parametrize("design", DESIGNS)
+@pytest.mark.parametrize("fmi", [2, 3])
+def test_the_closed_loop_under_fmpys_euler_stays_within_its_first_order_error(fmi, design):
+    reference = closed_loop_co_simulated(fmi, design)
+    exchanged = closed_loop(
+        fmi, "ModelExchange", design, interval=1e-4, solver="Euler", step_size=1e-4, record_events=False
+    )
+    exchanged = on_the_grid(exchanged)
+    assert np.max(np.abs(exchanged["plant.theta"] - reference["plant.theta"])) <= EULER_BOUNDS[design]
