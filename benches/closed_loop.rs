@@ -2,7 +2,8 @@
 //! through the FMI 2.0 and the FMI 3.0 C ABI of the binary the archives in dist/ and
 //! dist/fmi3/ carry, loaded by the FMI layer's conformance host, and through the model glue
 //! called directly (the same arithmetic with no FMI layer: the limit). Also how the cost
-//! grows with steps and with instances on threads, and memory per instance.
+//! grows with steps and with instances on threads, memory per instance, and what one
+//! Model Exchange derivative evaluation costs against one co-simulation step.
 //!
 //! `cargo bench --bench closed_loop` (after `scripts/main.sh` or the packager); medians of
 //! several runs, side by side in one run.
@@ -479,7 +480,15 @@ fn resident_bytes() -> f64 {
 /// The sections of this bench; `cargo bench --bench closed_loop -- ratio` runs only those
 /// named, no name runs them all but `once`, which runs each loop once for an instruction
 /// counter (benches/instructions.sh).
-const SECTIONS: [&str; 6] = ["memory", "ratio", "scaling", "threads", "peer", "once"];
+const SECTIONS: [&str; 7] = [
+    "memory",
+    "ratio",
+    "scaling",
+    "derivatives",
+    "threads",
+    "peer",
+    "once",
+];
 
 fn main() {
     let chosen: Vec<String> = std::env::args()
@@ -526,6 +535,9 @@ fn main() {
     if runs_section("scaling") {
         scaling(&plant, &controller);
     }
+    if runs_section("derivatives") {
+        derivatives(&subject);
+    }
     let plant = Arc::new(plant);
     let controller = Arc::new(controller);
     if runs_section("threads") {
@@ -545,6 +557,60 @@ fn main() {
 
 const STEPS: usize = 20_000;
 const RUNS: usize = 21;
+
+/// Model Exchange: what one evaluation of the plant's derivatives costs a solver (set the
+/// time and the states, get the derivatives), against one co-simulation step of the plant
+/// (set u, get theta, step 1 ms), both through the FMI 2.0 C ABI, medians side by side.
+fn derivatives(subject: &Subject) {
+    let host = subject.host();
+    let plant = subject.model("SwitchedManipulator");
+    let calls = 200_000;
+    let exchanged = host.instantiate_interface(
+        fmi_conformance::Interface::ModelExchange,
+        Standard::Fmi2,
+        plant,
+        "bench",
+    );
+    exchanged.initialize(0.0, None);
+    assert_eq!(exchanged.update_discrete_states().0, 0);
+    assert_eq!(exchanged.enter_continuous_time_mode(), 0);
+    let mut derivatives = [0.0; 2];
+    let samples = |f: &mut dyn FnMut() -> f64| median((0..RUNS).map(|_| f()).collect());
+    let me = samples(&mut || {
+        let began = Instant::now();
+        for k in 0..calls {
+            // inside the first mode: no event is due
+            let t = 1.0 + k as f64 * 1e-6;
+            exchanged.set_time(t);
+            exchanged.set_continuous_states(&[0.1 * t, 0.2]);
+            exchanged.get_array(
+                fmi_conformance::host::Array::Derivatives,
+                derivatives.as_mut_ptr(),
+                2,
+            );
+        }
+        began.elapsed().as_secs_f64() / calls as f64 * 1e9
+    });
+    assert!(derivatives.iter().all(|d| d.is_finite()));
+    let stepped = host.instantiate(Standard::Fmi2, plant, "bench-cs");
+    stepped.initialize(0.0, None);
+    let cs = samples(&mut || {
+        let began = Instant::now();
+        for k in 0..STEPS {
+            let t = k as f64 * 1e-3;
+            stepped.set_real("u", 0.5);
+            stepped.real("theta");
+            stepped.step(t, 1e-3);
+        }
+        began.elapsed().as_secs_f64() / STEPS as f64 * 1e9
+    });
+    println!("| plant, Model Exchange: fmi2SetTime + fmi2SetContinuousStates + fmi2GetDerivatives | {me:.0} ns |");
+    println!("| plant, co-simulation: fmi2SetReal u + fmi2GetReal theta + fmi2DoStep 1 ms (lumped, closed form) | {cs:.0} ns |");
+    println!(
+        "| one derivative evaluation / one co-simulation step | {:.2} |",
+        me / cs
+    );
+}
 
 fn memory(plant: &Fmi2Binary, controller: &Fmi2Binary) {
     let callbacks = callbacks();

@@ -27,5 +27,7 @@ step "Python side"
 python -m benches.fmpy_master
 step "The physical plant against the lumped one"
 python -m benches.plant_models
+step "ClosedLoop.fmu as Model Exchange under fmpy against co-simulation"
+python -m benches.model_exchange
 step "Sweeps on Dask: throughput with 1 and 2 workers, batch and per-task costs"
 python -m benches.sweep

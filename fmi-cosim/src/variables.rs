@@ -47,6 +47,11 @@ pub trait Variable: Copy + 'static {
     const OUTPUTS: &'static [Self];
     fn from_value_reference(vr: u32) -> Option<Self>;
     fn info(self) -> &'static VariableInfo<Self::Value>;
+    /// Whether it is a continuous state's derivative, computed only when read.
+    #[inline]
+    fn is_derivative(self) -> bool {
+        false
+    }
 }
 
 /// The value types, with what makes a value inadmissible whatever the model.

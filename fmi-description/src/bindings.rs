@@ -602,6 +602,19 @@ fn emit_enum(
         "    const OUTPUTS: &'static [Self] = &[{}];",
         outputs.join(", ")
     );
+    let derivatives: Vec<String> = variables
+        .iter()
+        .filter(|v| v.derivative.is_some())
+        .map(|v| format!("{type_name}::{}", variant_name(&v.name)))
+        .collect();
+    if !derivatives.is_empty() {
+        let _ = writeln!(code, "    #[inline]");
+        let _ = writeln!(
+            code,
+            "    fn is_derivative(self) -> bool {{ matches!(self, {}) }}",
+            derivatives.join(" | ")
+        );
+    }
     if variables.is_empty() {
         let _ = writeln!(
             code,

@@ -121,25 +121,29 @@ impl<M: Model, S: Standard> ModelInstance<M, S> {
         vrs: &[u32],
         values: &mut [f64],
     ) -> Result<(), Status> {
-        if !M::DERIVATIVES.is_empty()
-            && S::allows(Call::GetValues, self.phase)
-            && M::DERIVATIVES
-                .iter()
-                .any(|d| vrs.contains(&d.info().value_reference))
-        {
-            self.refresh();
-            self.model.update_derivatives(self.time);
-        }
-        // the variables first: time is read far less often than the outputs
+        // the variables first: time is read far less often than the outputs; a derivative,
+        // kept current only when read, is computed once the reads found one
+        let derivative_read = std::cell::Cell::new(false);
         self.get_values(
             function,
             vrs,
             values,
             |s, vr| match M::Real::from_value_reference(vr) {
-                Some(v) => Some(s.model.real_value(v)),
+                Some(v) => {
+                    derivative_read.set(derivative_read.get() | v.is_derivative());
+                    Some(s.model.real_value(v))
+                }
                 None => (vr == M::TIME_VALUE_REFERENCE).then_some(s.time),
             },
         )?;
+        if derivative_read.get() {
+            self.model.update_derivatives(self.time);
+            for (&vr, value) in vrs.iter().zip(values.iter_mut()) {
+                if let Some(v) = M::Real::from_value_reference(vr).filter(|v| v.is_derivative()) {
+                    *value = self.model.real_value(v);
+                }
+            }
+        }
         if self.non_finite_output.is_none() {
             return Ok(());
         }
@@ -212,7 +216,8 @@ impl<M: Model, S: Standard> ModelInstance<M, S> {
         reaches: fn(&VariableInfo<Value<M, A>>) -> bool,
         convert: fn(I) -> Value<M, A>,
     ) -> Result<(), Status> {
-        if S::allows(Call::SetValues, self.phase) {
+        // in Continuous-Time Mode only some inputs may be set: the checked path says which
+        if S::allows(Call::SetValues, self.phase) && self.phase != Phase::ContinuousTimeMode {
             if let (&[vr], &[value]) = (vrs, values) {
                 let value = convert(value);
                 if let Some(variable) = self.settable_input::<A>(vr, value, reaches) {
@@ -252,8 +257,6 @@ impl<M: Model, S: Standard> ModelInstance<M, S> {
         let variable = A::Variable::from_value_reference(vr)?;
         let info = variable.info();
         let accepted = info.causality == Causality::Input
-            && (self.phase != Phase::ContinuousTimeMode
-                || info.variability == Variability::Continuous)
             && reaches(info)
             && value.admissible(info)
             && !(self.initialized() && A::refusal(&self.model, variable, value).is_some());

@@ -28,6 +28,8 @@ pub struct ModelPage {
     name: String,
     description: String,
     fmi_version: String,
+    /// `co-simulation`, or `co-simulation and Model Exchange`.
+    interfaces: &'static str,
     /// What the description's identity is called in its FMI version, and its value.
     identity: (&'static str, String),
     experiment: String,
@@ -186,7 +188,7 @@ impl ModelPage {
             body,
             "<h2>Source and reference</h2>\n<p>This FMU is part of the project {project}, \
              version {version}, which builds {identifier} and its other models from one \
-             library, as FMI 2.0 and FMI 3.0 co-simulation archives. The project's README, in \
+             library, as FMI 2.0 and FMI 3.0 archives. The project's README, in \
              its source, has the rest: how to build and test the archives, the importers it is \
              tested with, and its numerical and error semantics.</p>\n",
             project = escape(&self.project.0),
@@ -219,7 +221,7 @@ nav li{{margin:0}}
 <body>
 <h1>{name}</h1>
 <p>{description}</p>
-<p>FMI {version} co-simulation, model identifier <code>{identifier}</code>, {identity_name} <code>{identity}</code>; {project} {project_version}.</p>
+<p>FMI {version} {interfaces}, model identifier <code>{identifier}</code>, {identity_name} <code>{identity}</code>; {project} {project_version}.</p>
 <nav><p>Contents:</p><ul>
 {contents}</ul></nav>
 {body}</body>
@@ -228,6 +230,7 @@ nav li{{margin:0}}
             name = escape(&self.name),
             description = escape(&self.description),
             version = escape(&self.fmi_version),
+            interfaces = self.interfaces,
             identifier = escape(&self.identifier),
             identity_name = self.identity.0,
             identity = escape(&self.identity.1),
@@ -449,6 +452,11 @@ fn parse(xml: &str) -> Result<Parsed, String> {
             name: description.model_name.clone(),
             description: description.description.clone().unwrap_or_default(),
             fmi_version: version.text().to_owned(),
+            interfaces: if description.model_exchange.is_some() {
+                "co-simulation and Model Exchange"
+            } else {
+                "co-simulation"
+            },
             identity,
             experiment,
             capabilities,
