@@ -81,8 +81,12 @@ CASES = {
 
 def cases(*standards: int):
     """The FMI version and the name of each case that runs in `standards`, as parameters."""
-    return [pytest.param(fmi, name, id=f"fmi{fmi}-{name}")
-            for name, (*_, runs_in) in CASES.items() for fmi in standards if fmi in runs_in]
+    return [
+        pytest.param(fmi, name, id=f"fmi{fmi}-{name}")
+        for name, (*_, runs_in) in CASES.items()
+        for fmi in standards
+        if fmi in runs_in
+    ]
 
 
 @dataclass
@@ -193,8 +197,9 @@ def test_fmi_sim_prints_no_warning_or_error(case_of, fmi, name):
     # the FMU's own log reaches fmi-sim's stderr, so a warning of ours would be seen there;
     # through FMI 3.0 it says which standard it was entered by
     entered = "" if case.fmi == 2 else "through FMI 3.0"
-    assert any(" instantiated " in line and entered in line for line in case.run.fmu_log(case.fmi)), \
-        "\n".join(case.run.log)
+    assert any(" instantiated " in line and entered in line for line in case.run.fmu_log(case.fmi)), "\n".join(
+        case.run.log
+    )
 
 
 @pytest.mark.parametrize("fmi, name", cases(2, 3))
@@ -266,3 +271,22 @@ def test_fmi_sim_runs_the_closed_loop_fmu_as_the_gauss_seidel_master(tmp_path):
             continue
         reference = expected[unlimited.get(signal, signal)]
         assert np.max(np.abs(column - reference)) < 1e-9, name
+
+
+@pytest.mark.parametrize("fmi", [2, 3])
+def test_fmi_sim_runs_the_closed_loop_as_model_exchange(tmp_path, fmi):
+    # fmi-sim's forward Euler steps by the output interval: 1e-4 s, against the master's
+    # loop at 1e-3 s on the millisecond grid (measured 1.6e-4 rad, as fmpy's and fmusim's
+    # Euler)
+    run = fmi_sim.simulate(archive("ClosedLoop", fmi), tmp_path, stop=STOP, interval=1e-4, interface="model-exchange")
+    assert run.problems() == [], "\n".join(run.log)
+    time, theta = run.columns["time"], run.columns["plant.theta"]
+    on_the_grid = {}
+    for i, t in enumerate(time):
+        if abs(t / H - round(t / H)) < 1e-6:
+            on_the_grid[round(t / H)] = i
+    master = runs.loop("gauss-seidel")["theta"]
+    steps = max(on_the_grid)
+    assert steps >= STEPS - 1
+    exchanged = theta[[on_the_grid[k] for k in range(steps + 1)]]
+    assert np.max(np.abs(exchanged - master[: steps + 1])) <= 5e-4

@@ -1,10 +1,12 @@
-"""fmi-sim, the fmi crate's command-line FMI simulator, run on one archive in co-simulation.
+"""fmi-sim, the fmi crate's command-line FMI simulator, run on one archive in co-simulation
+or Model Exchange.
 
 The binary is the one named by SMC_FMI_SIM (scripts/test.sh builds it and exports the path).
 How fmi-sim 0.7 behaves, which shapes the calls here:
 
 - its communication step is the output interval (`--output-interval`); `--step` and `-n` are
-  parsed but unused in co-simulation, so the step is given as the output interval;
+  parsed but unused in co-simulation, so the step is given as the output interval; in
+  Model Exchange its forward Euler steps by the output interval too;
 - `--init-values name=value` sets a start value before fmi2SetupExperiment; inputs can be
   given that way too (they then stay constant) or from a CSV input file (`-i`), whose Real
   columns are interpolated linearly and whose Integer columns are held;
@@ -101,17 +103,18 @@ def simulate(
     inputs: dict | None = None,
     stop: float = 20.0,
     interval: float = 1e-3,
+    interface: str = "co-simulation",
 ) -> Run:
-    """Runs `fmu` alone in fmi-sim's co-simulation from 0 to `stop` with communication step
-    `interval`, `start_values` set by --init-values and `inputs` held constant from a CSV
-    input file; fails the test if fmi-sim exits non-zero."""
+    """Runs `fmu` alone in fmi-sim's `interface` (co-simulation or model-exchange) from 0 to
+    `stop` with step `interval`, `start_values` set by --init-values and `inputs` held
+    constant from a CSV input file; fails the test if fmi-sim exits non-zero."""
     output = workdir / "fmi-sim-result.csv"
     command = [str(binary()), "--model", str(fmu), "-o", str(output)]
     if inputs:
         input_file = workdir / "fmi-sim-inputs.csv"
         write_constant_inputs(input_file, stop, inputs)
         command += ["-i", str(input_file)]
-    command += ["co-simulation", "--output-interval", _text(interval), "-s", "0", "-f", _text(stop)]
+    command += [interface, "--output-interval", _text(interval), "-s", "0", "-f", _text(stop)]
     for name, value in (start_values or {}).items():
         command += ["--init-values", f"{name}={_text(value)}"]
     # RUST_LOG=info shows the FMU's log and fmi-sim's own, warnings and errors included;
