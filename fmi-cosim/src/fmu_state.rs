@@ -10,9 +10,9 @@
 //! corruption before any field is read; every length is checked against the bytes actually
 //! there, so nothing is read out of bounds.
 
-use crate::instance::Sampling;
 use crate::model::Model;
 use crate::parameters;
+use crate::sample_clock::Sampling;
 use crate::standard::{InterfaceType, Phase};
 use crate::variables::{Causality, Variable, VariableValue};
 use serde::{Deserialize, Serialize};

@@ -1,6 +1,8 @@
 //! The clock of a sampled-data system in Model Exchange: its samples at time events, at the
-//! instants a co-simulation master's communication points would be.
+//! instants a co-simulation master's communication points would be; and what an instance of
+//! a sampled-data model keeps of its samples.
 
+use crate::model::Model;
 use serde::{Deserialize, Serialize};
 
 /// Samples at `t0 + k T`, computed as a master computes them: step `k` starts at `t0 + k T`
@@ -67,5 +69,23 @@ impl SampleClock {
                 self.period, self.start
             )
         })
+    }
+}
+
+/// The samples of a sampled-data model in Model Exchange.
+#[derive(Clone, Serialize, Deserialize)]
+#[serde(bound = "M: Model")]
+pub struct Sampling<M> {
+    pub(crate) clock: SampleClock,
+    /// The model as the last sample left it: its inputs, outputs and states then.
+    pub(crate) last: M,
+}
+
+impl<M: Model> Sampling<M> {
+    /// Why a decoded sampling could not have been made by this model, if it could not.
+    pub(crate) fn problem(&self) -> Option<String> {
+        self.clock
+            .problem()
+            .or_else(|| self.last.check_states().err())
     }
 }

@@ -128,19 +128,21 @@ impl Standard for Fmi2 {
                 Instantiated | InitializationMode | StepMode | EventMode | ContinuousTimeMode
             ),
             Call::GetStatus => matches!(phase, StepMode | Terminated),
+            // in Event Mode only for a model without continuous states (condition 8 of the
+            // table), which the instance checks
             Call::EnterEventMode | Call::SetTime => matches!(phase, EventMode | ContinuousTimeMode),
             Call::UpdateDiscreteStates | Call::EnterContinuousTimeMode => phase == EventMode,
             Call::CompletedIntegratorStep | Call::SetContinuousStates => {
                 phase == ContinuousTimeMode
             }
-            Call::GetDerivatives => matches!(phase, EventMode | ContinuousTimeMode | Terminated),
-            Call::GetContinuousStates => matches!(
+            // the 2.0.1 errata add Initialization Mode for the derivatives
+            Call::GetDerivatives | Call::GetContinuousStates => matches!(
                 phase,
                 InitializationMode | EventMode | ContinuousTimeMode | Terminated
             ),
             Call::GetNominalsOfContinuousStates => matches!(
                 phase,
-                Instantiated | EventMode | ContinuousTimeMode | Terminated
+                Instantiated | InitializationMode | EventMode | ContinuousTimeMode | Terminated
             ),
         }
     }
@@ -201,7 +203,7 @@ impl Standard for Fmi3 {
                 phase == ContinuousTimeMode
             }
             Call::UpdateDiscreteStates | Call::EnterContinuousTimeMode => phase == EventMode,
-            Call::SetTime => matches!(phase, EventMode | ContinuousTimeMode),
+            Call::SetTime => phase == ContinuousTimeMode,
             Call::GetDerivatives
             | Call::GetContinuousStates
             | Call::GetNominalsOfContinuousStates => matches!(

@@ -176,10 +176,8 @@ fn read_model_exchange(node: Node, version: FmiVersion) -> Result<ModelExchange,
     only_attributes(node, &allowed)?;
     let step_not_needed = match version {
         FmiVersion::Fmi2 => flag(node, integrator_step)?,
-        // the FMI 3.0 default is true: an integrator step is needed unless stated otherwise
-        FmiVersion::Fmi3 => {
-            node.attribute(integrator_step).is_some() && !flag(node, integrator_step)?
-        }
+        // the FMI 3.0 schema's default is false: no integrator step is needed unless stated
+        FmiVersion::Fmi3 => !flag(node, integrator_step)?,
     };
     Ok(ModelExchange {
         model_identifier: required(node, "modelIdentifier")?.to_owned(),

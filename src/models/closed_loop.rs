@@ -184,17 +184,20 @@ impl Model for ClosedLoop {
         let Some(mut clock) = self.samples.filter(|clock| clock.is_due(time)) else {
             return Ok(switched);
         };
-        if let Some(previous) = clock.take() {
-            let stepped = self
-                .parts
-                .controller
-                .do_step(previous, clock.period(), events);
-            if let Err(message) = in_component("controller", stepped) {
-                *self = before;
-                return Err(message);
+        // every sample due (an importer late by more than a period owes several)
+        while clock.is_due(time) {
+            if let Some(previous) = clock.take() {
+                let stepped = self
+                    .parts
+                    .controller
+                    .do_step(previous, clock.period(), events);
+                if let Err(message) = in_component("controller", stepped) {
+                    *self = before;
+                    return Err(message);
+                }
             }
+            self.exchange(time);
         }
-        self.exchange(time);
         self.samples = Some(clock);
         // the new u changes the plant's equations
         Ok(true)

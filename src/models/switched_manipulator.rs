@@ -549,7 +549,8 @@ impl Model for SwitchedManipulator {
             switches += 1;
             if switches > MAX_SWITCHES_PER_STEP {
                 return Err(format!(
-                    "more than {MAX_SWITCHES_PER_STEP} switching instants due at once; tau_a                      = {:?} is too small",
+                    "more than {MAX_SWITCHES_PER_STEP} switching instants due at once; tau_a \
+                     = {:?} is too small",
                     self.tau_a
                 ));
             }

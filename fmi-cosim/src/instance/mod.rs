@@ -10,6 +10,6 @@ mod steps;
 mod variables;
 
 pub use calls::Instance;
-pub use model_exchange::{DiscreteStates, Sampling};
+pub use model_exchange::DiscreteStates;
 pub use state::ModelInstance;
 pub use variables::CBoolean;

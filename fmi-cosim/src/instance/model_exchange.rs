@@ -14,30 +14,11 @@
 use super::state::ModelInstance;
 use crate::logging::Category;
 use crate::model::Model;
-use crate::sample_clock::SampleClock;
+use crate::sample_clock::{SampleClock, Sampling};
 use crate::standard::{Call, InterfaceType, Phase, Standard};
 use crate::status::Status;
 use crate::variables::{Causality, Variable};
-use serde::{Deserialize, Serialize};
 use std::fmt;
-
-/// The samples of a sampled-data model in Model Exchange.
-#[derive(Clone, Serialize, Deserialize)]
-#[serde(bound = "M: Model")]
-pub struct Sampling<M> {
-    clock: SampleClock,
-    /// The model as the last sample left it: its inputs, outputs and states then.
-    last: M,
-}
-
-impl<M: Model> Sampling<M> {
-    /// Why a decoded sampling could not have been made by this model, if it could not.
-    pub(crate) fn problem(&self) -> Option<String> {
-        self.clock
-            .problem()
-            .or_else(|| self.last.check_states().err())
-    }
-}
 
 /// Copies what the importer sets (inputs, tunable parameters) from `live` into `into`.
 fn copy_settable<M: Model>(live: &M, into: &mut M) {
@@ -127,6 +108,16 @@ impl<M: Model, S: Standard> ModelInstance<M, S> {
         });
     }
 
+    /// Every sample due by the instance's time (an importer late by more than a period owes
+    /// several), each the step over its period and the new outputs; whether one was.
+    fn samples(&mut self, function: &str) -> Result<bool, Status> {
+        let mut sampled = false;
+        while self.sample(function)? {
+            sampled = true;
+        }
+        Ok(sampled)
+    }
+
     /// The sample due at the instance's time, if one is: the step over the last period and
     /// the new outputs; otherwise nothing changes.
     fn sample(&mut self, function: &str) -> Result<bool, Status> {
@@ -179,14 +170,19 @@ impl<M: Model, S: Standard> ModelInstance<M, S> {
         function: &str,
     ) -> Result<DiscreteStates, Status> {
         self.check_model_exchange(Call::UpdateDiscreteStates, function)?;
-        let sampled = self.sample(function)?;
-        self.refresh_finite(function)?;
+        // a failed event ends the run, as a failed step does in co-simulation
+        let sampled = self
+            .samples(function)
+            .inspect_err(|_| self.phase = S::AFTER_FAILURE)?;
+        self.refresh_finite(function)
+            .inspect_err(|_| self.phase = S::AFTER_FAILURE)?;
         let time = self.time;
         let ModelInstance { model, log, .. } = self;
         let mut events = |message: fmt::Arguments| log.emit(Category::Events, Status::Ok, message);
         let values_changed = model
             .update_discrete_states(time, &mut events)
             .map_err(|why| {
+                self.phase = S::AFTER_FAILURE;
                 self.log.error(format_args!(
                     "{function}: the event at t = {time:?} failed: {why}"
                 ))
@@ -228,6 +224,10 @@ impl<M: Model, S: Standard> ModelInstance<M, S> {
     /// event, whose discrete states would then be wrong.
     pub(super) fn set_time_checked(&mut self, function: &str, time: f64) -> Result<(), Status> {
         self.check_model_exchange(Call::SetTime, function)?;
+        // FMI 2.0 lets a model without continuous states advance its time in Event Mode
+        if self.phase == Phase::EventMode && !M::CONTINUOUS_STATES.is_empty() {
+            return Err(self.illegal_call(function));
+        }
         if !time.is_finite() {
             return Err(self.log.error(format_args!(
                 "{function}: time = {time:?} is not finite; the FMU keeps t = {:?}",
@@ -291,6 +291,7 @@ impl<M: Model, S: Standard> ModelInstance<M, S> {
             *value = self.model.real_value(variable);
         }
         if let Some((i, value)) = derivatives.iter().enumerate().find(|(_, d)| !d.is_finite()) {
+            self.phase = S::AFTER_FAILURE;
             return Err(self.log.error(format_args!(
                 "{function}: the derivative of {} = {value:?} at t = {:?} is not finite; \
                  check the states, inputs and parameters",

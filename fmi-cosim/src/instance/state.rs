@@ -2,10 +2,10 @@
 //! its log, with what every call needs of them (the state check, the outputs brought up to
 //! date, the experiment's times, the FMU state's snapshot).
 
-use super::model_exchange::Sampling;
 use crate::fmu_state::{FmuState, Snapshot};
 use crate::logging::{Category, InstanceLog, LogSink};
 use crate::model::{model_with_start_values, Model};
+use crate::sample_clock::Sampling;
 use crate::standard::{Call, InterfaceType, Phase, Standard};
 use crate::status::Status;
 use crate::variables::Variable;
@@ -202,7 +202,8 @@ impl<M: Model, S: Standard> ModelInstance<M, S> {
             return Ok(());
         }
         Err(self.log.error(format_args!(
-            "{function}: the FMU state was taken by a {} instance and this one is {}; a              state is restored only into the interface that took it",
+            "{function}: the FMU state was taken by a {} instance and this one is {}; a \
+             state is restored only into the interface that took it",
             snapshot.interface.name(),
             self.interface.name()
         )))

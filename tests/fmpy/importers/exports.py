@@ -1,8 +1,8 @@
-"""The functions every binary exports: FMI 2.0 co-simulation's and all of FMI 3.0's (the
-functions of Model Exchange, Scheduled Execution, clocks and events too, which importers
-bind and which refuse with a reason), and nothing else."""
+"""The functions every binary exports: FMI 2.0's, co-simulation and Model Exchange, and all
+of FMI 3.0's (the functions of Scheduled Execution, clocks and co-simulation's Event Mode
+too, which importers bind and which refuse with a reason), and nothing else."""
 
-FMI2_CO_SIMULATION_FUNCTIONS = sorted(
+FMI2_FUNCTIONS = sorted(
     """fmi2GetTypesPlatform fmi2GetVersion fmi2SetDebugLogging fmi2Instantiate fmi2FreeInstance
     fmi2SetupExperiment fmi2EnterInitializationMode fmi2ExitInitializationMode fmi2Terminate
     fmi2Reset fmi2GetReal fmi2GetInteger fmi2GetBoolean fmi2GetString fmi2SetReal
@@ -10,7 +10,10 @@ FMI2_CO_SIMULATION_FUNCTIONS = sorted(
     fmi2FreeFMUstate fmi2SerializedFMUstateSize fmi2SerializeFMUstate fmi2DeSerializeFMUstate
     fmi2GetDirectionalDerivative fmi2SetRealInputDerivatives fmi2GetRealOutputDerivatives
     fmi2DoStep fmi2CancelStep fmi2GetStatus fmi2GetRealStatus fmi2GetIntegerStatus
-    fmi2GetBooleanStatus fmi2GetStringStatus""".split()
+    fmi2GetBooleanStatus fmi2GetStringStatus fmi2EnterEventMode fmi2NewDiscreteStates
+    fmi2EnterContinuousTimeMode fmi2CompletedIntegratorStep fmi2SetTime fmi2SetContinuousStates
+    fmi2GetDerivatives fmi2GetEventIndicators fmi2GetContinuousStates
+    fmi2GetNominalsOfContinuousStates""".split()
 )
 
 # the function types of the FMI 3.0 header, fmi3FunctionTypes.h
@@ -38,4 +41,4 @@ FMI3_FUNCTIONS = sorted(
     fmi3UpdateDiscreteStates""".split()
 )
 
-EXPORTED_FUNCTIONS = sorted(FMI2_CO_SIMULATION_FUNCTIONS + FMI3_FUNCTIONS)
+EXPORTED_FUNCTIONS = sorted(FMI2_FUNCTIONS + FMI3_FUNCTIONS)

@@ -64,8 +64,11 @@ def test_the_ssd_carries_omsimulator_fixed_step_master():
 
 def test_the_lua_script_has_one_connection_per_connection_of_the_loop():
     script = omsimulator.lua_script(ROOT)
-    added = re.findall(r'call\("oms_addConnection", "ClosedLoop\.ClosedLoop\.(\w+)\.(\w+)", '
-                       r'"ClosedLoop\.ClosedLoop\.(\w+)\.(\w+)"\)', script)
+    added = re.findall(
+        r'call\("oms_addConnection", "ClosedLoop\.ClosedLoop\.(\w+)\.(\w+)", '
+        r'"ClosedLoop\.ClosedLoop\.(\w+)\.(\w+)"\)',
+        script,
+    )
     assert [tuple(a) for a in added] == list(topology.CONNECTIONS)
 
 
@@ -96,17 +99,39 @@ def test_omsimulator_runs_the_fmi3_closed_loop_exactly_as_the_fmi2_one():
 # the physical plant of eq. (1) over four random modes, set through OMSimulator's API with
 # the Integer twin of plant_model (the Enumeration itself works too, but this is the route
 # for tools that cannot set one)
-PHYSICAL_FOUR_MODES = {"plant.plant_model_code": 2, "plant.n_modes": 4, "controller.n_modes": 4,
-                       "plant.switching_law_code": 2}
+PHYSICAL_FOUR_MODES = {
+    "plant.plant_model_code": 2,
+    "plant.n_modes": 4,
+    "controller.n_modes": 4,
+    "plant.switching_law_code": 2,
+}
 
 
 def test_omsimulator_runs_the_physical_plant_over_four_random_modes_as_the_master_does():
     if not (TOOL / "bin" / "OMSimulator").is_file():
         pytest.fail(f"OMSimulator is not at {TOOL}: it is expected prebuilt in ../shared/tools/omsimulator")
     run = omsimulator.run_closed_loop_fmu(folder=TOOL, parameters=PHYSICAL_FOUR_MODES)
-    plant = {name.removeprefix("plant."): value for name, value in PHYSICAL_FOUR_MODES.items()
-             if name.startswith("plant.")}
+    plant = {
+        name.removeprefix("plant."): value for name, value in PHYSICAL_FOUR_MODES.items() if name.startswith("plant.")
+    }
     reference = master.run(plant, {"n_modes": 4})
     assert set(np.unique(reference["sigma"])) == {1, 2, 3, 4}, "the run visits every mode"
     assert np.max(np.abs(run.theta - reference["theta"])) < 1e-10
     assert [line for line in run.lines if not line.startswith("info:")] == []
+
+
+def test_omsimulator_runs_the_closed_loop_as_model_exchange_under_cvode():
+    # ClosedLoop.fmu in a strongly coupled system, CVode at 1e-12: measured 3.4e-10 rad
+    run = omsimulator.run_model_exchange(with_controller=False)
+    assert [line for line in run.lines if line.startswith(("error", "warning"))] == []
+    assert np.max(np.abs(run.theta - runs.theta())) <= 1e-8
+
+
+def test_omsimulator_runs_the_plant_as_model_exchange_beside_the_co_simulation_controller():
+    # the plant in a strongly coupled system under CVode, the controller in the root: 1.1e-3
+    # rad from the Gauss-Seidel master, which hands the controller the mode a switch enters
+    # at once; through the sc system's connector sigma reaches it a step later (the result
+    # file shows the controller's sigma turn 2 at t = 2.001, not 2.0)
+    run = omsimulator.run_model_exchange(with_controller=True)
+    assert [line for line in run.lines if line.startswith(("error", "warning"))] == []
+    assert np.max(np.abs(run.theta - runs.theta())) <= 2e-3

@@ -139,7 +139,12 @@ def _omsimulator(arguments: list[str], work: Path, folder: Path) -> tuple[list[s
     began = clock.perf_counter()
     process = subprocess.run(
         [str(executable(folder)), *arguments],
-        cwd=work, env=environment, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=300,
+        cwd=work,
+        env=environment,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.STDOUT,
+        text=True,
+        timeout=300,
     )
     seconds = clock.perf_counter() - began
     lines = process.stdout.splitlines()
@@ -185,16 +190,20 @@ def run_lua(step: float = STEP, stop: float = 20.0, folder: Path = OMSIMULATOR) 
     return _run_script(lua_script, step, stop, folder, THETA)
 
 
-def run_closed_loop_fmu(step: float = STEP, stop: float = 20.0, folder: Path = OMSIMULATOR,
-                        fmi: int = 2, parameters: dict[str, object] | None = None) -> Run:
+def run_closed_loop_fmu(
+    step: float = STEP,
+    stop: float = 20.0,
+    folder: Path = OMSIMULATOR,
+    fmi: int = 2,
+    parameters: dict[str, object] | None = None,
+) -> Run:
     """ClosedLoop.fmu of FMI `fmi` alone, as the one submodel `loop`, through the same API
     calls, with `parameters` of ClosedLoop.fmu by its own names (`plant.n_modes`)."""
     fmu = archive("ClosedLoop", fmi)
     prefixed = {f"loop.{name}": value for name, value in (parameters or {}).items()}
 
     def script(work, result_file, step, stop):
-        return lua_script(work, result_file, step, stop, components={"loop": fmu}, connections=(),
-                          parameters=prefixed)
+        return lua_script(work, result_file, step, stop, components={"loop": fmu}, connections=(), parameters=prefixed)
 
     return _run_script(script, step, stop, folder, f"{SYSTEM}.loop.plant.theta")
 
@@ -207,3 +216,89 @@ def _run_script(script, step: float, stop: float, folder: Path, column: str) -> 
         lines, seconds = _omsimulator([str(path)], work, folder)
         theta = read_theta(work / "theta.csv", step, stop, column)
     return Run(theta, lines, seconds)
+
+
+def model_exchange_script(work: Path, result_file: str, stop: float, with_controller: bool) -> str:
+    """Model Exchange in OMSimulator: an FMU of that interface goes in a strongly coupled
+    system (oms_system_sc, here with CVode at 1e-12) inside the weakly coupled root. Either
+    ClosedLoop.fmu alone in it, or the plant in it and the co-simulation controller in the
+    root beside it, connected through the sc system's connectors. OMSimulator starts an
+    Integer connector at 0, which the controller refuses as a mode, so `sigma`'s starts at
+    the plant's first mode."""
+
+    def call(function: str, *arguments) -> str:
+        return f"call({_lua_value(function)}, {', '.join(_lua_value(a) for a in arguments)})"
+
+    sc = f"{SYSTEM}.sc"
+    if with_controller:
+        parts = [
+            call("oms_addSubModel", f"{sc}.plant", archive("SwitchedManipulator")),
+            call("oms_addSubModel", f"{SYSTEM}.controller", archive("SmcDoController")),
+        ]
+        signals = {"theta": "real", "omega": "real", "sigma": "integer"}
+        for name, kind in signals.items():
+            parts += [
+                call(
+                    "oms_addConnector", f"{sc}.{name}", _Name("oms_causality_output"), _Name(f"oms_signal_type_{kind}")
+                ),
+                call("oms_addConnection", f"{sc}.plant.{name}", f"{sc}.{name}"),
+                call("oms_addConnection", f"{sc}.{name}", f"{SYSTEM}.controller.{name}"),
+            ]
+        parts += [
+            call("oms_addConnector", f"{sc}.u", _Name("oms_causality_input"), _Name("oms_signal_type_real")),
+            call("oms_addConnection", f"{SYSTEM}.controller.u", f"{sc}.u"),
+            call("oms_addConnection", f"{sc}.u", f"{sc}.plant.u"),
+        ]
+        starts = [call("oms_setInteger", f"{sc}.sigma", 1)]
+    else:
+        parts = [call("oms_addSubModel", f"{sc}.loop", archive("ClosedLoop"))]
+        starts = []
+    calls = [
+        call("oms_setTempDirectory", work / "temp"),
+        call("oms_setWorkingDirectory", work),
+        call("oms_newModel", MODEL),
+        call("oms_addSystem", SYSTEM, _Name("oms_system_wc")),
+        call("oms_addSystem", sc, _Name("oms_system_sc")),
+        *parts,
+        call("oms_setSolver", sc, _Name("oms_solver_sc_cvode")),
+        call("oms_setTolerance", sc, 1e-12),
+        call("oms_setFixedStepSize", SYSTEM, STEP),
+        call("oms_setStartTime", MODEL, 0.0),
+        call("oms_setStopTime", MODEL, stop),
+        call("oms_setLoggingInterval", MODEL, STEP),
+        call("oms_setResultFile", MODEL, result_file, 1),
+        call("oms_instantiate", MODEL),
+        *starts,
+        call("oms_initialize", MODEL),
+        call("oms_simulate", MODEL),
+        call("oms_terminate", MODEL),
+        call("oms_delete", MODEL),
+    ]
+    return (
+        "local function call(name, ...)\n"
+        "  local status = _G[name](...)\n"
+        "  if status ~= oms_status_ok then\n"
+        '    error(name .. " returned status " .. tostring(status))\n'
+        "  end\n"
+        "end\n\n" + "\n".join(calls) + "\n"
+    )
+
+
+def run_model_exchange(with_controller: bool, stop: float = 20.0, folder: Path = OMSIMULATOR) -> Run:
+    """model_exchange_script by `OMSimulator script.lua`; theta at every millisecond (the
+    last row where an event repeats an instant)."""
+    column = f"{SYSTEM}.sc.plant.theta" if with_controller else f"{SYSTEM}.sc.loop.plant.theta"
+    with tempfile.TemporaryDirectory(prefix="omsimulator-") as work:
+        work = Path(work)
+        path = work / "model_exchange.lua"
+        path.write_text(model_exchange_script(work, "theta.csv", stop, with_controller))
+        lines, seconds = _omsimulator([str(path)], work, folder)
+        with open(work / "theta.csv") as csv:
+            header = [name.strip().strip('"') for name in csv.readline().split(",")]
+        data = np.loadtxt(work / "theta.csv", delimiter=",", skiprows=1, usecols=(0, header.index(column)), ndmin=2)
+    last = {}
+    for i, t in enumerate(data[:, 0]):
+        if abs(t / STEP - round(t / STEP)) < 1e-6:
+            last[round(t / STEP)] = i
+    steps = int(round(stop / STEP))
+    return Run(data[[last[k] for k in range(steps + 1)], 1], lines, seconds)

@@ -198,7 +198,7 @@ fn shared_rows(standard: Standard) -> Vec<Row> {
         (
             "SetTime",
             |i, _| i.set_time(0.0),
-            &[EventMode, ContinuousTimeMode],
+            &[ContinuousTimeMode],
             ILLEGAL,
         ),
         (
@@ -221,7 +221,12 @@ fn fmi2_rows() -> Vec<Row> {
         (
             "fmi2GetDerivatives",
             |i, _| i.array(Array::Derivatives).0,
-            &[EventMode, ContinuousTimeMode, Terminated],
+            &[
+                InitializationMode,
+                EventMode,
+                ContinuousTimeMode,
+                Terminated,
+            ],
             ILLEGAL,
         ),
         (
@@ -249,7 +254,7 @@ fn fmi2_rows() -> Vec<Row> {
         (
             "fmi2GetNominalsOfContinuousStates",
             |i, _| i.array(Array::Nominals).0,
-            &[Instantiated, EventMode, ContinuousTimeMode, Terminated],
+            &STATES,
             ILLEGAL,
         ),
     ]
@@ -336,7 +341,13 @@ pub fn model_exchange_in_every_state(subject: &Subject, cases: &mut Cases, stand
         for state in STATES {
             for (function, call, allowed, needle) in &table {
                 let instance = instance_in(host, model, state, standard);
-                let expected = if allowed.contains(&state) { OK } else { ERROR };
+                // FMI 2.0 also in Event Mode, for a model without continuous states
+                let allowed = allowed.contains(&state)
+                    || (*function == "SetTime"
+                        && standard == Standard::Fmi2
+                        && state == EventMode
+                        && model.continuous_states() == 0);
+                let expected = if allowed { OK } else { ERROR };
                 let label = format!(
                     "{} {function} in Model Exchange's {state:?}",
                     model.identifier
