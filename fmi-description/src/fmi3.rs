@@ -1,4 +1,4 @@
-//! The FMI 3.0 co-simulation description of a model, derived from its FMI 2.0 one.
+//! The FMI 3.0 description of a model, derived from its FMI 2.0 one.
 //!
 //! - The root keeps its attributes, with `fmiVersion="3.0"` and `instantiationToken` for
 //!   `guid`; `numberOfEventIndicators` has no FMI 3.0 counterpart.
@@ -21,7 +21,10 @@
 //!   `dependencies`) are the same variables, written as value references. An absent
 //!   `dependencies` (depends on every known) stays absent, an empty one stays empty.
 //!
-//! What the parser does not know (model exchange, source files, vendor annotations, String
+//! `ModelExchange` keeps its flags under their FMI 3.0 names (`completedIntegratorStepNotNeeded`
+//! becomes its opposite, `needsCompletedIntegratorStep`).
+//!
+//! What the parser does not know (source files, vendor annotations, String
 //! variables, an attribute outside its subset) is refused there, so that the FMI 3.0 archive
 //! never silently describes less than the FMI 2.0 one.
 
@@ -30,7 +33,7 @@ use crate::model::{Attributes, Description, FmiVersion, Kind, SimpleType};
 const ORIGIN: &str = "Derived by fmu-package from the FMI 2.0 description of this model: edit \
                       that one, not this.";
 
-/// The FMI 3.0 co-simulation `modelDescription.xml` of the model that `fmi2_xml` describes,
+/// The FMI 3.0 `modelDescription.xml` of the model that `fmi2_xml` describes,
 /// with its instantiation token filled in (see [`crate::instantiation_token`]). The same input
 /// gives the same bytes.
 pub fn fmi3_description(fmi2_xml: &str) -> Result<String, String> {
