@@ -2,13 +2,13 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="SwitchedManipulator"
-  guid="{f2824a18-88f6-b8e1-3ceb-9c06af5c32bd}"
+  guid="{513bda0d-7359-4000-4796-49b2ae08dcd8}"
   description="Single-link robot joint as a switched plant of 1 to 8 modes, mode i chosen by a switching signal sigma(t): the lumped theta'' = -b_i theta' + a_i u - f_i(t) of eq. (3), or the manipulator of eq. (1)"
   author="smc-fmu contributors"
   version="0.1.0"
   generationTool="smc-fmu fmu-package"
   variableNamingConvention="flat"
-  numberOfEventIndicators="0">
+  numberOfEventIndicators="1">
 
   <ModelExchange
     modelIdentifier="SwitchedManipulator"
@@ -56,6 +56,12 @@
         <Item name="periodic" value="1" description="Cycle through the modes 1, 2, ..., n_modes, one every tau_D seconds"/>
         <Item name="random" value="2" description="Random switching with average dwell time tau_a and chatter bound N0, each switch to a mode drawn uniformly among the other ones, reproducible from seed"/>
         <Item name="external" value="3" description="The mode is the input mode_in, held over each communication step"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="FrictionModel" description="How the physical model's Coulomb friction acts at rest">
+      <Enumeration>
+        <Item name="smooth" value="1" description="F_c tanh(theta'/v_s): smooth through rest, where the joint creeps under a torque below F_c"/>
+        <Item name="stick_slip" value="2" description="F_c sgn(theta') while sliding; stuck at theta' = 0 while the torque to hold stays within the static friction F_s_i, with breakaway and sticking as state events"/>
       </Enumeration>
     </SimpleType>
     <SimpleType name="PlantModel" description="Which equations the modes follow">
@@ -597,6 +603,46 @@
     <ScalarVariable name="der(omega)" valueReference="129" causality="local" variability="continuous" initial="calculated" description="theta'' of the active mode under the torque u (Model Exchange's derivative of the state omega)">
       <Real unit="rad/s2" derivative="5"/>
     </ScalarVariable>
+    <!-- index 131 -->
+    <ScalarVariable name="friction_model" valueReference="130" causality="parameter" variability="fixed" initial="exact" description="The physical model's friction: smooth (F_c tanh(theta'/v_s), the default) or stick_slip (static friction F_s_i at rest); the lumped model has none">
+      <Enumeration declaredType="FrictionModel" start="1"/>
+    </ScalarVariable>
+    <!-- index 132 -->
+    <ScalarVariable name="F_s1" valueReference="131" causality="parameter" variability="fixed" initial="exact" description="Static friction F_s of mode 1: the largest torque friction holds at rest (F_s >= F_c; stick_slip only)">
+      <Real unit="N.m" min="0" start="0.15"/>
+    </ScalarVariable>
+    <!-- index 133 -->
+    <ScalarVariable name="F_s2" valueReference="132" causality="parameter" variability="fixed" initial="exact" description="Static friction F_s of mode 2: the largest torque friction holds at rest (F_s >= F_c; stick_slip only)">
+      <Real unit="N.m" min="0" start="0.15"/>
+    </ScalarVariable>
+    <!-- index 134 -->
+    <ScalarVariable name="F_s3" valueReference="133" causality="parameter" variability="fixed" initial="exact" description="Static friction F_s of mode 3: the largest torque friction holds at rest (F_s >= F_c; stick_slip only)">
+      <Real unit="N.m" min="0" start="0.15"/>
+    </ScalarVariable>
+    <!-- index 135 -->
+    <ScalarVariable name="F_s4" valueReference="134" causality="parameter" variability="fixed" initial="exact" description="Static friction F_s of mode 4: the largest torque friction holds at rest (F_s >= F_c; stick_slip only)">
+      <Real unit="N.m" min="0" start="0.15"/>
+    </ScalarVariable>
+    <!-- index 136 -->
+    <ScalarVariable name="F_s5" valueReference="135" causality="parameter" variability="fixed" initial="exact" description="Static friction F_s of mode 5: the largest torque friction holds at rest (F_s >= F_c; stick_slip only)">
+      <Real unit="N.m" min="0" start="0.15"/>
+    </ScalarVariable>
+    <!-- index 137 -->
+    <ScalarVariable name="F_s6" valueReference="136" causality="parameter" variability="fixed" initial="exact" description="Static friction F_s of mode 6: the largest torque friction holds at rest (F_s >= F_c; stick_slip only)">
+      <Real unit="N.m" min="0" start="0.15"/>
+    </ScalarVariable>
+    <!-- index 138 -->
+    <ScalarVariable name="F_s7" valueReference="137" causality="parameter" variability="fixed" initial="exact" description="Static friction F_s of mode 7: the largest torque friction holds at rest (F_s >= F_c; stick_slip only)">
+      <Real unit="N.m" min="0" start="0.15"/>
+    </ScalarVariable>
+    <!-- index 139 -->
+    <ScalarVariable name="F_s8" valueReference="138" causality="parameter" variability="fixed" initial="exact" description="Static friction F_s of mode 8: the largest torque friction holds at rest (F_s >= F_c; stick_slip only)">
+      <Real unit="N.m" min="0" start="0.15"/>
+    </ScalarVariable>
+    <!-- index 140 -->
+    <ScalarVariable name="event_indicator_friction" valueReference="139" causality="local" variability="continuous" initial="calculated" description="Model Exchange's event indicator: theta' s while sliding in direction s (0 at a stop), F_s_i - |tau| while stuck (0 at breakaway), 1 when there is no stick-slip friction">
+      <Real unit="1"/>
+    </ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>
@@ -614,9 +660,9 @@
       <Unknown index="4" dependencies="17"/>
       <Unknown index="5" dependencies="18"/>
       <Unknown index="6" dependencies="3 19 20 25"/>
-      <Unknown index="7" dependencies="2 3 12 13 14 15 16 17 18 19 20 25 27 40 41 42 43 44 45 46 47 48 49 50 51 52 53 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128"/>
+      <Unknown index="7" dependencies="2 3 12 13 14 15 16 17 18 19 20 25 27 40 41 42 43 44 45 46 47 48 49 50 51 52 53 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 131 132 133 134 135 136 137 138 139"/>
       <Unknown index="129" dependencies="18"/>
-      <Unknown index="130" dependencies="2 3 8 9 10 11 12 13 14 15 16 17 18 19 20 25 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128"/>
+      <Unknown index="130" dependencies="2 3 8 9 10 11 12 13 14 15 16 17 18 19 20 25 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 131 132 133 134 135 136 137 138 139"/>
     </InitialUnknowns>
   </ModelStructure>
 

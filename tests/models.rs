@@ -569,6 +569,19 @@ fn dependency_bases(model: &Model) -> Vec<Vec<(&'static str, f64)>> {
                     ("theta_start", 0.4),
                     ("omega_start", 0.003),
                 ]);
+                // stick-slip at rest: the static friction decides whether it holds
+                if plant_model == 2.0 {
+                    bases.push(vec![
+                        ("u", 0.7),
+                        ("n_modes", 8.0),
+                        ("switching_law", 3.0),
+                        ("mode_in", mode),
+                        ("plant_model", 2.0),
+                        ("friction_model", 2.0),
+                        ("theta_start", 0.4),
+                        ("omega_start", 0.0),
+                    ]);
+                }
             }
             bases
         }

@@ -24,7 +24,8 @@ pub trait Interface: 'static {
     const CONTINUOUS_STATES: &'static [Self::Real];
     /// The states' derivatives, in the same order.
     const DERIVATIVES: &'static [Self::Real];
-    const EVENT_INDICATORS: usize;
+    /// The event indicators, as the variables that hold them, in order.
+    const EVENT_INDICATORS: &'static [Self::Real];
     type Real: Variable<Value = f64>;
     type Integer: Variable<Value = i32>;
     type Boolean: Variable<Value = bool>;
@@ -82,13 +83,11 @@ pub trait Model: Interface + Default + Clone + Serialize + DeserializeOwned {
     /// Model Exchange: sets the continuous states (finite, and as many as declared).
     fn set_continuous_states(&mut self, _states: &[f64]) {}
 
-    /// The derivative variables (`Interface::DERIVATIVES`) at `time` under the inputs set
-    /// and the states in force. The outputs are current. The layer asks before each read,
-    /// so they need not be kept current otherwise.
-    fn update_derivatives(&mut self, _time: f64) {}
-
-    /// Model Exchange: the event indicators at `time`, whose sign changes are state events.
-    fn event_indicators(&mut self, _time: f64, _indicators: &mut [f64]) {}
+    /// Computes the derivative variables (`Interface::DERIVATIVES`) and the event indicator
+    /// variables (`Interface::EVENT_INDICATORS`, whose sign changes are state events) at
+    /// `time` under the inputs set and the states in force. The outputs are current. The
+    /// layer asks before each read, so they need not be kept current otherwise.
+    fn evaluate(&mut self, _time: f64) {}
 
     /// Model Exchange: the next time event after the last event handled, if one is due.
     fn next_time_event(&self) -> Option<f64> {

@@ -47,9 +47,10 @@ pub trait Variable: Copy + 'static {
     const OUTPUTS: &'static [Self];
     fn from_value_reference(vr: u32) -> Option<Self>;
     fn info(self) -> &'static VariableInfo<Self::Value>;
-    /// Whether it is a continuous state's derivative, computed only when read.
+    /// Whether it is computed only when read: a continuous state's derivative or an event
+    /// indicator (see [`Model::evaluate`](crate::Model::evaluate)).
     #[inline]
-    fn is_derivative(self) -> bool {
+    fn is_evaluated_on_read(self) -> bool {
         false
     }
 }

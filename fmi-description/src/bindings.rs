@@ -203,13 +203,13 @@ fn generate(description: &Description, token: &str) -> String {
         .map(|c| c.name.as_str())
         .collect();
     let (states, derivatives) = continuous_states(description);
-    let indicators: usize = description
-        .number_of_event_indicators
-        .as_deref()
-        .map_or(0, |n| {
-            n.parse()
-                .unwrap_or_else(|_| panic!("{model}: numberOfEventIndicators = {n:?}"))
-        });
+    let indicators: Vec<String> = description
+        .event_indicator_variables()
+        .unwrap_or_else(|why| panic!("{model}: {why}"))
+        .iter()
+        .map(|&i| format!("Real::{}", variant_name(&description.variables[i].name)))
+        .collect();
+    let indicators = indicators.join(", ");
     let _ = write!(
         code,
         "impl fmi_cosim::Interface for super::{model} {{\n    \
@@ -221,7 +221,7 @@ fn generate(description: &Description, token: &str) -> String {
          const MODEL_EXCHANGE: bool = {model_exchange};\n    \
          const CONTINUOUS_STATES: &'static [Real] = &[{states}];\n    \
          const DERIVATIVES: &'static [Real] = &[{derivatives}];\n    \
-         const EVENT_INDICATORS: usize = {indicators};\n    \
+         const EVENT_INDICATORS: &'static [Real] = &[{indicators}];\n    \
          type Real = Real;\n    type Integer = Integer;\n    type Boolean = Boolean;\n}}\n",
         guid = description.token,
         time = time.value_reference,
@@ -602,16 +602,23 @@ fn emit_enum(
         "    const OUTPUTS: &'static [Self] = &[{}];",
         outputs.join(", ")
     );
+    // derivatives and event indicators
+    let indicators = description.event_indicator_variables().unwrap_or_default();
     let derivatives: Vec<String> = variables
         .iter()
-        .filter(|v| v.derivative.is_some())
+        .filter(|v| {
+            v.derivative.is_some()
+                || description
+                    .position(&v.name)
+                    .is_some_and(|i| indicators.contains(&i))
+        })
         .map(|v| format!("{type_name}::{}", variant_name(&v.name)))
         .collect();
     if !derivatives.is_empty() {
         let _ = writeln!(code, "    #[inline]");
         let _ = writeln!(
             code,
-            "    fn is_derivative(self) -> bool {{ matches!(self, {}) }}",
+            "    fn is_evaluated_on_read(self) -> bool {{ matches!(self, {}) }}",
             derivatives.join(" | ")
         );
     }

@@ -1,7 +1,8 @@
 //! The FMI 3.0 description of a model, derived from its FMI 2.0 one.
 //!
 //! - The root keeps its attributes, with `fmiVersion="3.0"` and `instantiationToken` for
-//!   `guid`; `numberOfEventIndicators` has no FMI 3.0 counterpart.
+//!   `guid`; `numberOfEventIndicators` becomes one `EventIndicator` per indicator in
+//!   `ModelStructure`, naming its variable (see `Description::event_indicator_variables`).
 //! - `CoSimulation` states every FMI 3.0 capability: those FMI 2.0 has under their FMI 3.0
 //!   names, and `false` for the ones FMI 3.0 adds (adjoint derivatives, event mode, early
 //!   return, intermediate update). `canInterpolateInputs`, `canRunAsynchronuously` and
@@ -53,6 +54,7 @@ pub fn fmi3_description(fmi2_xml: &str) -> Result<String, String> {
 
 /// The FMI 3.0 description of the same interface, its token left blank.
 fn derived(mut description: Description) -> Result<Description, String> {
+    description.event_indicators = description.event_indicator_variables()?;
     description.fmi_version = FmiVersion::Fmi3;
     description.token = String::new();
     description.number_of_event_indicators = None;

@@ -52,6 +52,9 @@ pub struct Description {
     pub outputs: Vec<Unknown>,
     pub derivatives: Vec<Unknown>,
     pub initial_unknowns: Vec<Unknown>,
+    /// FMI 3.0's `EventIndicator`s, as the positions of their variables. FMI 2.0 has only
+    /// their number (see [`Description::event_indicator_variables`]).
+    pub event_indicators: Vec<usize>,
 }
 
 impl Description {
@@ -103,6 +106,38 @@ impl Description {
             Some(simple) if variable.kind == Kind::Enumeration => &simple.items,
             _ => &[],
         }
+    }
+
+    /// The variables of the event indicators, in order. FMI 3.0 names them in its
+    /// `ModelStructure`; an FMI 2.0 description, which gives only `numberOfEventIndicators`,
+    /// names them by this project's convention: its local Real variables whose names begin
+    /// with `event_indicator`, as many as it declares.
+    pub fn event_indicator_variables(&self) -> Result<Vec<usize>, String> {
+        if self.fmi_version == FmiVersion::Fmi3 {
+            return Ok(self.event_indicators.clone());
+        }
+        let named: Vec<usize> = (0..self.variables.len())
+            .filter(|&i| {
+                let v = &self.variables[i];
+                v.name.starts_with("event_indicator")
+                    && v.causality == Causality::Local
+                    && v.kind == Kind::Real
+            })
+            .collect();
+        let declared: usize = self
+            .number_of_event_indicators
+            .as_deref()
+            .unwrap_or("0")
+            .parse()
+            .map_err(|_| "numberOfEventIndicators is not a count".to_owned())?;
+        if named.len() != declared {
+            return Err(format!(
+                "numberOfEventIndicators = {declared}, but {} local Real variables are named \
+                 event_indicator...",
+                named.len()
+            ));
+        }
+        Ok(named)
     }
 
     /// The variable of the independent variable, time.

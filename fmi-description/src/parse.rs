@@ -66,6 +66,7 @@ pub fn parse(xml: &str) -> Result<Description, String> {
         outputs: Vec::new(),
         derivatives: Vec::new(),
         initial_unknowns: Vec::new(),
+        event_indicators: Vec::new(),
     };
     let mut co_simulation = None;
     let mut structure = None;
@@ -675,6 +676,7 @@ fn read_structure(description: &mut Description, structure: Node) -> Result<(), 
                     "Output" => "Outputs",
                     "ContinuousStateDerivative" => "Derivatives",
                     "InitialUnknown" => "InitialUnknowns",
+                    "EventIndicator" => "EventIndicators",
                     other => return Err(format!("ModelStructure/{other} is not supported")),
                 };
                 vec![(node, list)]
@@ -710,6 +712,7 @@ fn read_structure(description: &mut Description, structure: Node) -> Result<(), 
             match list {
                 "Outputs" => description.outputs.push(entry),
                 "Derivatives" => description.derivatives.push(entry),
+                "EventIndicators" => description.event_indicators.push(entry.variable),
                 _ => description.initial_unknowns.push(entry),
             }
         }

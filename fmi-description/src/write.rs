@@ -383,6 +383,14 @@ fn write_structure(xml: &mut String, d: &Description) {
             let _ = writeln!(xml, "    </{fmi2_list}>");
         }
     }
+    // FMI 2.0 counts them in the root's numberOfEventIndicators
+    if d.fmi_version == FmiVersion::Fmi3 {
+        for &indicator in &d.event_indicators {
+            xml.push_str("    <EventIndicator");
+            attribute(xml, "valueReference", &reference(d, indicator));
+            xml.push_str("/>\n");
+        }
+    }
     xml.push_str("  </ModelStructure>\n\n");
 }
 

@@ -311,6 +311,7 @@ impl<'a> Composer<'a> {
             outputs: unknowns(false)?,
             derivatives,
             initial_unknowns,
+            event_indicators: Vec::new(),
         })
     }
 

@@ -148,8 +148,8 @@ impl Model for ClosedLoop {
         self.parts.plant.set_continuous_states(states);
     }
 
-    fn update_derivatives(&mut self, time: f64) {
-        self.parts.plant.update_derivatives(time);
+    fn evaluate(&mut self, time: f64) {
+        self.parts.plant.evaluate(time);
     }
 
     fn start_model_exchange(&mut self, start_time: f64) {

@@ -3,6 +3,7 @@
 use super::checks::require;
 use crate::core::manipulator::{Link, PhysicalMode, Tolerances};
 use crate::core::plant::{Disturbance, JointState, ModeDynamics};
+use crate::core::stick_slip::{FrictionPhase, StickSlipMode, Transition};
 use crate::core::switching::{Mode, ModeCount, SwitchingLaw, SwitchingSignal, MAX_MODES};
 use crate::core::time::same_instant_tolerance;
 use fmi_cosim::Model;
@@ -37,6 +38,7 @@ struct ModeParameters {
     length: f64,
     viscous_friction: f64,
     coulomb_friction: f64,
+    static_friction: f64,
 }
 
 impl ModeParameters {
@@ -102,7 +104,11 @@ pub struct SwitchedManipulator {
     atol: f64,
     theta_derivative: f64,
     omega_derivative: f64,
+    friction_model: i32,
+    friction_indicator: f64,
     joint: JointState,
+    /// Stick-slip friction's phase; unused by the other models.
+    friction_phase: FrictionPhase,
     signal: SwitchingSignal,
 }
 
@@ -112,10 +118,12 @@ fn mode(number: i32) -> Mode {
     Mode::from_number(number).unwrap_or(Mode::FIRST)
 }
 
-/// What a mode integrates: eq. (3) in closed form, or eq. (1) with error control.
+/// What a mode integrates: eq. (3) in closed form, or eq. (1) with error control, its
+/// friction smooth or stick-slip.
 enum Dynamics {
     Lumped(ModeDynamics),
     Physical(PhysicalMode, Tolerances),
+    StickSlip(StickSlipMode, Tolerances),
 }
 
 impl SwitchedManipulator {
@@ -148,6 +156,11 @@ impl SwitchedManipulator {
         number == variables::PlantModel::Physical as i32
     }
 
+    /// `friction_model` is range-checked when set; only the physical model has friction.
+    fn stick_slip(&self) -> bool {
+        self.physical() && self.friction_model == variables::FrictionModel::StickSlip as i32
+    }
+
     fn dynamics(&self, mode: Mode) -> Dynamics {
         let p = self.parameters(mode);
         if self.physical() {
@@ -171,6 +184,13 @@ impl SwitchedManipulator {
                 relative: self.rtol,
                 absolute: self.atol,
             };
+            if self.stick_slip() {
+                let stick_slip = StickSlipMode {
+                    mode: physical,
+                    static_friction: p.static_friction,
+                };
+                return Dynamics::StickSlip(stick_slip, tolerances);
+            }
             Dynamics::Physical(physical, tolerances)
         } else {
             Dynamics::Lumped(ModeDynamics {
@@ -185,26 +205,34 @@ impl SwitchedManipulator {
         }
     }
 
-    /// The state after `duration` from `now` in `mode` with `u` held.
+    /// The state and friction phase after `duration` from `now` in `mode` with `u` held;
+    /// stick-slip's stops and breakaways go to `transitions`, timed from `now`.
     fn advance(
         &self,
         mode: Mode,
         joint: JointState,
+        phase: FrictionPhase,
         now: f64,
         duration: f64,
-    ) -> Result<JointState, String> {
+        transitions: &mut Vec<Transition>,
+    ) -> Result<(JointState, FrictionPhase), String> {
+        let failed = |why: String| {
+            format!(
+                "the integration of eq. (1) from t = {now:?} over {duration:?} failed: {why} \
+                 (x counts from t = {now:?}; a small v_s = {:?} makes the friction stiff near \
+                 rest, and tight rtol and atol take more steps)",
+                self.stiction_velocity
+            )
+        };
         match self.dynamics(mode) {
-            Dynamics::Lumped(lumped) => Ok(lumped.advance(joint, self.u, now, duration)),
+            Dynamics::Lumped(lumped) => Ok((lumped.advance(joint, self.u, now, duration), phase)),
             Dynamics::Physical(physical, tolerances) => physical
                 .advance(joint, self.u, duration, tolerances)
-                .map_err(|why| {
-                    format!(
-                        "the integration of eq. (1) from t = {now:?} over {duration:?} failed: \
-                         {why} (x counts from t = {now:?}; a small v_s = {:?} makes the \
-                         friction stiff near rest, and tight rtol and atol take more steps)",
-                        self.stiction_velocity
-                    )
-                }),
+                .map(|joint| (joint, phase))
+                .map_err(failed),
+            Dynamics::StickSlip(stick_slip, tolerances) => stick_slip
+                .advance(joint, phase, self.u, duration, tolerances, transitions)
+                .map_err(failed),
         }
     }
 
@@ -215,6 +243,9 @@ impl SwitchedManipulator {
             Dynamics::Physical(physical, _) => {
                 physical.acceleration(self.joint.theta, self.joint.omega, self.u)
             }
+            Dynamics::StickSlip(stick_slip, _) => {
+                stick_slip.acceleration(self.friction_phase, self.joint, self.u)
+            }
         }
     }
 
@@ -224,6 +255,9 @@ impl SwitchedManipulator {
             Dynamics::Lumped(lumped) => lumped.disturbance.at(time),
             Dynamics::Physical(physical, _) => {
                 physical.lumped_disturbance(self.joint.theta, self.joint.omega, self.u)
+            }
+            Dynamics::StickSlip(stick_slip, _) => {
+                stick_slip.lumped_disturbance(self.friction_phase, self.joint, self.u)
             }
         }
     }
@@ -380,6 +414,15 @@ impl Model for SwitchedManipulator {
             Atol => atol,
             DerTheta => theta_derivative,
             DerOmega => omega_derivative,
+            FS1 => mode1.static_friction,
+            FS2 => mode2.static_friction,
+            FS3 => mode3.static_friction,
+            FS4 => mode4.static_friction,
+            FS5 => mode5.static_friction,
+            FS6 => mode6.static_friction,
+            FS7 => mode7.static_friction,
+            FS8 => mode8.static_friction,
+            EventIndicatorFriction => friction_indicator,
         }
         Integer {
             ModeIn => mode_in,
@@ -392,6 +435,7 @@ impl Model for SwitchedManipulator {
             NModes => n_modes,
             PlantModel => plant_model,
             PlantModelCode => plant_model_code,
+            FrictionModel => friction_model,
         }
         Boolean {}
     }
@@ -410,6 +454,21 @@ impl Model for SwitchedManipulator {
                     parameters.a,
                     parameters.a > 0.0,
                     "the input gain must be > 0",
+                )?;
+            }
+        }
+        if self.stick_slip() {
+            for number in 1..=self.modes().get() as usize {
+                let p = self.parameters(mode(number as i32));
+                require(
+                    &format!("F_s{number}"),
+                    p.static_friction,
+                    p.static_friction >= p.coulomb_friction,
+                    &format!(
+                        "the static friction must be at least the Coulomb friction F_c{number} \
+                         = {:?}",
+                        p.coulomb_friction
+                    ),
                 )?;
             }
         }
@@ -492,6 +551,10 @@ impl Model for SwitchedManipulator {
             _ => mode(self.mode_start),
         };
         self.signal = SwitchingSignal::new(self.law(), self.modes(), first, start_time);
+        self.friction_phase = match self.dynamics(first) {
+            Dynamics::StickSlip(stick_slip, _) => stick_slip.phase_of(self.joint, self.u),
+            _ => FrictionPhase::default(),
+        };
     }
 
     fn update_outputs(&mut self, time: f64) {
@@ -515,9 +578,15 @@ impl Model for SwitchedManipulator {
         }
     }
 
-    fn update_derivatives(&mut self, time: f64) {
+    fn evaluate(&mut self, time: f64) {
         self.theta_derivative = self.joint.omega;
         self.omega_derivative = self.acceleration(self.signal.mode(), time);
+        self.friction_indicator = match self.dynamics(self.signal.mode()) {
+            Dynamics::StickSlip(stick_slip, _) => {
+                stick_slip.indicator(self.friction_phase, self.joint, self.u)
+            }
+            _ => 1.0,
+        };
     }
 
     /// The periodic and random laws' next switching instant; the external law's mode
@@ -556,8 +625,31 @@ impl Model for SwitchedManipulator {
             }
         }
         // under the external law an event is where mode_in may have changed the mode
-        let restart = switches > 0 || self.law() == SwitchingLaw::External;
+        let mut restart = switches > 0 || self.law() == SwitchingLaw::External;
         self.signal = signal;
+        if let Dynamics::StickSlip(stick_slip, _) = self.dynamics(self.signal.mode()) {
+            let phase = self.friction_phase;
+            let stopped = phase != FrictionPhase::Stuck
+                && stick_slip.indicator(phase, self.joint, self.u) <= 0.0;
+            if stopped {
+                // theta' reached 0 against the direction of sliding: it is 0 from here
+                self.joint.omega = 0.0;
+            }
+            let next = if stopped || phase == FrictionPhase::Stuck {
+                stick_slip.at_rest(self.joint.theta, self.u)
+            } else {
+                phase
+            };
+            if next != phase {
+                self.friction_phase = next;
+                restart = true;
+                let mut transitions = vec![Transition {
+                    after: 0.0,
+                    phase: next,
+                }];
+                log_transitions(&mut transitions, time, events);
+            }
+        }
         Ok(restart)
     }
 
@@ -576,12 +668,22 @@ impl Model for SwitchedManipulator {
         let tolerance = same_instant_tolerance(end, step);
         let mut signal = self.signal.clone();
         let mut joint = self.joint;
+        let mut phase = self.friction_phase;
         let mut now = time;
         let mut switches = 0;
+        let mut transitions = Vec::new();
         while signal.next_switch() <= end + tolerance {
             let at = signal.next_switch().max(now);
             let segment_end = if at < end - tolerance { at } else { end };
-            joint = self.advance(signal.mode(), joint, now, segment_end - now)?;
+            (joint, phase) = self.advance(
+                signal.mode(),
+                joint,
+                phase,
+                now,
+                segment_end - now,
+                &mut transitions,
+            )?;
+            log_transitions(&mut transitions, now, events);
             now = segment_end;
             signal.switch();
             events(format_args!(
@@ -598,7 +700,9 @@ impl Model for SwitchedManipulator {
             }
         }
         if now < end {
-            joint = self.advance(signal.mode(), joint, now, end - now)?;
+            (joint, phase) =
+                self.advance(signal.mode(), joint, phase, now, end - now, &mut transitions)?;
+            log_transitions(&mut transitions, now, events);
         }
         if !joint.is_finite() {
             return Err(format!(
@@ -607,8 +711,27 @@ impl Model for SwitchedManipulator {
             ));
         }
         self.joint = joint;
+        self.friction_phase = phase;
         self.signal = signal;
         Ok(())
+    }
+}
+
+/// Logs stick-slip's stops and breakaways of a segment that began at `start`.
+fn log_transitions(
+    transitions: &mut Vec<Transition>,
+    start: f64,
+    events: &mut dyn FnMut(fmt::Arguments),
+) {
+    for transition in transitions.drain(..) {
+        let at = start + transition.after;
+        match transition.phase {
+            FrictionPhase::Stuck => events(format_args!("stuck at t = {at:?}")),
+            FrictionPhase::Sliding { forwards } => events(format_args!(
+                "sliding {} from t = {at:?}",
+                if forwards { "forwards" } else { "backwards" }
+            )),
+        }
     }
 }
 

@@ -490,7 +490,7 @@ impl<M: Model, S: Standard> Instance for ModelInstance<M, S> {
     }
 
     fn number_of_event_indicators(&self) -> usize {
-        M::EVENT_INDICATORS
+        M::EVENT_INDICATORS.len()
     }
 
     fn check_call(&mut self, function: &'static str, call: Call) -> Result<(), Status> {

@@ -286,7 +286,7 @@ impl<M: Model, S: Standard> ModelInstance<M, S> {
             "continuous states",
         )?;
         self.refresh_finite(function)?;
-        self.model.update_derivatives(self.time);
+        self.model.evaluate(self.time);
         for (value, &variable) in derivatives.iter_mut().zip(M::DERIVATIVES) {
             *value = self.model.real_value(variable);
         }
@@ -312,11 +312,14 @@ impl<M: Model, S: Standard> ModelInstance<M, S> {
             function,
             S::EVENT_INDICATOR_COUNT,
             indicators.len(),
-            M::EVENT_INDICATORS,
+            M::EVENT_INDICATORS.len(),
             "event indicators",
         )?;
         self.refresh_finite(function)?;
-        self.model.event_indicators(self.time, indicators);
+        self.model.evaluate(self.time);
+        for (value, &variable) in indicators.iter_mut().zip(M::EVENT_INDICATORS) {
+            *value = self.model.real_value(variable);
+        }
         Ok(())
     }
 

@@ -121,25 +121,27 @@ impl<M: Model, S: Standard> ModelInstance<M, S> {
         vrs: &[u32],
         values: &mut [f64],
     ) -> Result<(), Status> {
-        // the variables first: time is read far less often than the outputs; a derivative,
-        // kept current only when read, is computed once the reads found one
-        let derivative_read = std::cell::Cell::new(false);
+        // the variables first: time is read far less often than the outputs; a derivative or
+        // an event indicator, kept current only when read, is computed once the reads found one
+        let evaluated_read = std::cell::Cell::new(false);
         self.get_values(
             function,
             vrs,
             values,
             |s, vr| match M::Real::from_value_reference(vr) {
                 Some(v) => {
-                    derivative_read.set(derivative_read.get() | v.is_derivative());
+                    evaluated_read.set(evaluated_read.get() | v.is_evaluated_on_read());
                     Some(s.model.real_value(v))
                 }
                 None => (vr == M::TIME_VALUE_REFERENCE).then_some(s.time),
             },
         )?;
-        if derivative_read.get() {
-            self.model.update_derivatives(self.time);
+        if evaluated_read.get() {
+            self.model.evaluate(self.time);
             for (&vr, value) in vrs.iter().zip(values.iter_mut()) {
-                if let Some(v) = M::Real::from_value_reference(vr).filter(|v| v.is_derivative()) {
+                if let Some(v) =
+                    M::Real::from_value_reference(vr).filter(|v| v.is_evaluated_on_read())
+                {
                     *value = self.model.real_value(v);
                 }
             }
