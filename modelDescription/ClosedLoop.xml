@@ -3,13 +3,13 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="ClosedLoop"
-  guid="{e53dfcc2-9b59-d909-e339-b05ccb43a4c8}"
+  guid="{35efe94a-7a4a-9bd5-efa6-756007bdb09d}"
   description="SwitchedManipulator and SmcDoController in one FMU, coupled Gauss-Seidel at every internal step: the paper's closed loop (defaults: with observer, periodic switching tau_D = 2 s)"
   author="smc-fmu contributors"
   version="0.1.0"
   generationTool="fmu-package compose"
   variableNamingConvention="structured"
-  numberOfEventIndicators="0">
+  numberOfEventIndicators="1">
 
   <ModelExchange
     modelIdentifier="ClosedLoop"
@@ -61,6 +61,12 @@
         <Item name="periodic" value="1" description="Cycle through the modes 1, 2, ..., n_modes, one every tau_D seconds"/>
         <Item name="random" value="2" description="Random switching with average dwell time tau_a and chatter bound N0, each switch to a mode drawn uniformly among the other ones, reproducible from seed"/>
         <Item name="external" value="3" description="The mode is the input mode_in, held over each communication step"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="FrictionModel" description="How the physical model's Coulomb friction acts at rest">
+      <Enumeration>
+        <Item name="smooth" value="1" description="F_c tanh(theta'/v_s): smooth through rest, where the joint creeps under a torque below F_c"/>
+        <Item name="stick_slip" value="2" description="F_c sgn(theta') while sliding; stuck at theta' = 0 while the torque to hold stays within the static friction F_s_i, with breakaway and sticking as state events"/>
       </Enumeration>
     </SimpleType>
     <SimpleType name="PlantModel" description="Which equations the modes follow">
@@ -616,228 +622,268 @@
       <Integer min="0" max="2" start="0"/>
     </ScalarVariable>
     <!-- index 129 -->
-    <ScalarVariable name="controller.r" valueReference="128" description="Reference angle, used only when internal_reference = false" causality="input" variability="continuous">
-      <Real unit="rad" start="0"/>
+    <ScalarVariable name="plant.friction_model" valueReference="128" description="The physical model's friction: smooth (F_c tanh(theta'/v_s), the default) or stick_slip (static friction F_s_i at rest); the lumped model has none" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="FrictionModel" start="1"/>
     </ScalarVariable>
     <!-- index 130 -->
-    <ScalarVariable name="controller.r_dot" valueReference="129" description="First derivative of the reference, used only when internal_reference = false" causality="input" variability="continuous">
-      <Real unit="rad/s" start="0"/>
+    <ScalarVariable name="plant.F_s1" valueReference="129" description="Static friction F_s of mode 1: the largest torque friction holds at rest (F_s &gt;= F_c; stick_slip only)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0" start="0.15"/>
     </ScalarVariable>
     <!-- index 131 -->
-    <ScalarVariable name="controller.r_ddot" valueReference="130" description="Second derivative of the reference, used only when internal_reference = false" causality="input" variability="continuous">
-      <Real unit="rad/s2" start="0"/>
+    <ScalarVariable name="plant.F_s2" valueReference="130" description="Static friction F_s of mode 2: the largest torque friction holds at rest (F_s &gt;= F_c; stick_slip only)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0" start="0.15"/>
     </ScalarVariable>
     <!-- index 132 -->
-    <ScalarVariable name="controller.u" valueReference="131" description="Control torque of the sliding-mode law (eq. 6), direct feedthrough of the inputs" causality="output" variability="discrete" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="plant.F_s3" valueReference="131" description="Static friction F_s of mode 3: the largest torque friction holds at rest (F_s &gt;= F_c; stick_slip only)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0" start="0.15"/>
     </ScalarVariable>
     <!-- index 133 -->
-    <ScalarVariable name="controller.e" valueReference="132" description="Tracking error e = r - theta" causality="output" variability="discrete" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="plant.F_s4" valueReference="132" description="Static friction F_s of mode 4: the largest torque friction holds at rest (F_s &gt;= F_c; stick_slip only)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0" start="0.15"/>
     </ScalarVariable>
     <!-- index 134 -->
-    <ScalarVariable name="controller.e_dot" valueReference="133" description="Tracking error rate e' = r' - theta'" causality="output" variability="discrete" initial="calculated">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="plant.F_s5" valueReference="133" description="Static friction F_s of mode 5: the largest torque friction holds at rest (F_s &gt;= F_c; stick_slip only)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0" start="0.15"/>
     </ScalarVariable>
     <!-- index 135 -->
-    <ScalarVariable name="controller.s" valueReference="134" description="Sliding variable s = c e + e' (eq. 5)" causality="output" variability="discrete" initial="calculated">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="plant.F_s6" valueReference="134" description="Static friction F_s of mode 6: the largest torque friction holds at rest (F_s &gt;= F_c; stick_slip only)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0" start="0.15"/>
     </ScalarVariable>
     <!-- index 136 -->
-    <ScalarVariable name="controller.f_hat" valueReference="135" description="Observer estimate of the lumped disturbance f (eq. 10)" causality="output" variability="discrete" initial="calculated">
-      <Real unit="rad/s2"/>
+    <ScalarVariable name="plant.F_s7" valueReference="135" description="Static friction F_s of mode 7: the largest torque friction holds at rest (F_s &gt;= F_c; stick_slip only)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0" start="0.15"/>
     </ScalarVariable>
     <!-- index 137 -->
-    <ScalarVariable name="controller.x_hat" valueReference="136" description="Observer estimate of e' (eq. 11)" causality="output" variability="discrete" initial="calculated">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="plant.F_s8" valueReference="136" description="Static friction F_s of mode 8: the largest torque friction holds at rest (F_s &gt;= F_c; stick_slip only)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0" start="0.15"/>
     </ScalarVariable>
     <!-- index 138 -->
-    <ScalarVariable name="controller.c" valueReference="137" description="Slope of the sliding surface (c &gt; 0)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1/s" min="1e-60" start="2.5"/>
-    </ScalarVariable>
-    <!-- index 139 -->
-    <ScalarVariable name="controller.k_f" valueReference="138" description="Switching gain of the sgn(s) term (k_f &gt;= 0), also of the saturation, tanh and exponential laws; the sliding condition needs k_f &gt; |f - f_hat|" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="rad/s2" min="0" start="0.25"/>
-    </ScalarVariable>
-    <!-- index 140 -->
-    <ScalarVariable name="controller.k1" valueReference="139" description="Observer gain k1 (k1 &gt; 0); observer error poles are the roots of s^2 + k2 s + k1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s2" min="1e-60" start="1200"/>
-    </ScalarVariable>
-    <!-- index 141 -->
-    <ScalarVariable name="controller.k2" valueReference="140" description="Observer gain k2 (k2 &gt; 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="1e-60" start="250"/>
-    </ScalarVariable>
-    <!-- index 142 -->
-    <ScalarVariable name="controller.use_observer" valueReference="141" description="Feed the observer estimate f_hat into the law (false reproduces the controller without observer; the observer still runs)" causality="parameter" variability="tunable" initial="exact">
-      <Boolean start="true"/>
-    </ScalarVariable>
-    <!-- index 143 -->
-    <ScalarVariable name="controller.a1" valueReference="142" description="Nominal input gain a of mode 1 (a &gt; 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/(N.m.s2)" start="6"/>
-    </ScalarVariable>
-    <!-- index 144 -->
-    <ScalarVariable name="controller.a2" valueReference="143" description="Nominal input gain a of mode 2 (a &gt; 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/(N.m.s2)" start="8"/>
-    </ScalarVariable>
-    <!-- index 145 -->
-    <ScalarVariable name="controller.b1" valueReference="144" description="Nominal damping b of mode 1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0" start="12"/>
-    </ScalarVariable>
-    <!-- index 146 -->
-    <ScalarVariable name="controller.b2" valueReference="145" description="Nominal damping b of mode 2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0" start="15"/>
-    </ScalarVariable>
-    <!-- index 147 -->
-    <ScalarVariable name="controller.f_hat_start" valueReference="146" description="Initial observer estimate of f" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s2" start="0"/>
-    </ScalarVariable>
-    <!-- index 148 -->
-    <ScalarVariable name="controller.x_hat_start" valueReference="147" description="Initial observer estimate of e'" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" start="0"/>
-    </ScalarVariable>
-    <!-- index 149 -->
-    <ScalarVariable name="controller.internal_reference" valueReference="148" description="Use the internal reference r = r_amplitude sin(r_frequency t + r_phase) instead of the inputs r, r_dot, r_ddot" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
-    </ScalarVariable>
-    <!-- index 150 -->
-    <ScalarVariable name="controller.r_amplitude" valueReference="149" description="Amplitude of the internal reference" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="1"/>
-    </ScalarVariable>
-    <!-- index 151 -->
-    <ScalarVariable name="controller.r_frequency" valueReference="150" description="Angular frequency of the internal reference" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" start="1"/>
-    </ScalarVariable>
-    <!-- index 152 -->
-    <ScalarVariable name="controller.r_phase" valueReference="151" description="Phase of the internal reference" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="controller.r" valueReference="137" description="Reference angle, used only when internal_reference = false" causality="input" variability="continuous">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
-    <!-- index 153 -->
-    <ScalarVariable name="controller.reaching_law" valueReference="152" description="The reaching term R(s) of the law" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="ReachingLaw" start="1"/>
+    <!-- index 139 -->
+    <ScalarVariable name="controller.r_dot" valueReference="138" description="First derivative of the reference, used only when internal_reference = false" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <!-- index 154 -->
-    <ScalarVariable name="controller.phi" valueReference="153" description="Boundary layer of the saturation and tanh laws (phi &gt; 0)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="rad/s" min="1e-60" start="0.05"/>
+    <!-- index 140 -->
+    <ScalarVariable name="controller.r_ddot" valueReference="139" description="Second derivative of the reference, used only when internal_reference = false" causality="input" variability="continuous">
+      <Real unit="rad/s2" start="0"/>
     </ScalarVariable>
-    <!-- index 155 -->
-    <ScalarVariable name="controller.q" valueReference="154" description="Proportional rate of the exponential law (q &gt;= 0)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1/s" min="0" start="0"/>
-    </ScalarVariable>
-    <!-- index 156 -->
-    <ScalarVariable name="controller.st_alpha" valueReference="155" description="Super-twisting gain alpha of alpha sqrt(|s|) sgn(s) (&gt;= 0)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="rad^0.5/s^1.5" min="0" start="1.5"/>
-    </ScalarVariable>
-    <!-- index 157 -->
-    <ScalarVariable name="controller.st_beta" valueReference="156" description="Super-twisting gain beta of v' = beta sgn(s) (&gt;= 0), integrated over each step as v_(k+1) = v_k + h beta sgn(s_k); for |df/dt| &lt;= L the usual sufficient condition is beta &gt; L and st_alpha &gt; 1.5 sqrt(L), not enforced" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="rad/s3" min="0" start="1.1"/>
-    </ScalarVariable>
-    <!-- index 158 -->
-    <ScalarVariable name="controller.u_min" valueReference="157" description="Lowest torque the actuator applies (u_min &lt;= u_max; the default is no limit)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.m" start="-1.7976931348623157e308"/>
-    </ScalarVariable>
-    <!-- index 159 -->
-    <ScalarVariable name="controller.u_max" valueReference="158" description="Highest torque the actuator applies (the default is no limit)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.m" start="1.7976931348623157e308"/>
-    </ScalarVariable>
-    <!-- index 160 -->
-    <ScalarVariable name="controller.du_max" valueReference="159" description="Largest rate of change of the applied torque between communication points (du_max &gt; 0; the default is no limit)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.m/s" min="1e-60" start="1.7976931348623157e308"/>
-    </ScalarVariable>
-    <!-- index 161 -->
-    <ScalarVariable name="controller.observer_init" valueReference="160" description="Where the observer's x_hat starts" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="ObserverInit" start="1"/>
-    </ScalarVariable>
-    <!-- index 162 -->
-    <ScalarVariable name="controller.observer_mode" valueReference="161" description="One observer, or one per mode" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="ObserverMode" start="1"/>
-    </ScalarVariable>
-    <!-- index 163 -->
-    <ScalarVariable name="controller.u_demand" valueReference="162" description="The torque the law demands, before the actuator's rate and range limits" causality="output" variability="discrete" initial="calculated">
+    <!-- index 141 -->
+    <ScalarVariable name="controller.u" valueReference="140" description="Control torque of the sliding-mode law (eq. 6), direct feedthrough of the inputs" causality="output" variability="discrete" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
+    <!-- index 142 -->
+    <ScalarVariable name="controller.e" valueReference="141" description="Tracking error e = r - theta" causality="output" variability="discrete" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 143 -->
+    <ScalarVariable name="controller.e_dot" valueReference="142" description="Tracking error rate e' = r' - theta'" causality="output" variability="discrete" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 144 -->
+    <ScalarVariable name="controller.s" valueReference="143" description="Sliding variable s = c e + e' (eq. 5)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 145 -->
+    <ScalarVariable name="controller.f_hat" valueReference="144" description="Observer estimate of the lumped disturbance f (eq. 10)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 146 -->
+    <ScalarVariable name="controller.x_hat" valueReference="145" description="Observer estimate of e' (eq. 11)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 147 -->
+    <ScalarVariable name="controller.c" valueReference="146" description="Slope of the sliding surface (c &gt; 0)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1/s" min="1e-60" start="2.5"/>
+    </ScalarVariable>
+    <!-- index 148 -->
+    <ScalarVariable name="controller.k_f" valueReference="147" description="Switching gain of the sgn(s) term (k_f &gt;= 0), also of the saturation, tanh and exponential laws; the sliding condition needs k_f &gt; |f - f_hat|" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad/s2" min="0" start="0.25"/>
+    </ScalarVariable>
+    <!-- index 149 -->
+    <ScalarVariable name="controller.k1" valueReference="148" description="Observer gain k1 (k1 &gt; 0); observer error poles are the roots of s^2 + k2 s + k1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s2" min="1e-60" start="1200"/>
+    </ScalarVariable>
+    <!-- index 150 -->
+    <ScalarVariable name="controller.k2" valueReference="149" description="Observer gain k2 (k2 &gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="1e-60" start="250"/>
+    </ScalarVariable>
+    <!-- index 151 -->
+    <ScalarVariable name="controller.use_observer" valueReference="150" description="Feed the observer estimate f_hat into the law (false reproduces the controller without observer; the observer still runs)" causality="parameter" variability="tunable" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- index 152 -->
+    <ScalarVariable name="controller.a1" valueReference="151" description="Nominal input gain a of mode 1 (a &gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/(N.m.s2)" start="6"/>
+    </ScalarVariable>
+    <!-- index 153 -->
+    <ScalarVariable name="controller.a2" valueReference="152" description="Nominal input gain a of mode 2 (a &gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/(N.m.s2)" start="8"/>
+    </ScalarVariable>
+    <!-- index 154 -->
+    <ScalarVariable name="controller.b1" valueReference="153" description="Nominal damping b of mode 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0" start="12"/>
+    </ScalarVariable>
+    <!-- index 155 -->
+    <ScalarVariable name="controller.b2" valueReference="154" description="Nominal damping b of mode 2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0" start="15"/>
+    </ScalarVariable>
+    <!-- index 156 -->
+    <ScalarVariable name="controller.f_hat_start" valueReference="155" description="Initial observer estimate of f" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s2" start="0"/>
+    </ScalarVariable>
+    <!-- index 157 -->
+    <ScalarVariable name="controller.x_hat_start" valueReference="156" description="Initial observer estimate of e'" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <!-- index 158 -->
+    <ScalarVariable name="controller.internal_reference" valueReference="157" description="Use the internal reference r = r_amplitude sin(r_frequency t + r_phase) instead of the inputs r, r_dot, r_ddot" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- index 159 -->
+    <ScalarVariable name="controller.r_amplitude" valueReference="158" description="Amplitude of the internal reference" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="1"/>
+    </ScalarVariable>
+    <!-- index 160 -->
+    <ScalarVariable name="controller.r_frequency" valueReference="159" description="Angular frequency of the internal reference" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" start="1"/>
+    </ScalarVariable>
+    <!-- index 161 -->
+    <ScalarVariable name="controller.r_phase" valueReference="160" description="Phase of the internal reference" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <!-- index 162 -->
+    <ScalarVariable name="controller.reaching_law" valueReference="161" description="The reaching term R(s) of the law" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="ReachingLaw" start="1"/>
+    </ScalarVariable>
+    <!-- index 163 -->
+    <ScalarVariable name="controller.phi" valueReference="162" description="Boundary layer of the saturation and tanh laws (phi &gt; 0)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad/s" min="1e-60" start="0.05"/>
+    </ScalarVariable>
     <!-- index 164 -->
-    <ScalarVariable name="controller.u_saturated" valueReference="163" description="Whether a limit holds the applied u away from u_demand" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
+    <ScalarVariable name="controller.q" valueReference="163" description="Proportional rate of the exponential law (q &gt;= 0)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1/s" min="0" start="0"/>
     </ScalarVariable>
     <!-- index 165 -->
-    <ScalarVariable name="controller.monitor_start" valueReference="164" description="Settle time of the tracking measures e_rms, e_abs_max and u_variation_per_s: they count the samples from this time on (monitor_start &gt;= 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0" start="2.0"/>
+    <ScalarVariable name="controller.st_alpha" valueReference="164" description="Super-twisting gain alpha of alpha sqrt(|s|) sgn(s) (&gt;= 0)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad^0.5/s^1.5" min="0" start="1.5"/>
     </ScalarVariable>
     <!-- index 166 -->
-    <ScalarVariable name="controller.e_rms" valueReference="165" description="Rms of e over the controller's samples from monitor_start to now, this point included (0 before monitor_start)" causality="output" variability="discrete" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="controller.st_beta" valueReference="165" description="Super-twisting gain beta of v' = beta sgn(s) (&gt;= 0), integrated over each step as v_(k+1) = v_k + h beta sgn(s_k); for |df/dt| &lt;= L the usual sufficient condition is beta &gt; L and st_alpha &gt; 1.5 sqrt(L), not enforced" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad/s3" min="0" start="1.1"/>
     </ScalarVariable>
     <!-- index 167 -->
-    <ScalarVariable name="controller.e_abs_max" valueReference="166" description="Largest |e| over the controller's samples from monitor_start to now, this point included (0 before monitor_start)" causality="output" variability="discrete" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="controller.u_min" valueReference="166" description="Lowest torque the actuator applies (u_min &lt;= u_max; the default is no limit)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.m" start="-1.7976931348623157e308"/>
     </ScalarVariable>
     <!-- index 168 -->
-    <ScalarVariable name="controller.u_variation_per_s" valueReference="167" description="Total variation of the applied u over consecutive samples from monitor_start to now, divided by the time since monitor_start: the chattering index (0 until then)" causality="output" variability="discrete" initial="calculated">
-      <Real unit="N.m/s"/>
+    <ScalarVariable name="controller.u_max" valueReference="167" description="Highest torque the actuator applies (the default is no limit)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.m" start="1.7976931348623157e308"/>
     </ScalarVariable>
     <!-- index 169 -->
-    <ScalarVariable name="controller.n_modes" valueReference="168" description="Number of modes (1 to 8) of the plant: sigma ranges over 1..n_modes" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="1" max="8" start="2"/>
+    <ScalarVariable name="controller.du_max" valueReference="168" description="Largest rate of change of the applied torque between communication points (du_max &gt; 0; the default is no limit)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.m/s" min="1e-60" start="1.7976931348623157e308"/>
     </ScalarVariable>
     <!-- index 170 -->
-    <ScalarVariable name="controller.a3" valueReference="169" description="Nominal input gain a of mode 3 (a &gt; 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/(N.m.s2)" start="5"/>
+    <ScalarVariable name="controller.observer_init" valueReference="169" description="Where the observer's x_hat starts" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="ObserverInit" start="1"/>
     </ScalarVariable>
     <!-- index 171 -->
-    <ScalarVariable name="controller.a4" valueReference="170" description="Nominal input gain a of mode 4 (a &gt; 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/(N.m.s2)" start="10"/>
+    <ScalarVariable name="controller.observer_mode" valueReference="170" description="One observer, or one per mode" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="ObserverMode" start="1"/>
     </ScalarVariable>
     <!-- index 172 -->
-    <ScalarVariable name="controller.a5" valueReference="171" description="Nominal input gain a of mode 5 (a &gt; 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/(N.m.s2)" start="4"/>
+    <ScalarVariable name="controller.u_demand" valueReference="171" description="The torque the law demands, before the actuator's rate and range limits" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 173 -->
-    <ScalarVariable name="controller.a6" valueReference="172" description="Nominal input gain a of mode 6 (a &gt; 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/(N.m.s2)" start="12.5"/>
+    <ScalarVariable name="controller.u_saturated" valueReference="172" description="Whether a limit holds the applied u away from u_demand" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
     </ScalarVariable>
     <!-- index 174 -->
-    <ScalarVariable name="controller.a7" valueReference="173" description="Nominal input gain a of mode 7 (a &gt; 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/(N.m.s2)" start="6.25"/>
+    <ScalarVariable name="controller.monitor_start" valueReference="173" description="Settle time of the tracking measures e_rms, e_abs_max and u_variation_per_s: they count the samples from this time on (monitor_start &gt;= 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0" start="2.0"/>
     </ScalarVariable>
     <!-- index 175 -->
-    <ScalarVariable name="controller.a8" valueReference="174" description="Nominal input gain a of mode 8 (a &gt; 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/(N.m.s2)" start="2.5"/>
+    <ScalarVariable name="controller.e_rms" valueReference="174" description="Rms of e over the controller's samples from monitor_start to now, this point included (0 before monitor_start)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 176 -->
-    <ScalarVariable name="controller.b3" valueReference="175" description="Nominal damping b of mode 3" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0" start="10"/>
+    <ScalarVariable name="controller.e_abs_max" valueReference="175" description="Largest |e| over the controller's samples from monitor_start to now, this point included (0 before monitor_start)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 177 -->
-    <ScalarVariable name="controller.b4" valueReference="176" description="Nominal damping b of mode 4" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0" start="18"/>
+    <ScalarVariable name="controller.u_variation_per_s" valueReference="176" description="Total variation of the applied u over consecutive samples from monitor_start to now, divided by the time since monitor_start: the chattering index (0 until then)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N.m/s"/>
     </ScalarVariable>
     <!-- index 178 -->
-    <ScalarVariable name="controller.b5" valueReference="177" description="Nominal damping b of mode 5" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0" start="9"/>
+    <ScalarVariable name="controller.n_modes" valueReference="177" description="Number of modes (1 to 8) of the plant: sigma ranges over 1..n_modes" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="8" start="2"/>
     </ScalarVariable>
     <!-- index 179 -->
-    <ScalarVariable name="controller.b6" valueReference="178" description="Nominal damping b of mode 6" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0" start="20"/>
+    <ScalarVariable name="controller.a3" valueReference="178" description="Nominal input gain a of mode 3 (a &gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/(N.m.s2)" start="5"/>
     </ScalarVariable>
     <!-- index 180 -->
-    <ScalarVariable name="controller.b7" valueReference="179" description="Nominal damping b of mode 7" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0" start="12.5"/>
+    <ScalarVariable name="controller.a4" valueReference="179" description="Nominal input gain a of mode 4 (a &gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/(N.m.s2)" start="10"/>
     </ScalarVariable>
     <!-- index 181 -->
-    <ScalarVariable name="controller.b8" valueReference="180" description="Nominal damping b of mode 8" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0" start="6"/>
+    <ScalarVariable name="controller.a5" valueReference="180" description="Nominal input gain a of mode 5 (a &gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/(N.m.s2)" start="4"/>
     </ScalarVariable>
     <!-- index 182 -->
-    <ScalarVariable name="controller.sample_period" valueReference="181" description="Model Exchange only: the controller samples its inputs and updates its outputs and states at the time events t0 + k sample_period (in co-simulation each communication point is a sample; sample_period &gt; 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="1e-60" start="0.001"/>
+    <ScalarVariable name="controller.a6" valueReference="181" description="Nominal input gain a of mode 6 (a &gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/(N.m.s2)" start="12.5"/>
     </ScalarVariable>
     <!-- index 183 -->
-    <ScalarVariable name="der(plant.theta)" valueReference="182" description="theta' = omega (Model Exchange's derivative of the state theta)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s" derivative="4"/>
+    <ScalarVariable name="controller.a7" valueReference="182" description="Nominal input gain a of mode 7 (a &gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/(N.m.s2)" start="6.25"/>
     </ScalarVariable>
     <!-- index 184 -->
-    <ScalarVariable name="der(plant.omega)" valueReference="183" description="theta'' of the active mode under the torque u (Model Exchange's derivative of the state omega)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="controller.a8" valueReference="183" description="Nominal input gain a of mode 8 (a &gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/(N.m.s2)" start="2.5"/>
+    </ScalarVariable>
+    <!-- index 185 -->
+    <ScalarVariable name="controller.b3" valueReference="184" description="Nominal damping b of mode 3" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0" start="10"/>
+    </ScalarVariable>
+    <!-- index 186 -->
+    <ScalarVariable name="controller.b4" valueReference="185" description="Nominal damping b of mode 4" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0" start="18"/>
+    </ScalarVariable>
+    <!-- index 187 -->
+    <ScalarVariable name="controller.b5" valueReference="186" description="Nominal damping b of mode 5" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0" start="9"/>
+    </ScalarVariable>
+    <!-- index 188 -->
+    <ScalarVariable name="controller.b6" valueReference="187" description="Nominal damping b of mode 6" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0" start="20"/>
+    </ScalarVariable>
+    <!-- index 189 -->
+    <ScalarVariable name="controller.b7" valueReference="188" description="Nominal damping b of mode 7" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0" start="12.5"/>
+    </ScalarVariable>
+    <!-- index 190 -->
+    <ScalarVariable name="controller.b8" valueReference="189" description="Nominal damping b of mode 8" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0" start="6"/>
+    </ScalarVariable>
+    <!-- index 191 -->
+    <ScalarVariable name="controller.sample_period" valueReference="190" description="Model Exchange only: the controller samples its inputs and updates its outputs and states at the time events t0 + k sample_period (in co-simulation each communication point is a sample; sample_period &gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="1e-60" start="0.001"/>
+    </ScalarVariable>
+    <!-- index 192 -->
+    <ScalarVariable name="der(plant.theta)" valueReference="191" description="theta' = omega (Model Exchange's derivative of the state theta)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="4"/>
+    </ScalarVariable>
+    <!-- index 193 -->
+    <ScalarVariable name="der(plant.omega)" valueReference="192" description="theta'' of the active mode under the torque u (Model Exchange's derivative of the state omega)" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s2" derivative="5"/>
+    </ScalarVariable>
+    <!-- index 194 -->
+    <ScalarVariable name="plant.event_indicator_friction" valueReference="193" description="Model Exchange's event indicator: theta' s while sliding in direction s (0 at a stop), F_s_i - |tau| while stuck (0 at breakaway), 1 when there is no stick-slip friction" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
   </ModelVariables>
 
@@ -846,41 +892,41 @@
       <Unknown index="4" dependencies=""/>
       <Unknown index="5" dependencies=""/>
       <Unknown index="6" dependencies="3"/>
-      <Unknown index="7" dependencies="3 129 130 131"/>
-      <Unknown index="132" dependencies="3 129 130 131"/>
-      <Unknown index="133" dependencies="129"/>
-      <Unknown index="134" dependencies="130"/>
-      <Unknown index="135" dependencies="129 130"/>
-      <Unknown index="136" dependencies="3"/>
-      <Unknown index="137" dependencies=""/>
-      <Unknown index="163" dependencies="3 129 130 131"/>
-      <Unknown index="164" dependencies="3 129 130 131"/>
-      <Unknown index="166" dependencies="129"/>
-      <Unknown index="167" dependencies="129"/>
-      <Unknown index="168" dependencies="3 129 130 131"/>
+      <Unknown index="7" dependencies="3 138 139 140"/>
+      <Unknown index="141" dependencies="3 138 139 140"/>
+      <Unknown index="142" dependencies="138"/>
+      <Unknown index="143" dependencies="139"/>
+      <Unknown index="144" dependencies="138 139"/>
+      <Unknown index="145" dependencies="3"/>
+      <Unknown index="146" dependencies=""/>
+      <Unknown index="172" dependencies="3 138 139 140"/>
+      <Unknown index="173" dependencies="3 138 139 140"/>
+      <Unknown index="175" dependencies="138"/>
+      <Unknown index="176" dependencies="138"/>
+      <Unknown index="177" dependencies="3 138 139 140"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="183" dependencies="5"/>
-      <Unknown index="184" dependencies="3 4 5"/>
+      <Unknown index="192" dependencies="5"/>
+      <Unknown index="193" dependencies="3 4 5"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="4" dependencies="17"/>
       <Unknown index="5" dependencies="18"/>
       <Unknown index="6" dependencies="3 19 20 25"/>
-      <Unknown index="7" dependencies="3 12 13 14 15 16 17 18 19 20 25 27 40 41 42 43 44 45 46 47 48 49 50 51 52 53 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 138 139 142 143 144 145 146 147 149 150 151 152 153 154 155 156 158 159 170 171 172 173 174 175 176 177 178 179 180 181"/>
-      <Unknown index="132" dependencies="3 17 18 19 20 25 129 130 131 138 139 142 143 144 145 146 147 149 150 151 152 153 154 155 156 158 159 170 171 172 173 174 175 176 177 178 179 180 181"/>
-      <Unknown index="133" dependencies="17 129 149 150 151 152"/>
-      <Unknown index="134" dependencies="18 130 149 150 151 152"/>
-      <Unknown index="135" dependencies="17 18 129 130 138 149 150 151 152"/>
-      <Unknown index="136" dependencies="147"/>
-      <Unknown index="137" dependencies="148"/>
-      <Unknown index="163" dependencies="3 17 18 19 20 25 129 130 131 138 139 142 143 144 145 146 147 149 150 151 152 153 154 155 156 170 171 172 173 174 175 176 177 178 179 180 181"/>
-      <Unknown index="164" dependencies="3 17 18 19 20 25 129 130 131 138 139 142 143 144 145 146 147 149 150 151 152 153 154 155 156 158 159 170 171 172 173 174 175 176 177 178 179 180 181"/>
-      <Unknown index="166" dependencies="17 129 149 150 151 152 165"/>
-      <Unknown index="167" dependencies="17 129 149 150 151 152 165"/>
-      <Unknown index="168" dependencies=""/>
-      <Unknown index="183" dependencies="18"/>
-      <Unknown index="184" dependencies="3 8 9 10 11 12 13 14 15 16 17 18 19 20 25 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 138 139 142 143 144 145 146 147 149 150 151 152 153 154 155 156 158 159 170 171 172 173 174 175 176 177 178 179 180 181"/>
+      <Unknown index="7" dependencies="3 12 13 14 15 16 17 18 19 20 25 27 40 41 42 43 44 45 46 47 48 49 50 51 52 53 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 147 148 151 152 153 154 155 156 158 159 160 161 162 163 164 165 167 168 179 180 181 182 183 184 185 186 187 188 189 190"/>
+      <Unknown index="141" dependencies="3 17 18 19 20 25 138 139 140 147 148 151 152 153 154 155 156 158 159 160 161 162 163 164 165 167 168 179 180 181 182 183 184 185 186 187 188 189 190"/>
+      <Unknown index="142" dependencies="17 138 158 159 160 161"/>
+      <Unknown index="143" dependencies="18 139 158 159 160 161"/>
+      <Unknown index="144" dependencies="17 18 138 139 147 158 159 160 161"/>
+      <Unknown index="145" dependencies="156"/>
+      <Unknown index="146" dependencies="157"/>
+      <Unknown index="172" dependencies="3 17 18 19 20 25 138 139 140 147 148 151 152 153 154 155 156 158 159 160 161 162 163 164 165 179 180 181 182 183 184 185 186 187 188 189 190"/>
+      <Unknown index="173" dependencies="3 17 18 19 20 25 138 139 140 147 148 151 152 153 154 155 156 158 159 160 161 162 163 164 165 167 168 179 180 181 182 183 184 185 186 187 188 189 190"/>
+      <Unknown index="175" dependencies="17 138 158 159 160 161 174"/>
+      <Unknown index="176" dependencies="17 138 158 159 160 161 174"/>
+      <Unknown index="177" dependencies=""/>
+      <Unknown index="192" dependencies="18"/>
+      <Unknown index="193" dependencies="3 8 9 10 11 12 13 14 15 16 17 18 19 20 25 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 147 148 151 152 153 154 155 156 158 159 160 161 162 163 164 165 167 168 179 180 181 182 183 184 185 186 187 188 189 190"/>
     </InitialUnknowns>
   </ModelStructure>
 

@@ -642,6 +642,18 @@ fn dependency_bases(model: &Model) -> Vec<Vec<(&'static str, f64)>> {
                     ("plant.plant_model", plant_model),
                     ("plant.omega_start", 0.003),
                 ]));
+                // stick-slip at rest: the static friction decides whether it holds
+                if plant_model == 2.0 {
+                    bases.push(with(&[
+                        ("plant.n_modes", 8.0),
+                        ("controller.n_modes", 8.0),
+                        ("plant.switching_law", 3.0),
+                        ("plant.mode_in", mode),
+                        ("plant.plant_model", 2.0),
+                        ("plant.friction_model", 2.0),
+                        ("plant.omega_start", 0.0),
+                    ]));
+                }
             }
             bases
         }

@@ -110,8 +110,8 @@ impl Description {
 
     /// The variables of the event indicators, in order. FMI 3.0 names them in its
     /// `ModelStructure`; an FMI 2.0 description, which gives only `numberOfEventIndicators`,
-    /// names them by this project's convention: its local Real variables whose names begin
-    /// with `event_indicator`, as many as it declares.
+    /// names them by this project's convention: its local Real variables whose names (the
+    /// last part of a structured name) begin with `event_indicator`, as many as it declares.
     pub fn event_indicator_variables(&self) -> Result<Vec<usize>, String> {
         if self.fmi_version == FmiVersion::Fmi3 {
             return Ok(self.event_indicators.clone());
@@ -119,7 +119,8 @@ impl Description {
         let named: Vec<usize> = (0..self.variables.len())
             .filter(|&i| {
                 let v = &self.variables[i];
-                v.name.starts_with("event_indicator")
+                let last = v.name.rsplit('.').next().unwrap_or(&v.name);
+                last.starts_with("event_indicator")
                     && v.causality == Causality::Local
                     && v.kind == Kind::Real
             })

@@ -12,7 +12,8 @@
 //! A derivative depends on what the component's does, a connected input replaced by the
 //! dependencies of a continuous output that feeds it; a discrete output (a sampled
 //! controller's) changes only at events, so in Continuous-Time Mode nothing passes through
-//! it.
+//! it. The components' event indicators are the composition's, as
+//! `<component>.<indicator>`.
 
 use fmi_description::model::{Attributes, DefaultExperiment, Unknown};
 use fmi_description::{Causality, Description, FmiVersion, Kind, Topology, Variability, Variable};
@@ -256,6 +257,7 @@ impl<'a> Composer<'a> {
         let model_exchange = self.model_exchange();
         let mut derivatives = Vec::new();
         let mut initial_unknowns = unknowns(true)?;
+        let mut event_indicators = 0;
         if model_exchange.is_some() {
             for (port, state) in self.derivative_ports() {
                 let position = variables.len();
@@ -279,6 +281,17 @@ impl<'a> Composer<'a> {
                     dependencies_kind: None,
                 });
             }
+            // the components' event indicators, under their qualified names
+            for (index, component) in self.components.iter().enumerate() {
+                for indicator in component.event_indicator_variables()? {
+                    let position = variables.len();
+                    let mut variable = component.variables[indicator].clone();
+                    variable.name = self.name((index, indicator));
+                    variable.value_reference = position as u32;
+                    variables.push(variable);
+                    event_indicators += 1;
+                }
+            }
         }
         let experiment = first.default_experiment.clone().unwrap_or_default();
         let mut co_simulation = first.co_simulation.clone();
@@ -295,7 +308,7 @@ impl<'a> Composer<'a> {
             generation_tool: Some("fmu-package compose".into()),
             generation_date_and_time: None,
             variable_naming_convention: Some("structured".into()),
-            number_of_event_indicators: Some("0".into()),
+            number_of_event_indicators: Some(event_indicators.to_string()),
             model_exchange,
             co_simulation,
             units: self.union(|d| &d.units, |u| &u.name, "UnitDefinitions")?,

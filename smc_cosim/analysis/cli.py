@@ -1,4 +1,5 @@
-"""smc-cosim analyze dwell|pareto|physical|modes|all [--workers N] [--results DIR] [--seeds N]
+"""smc-cosim analyze dwell|pareto|physical|modes|stick-slip|all [--workers N] [--results DIR]
+[--seeds N]
 
 Where the observer pays off: the paper's two designs (with the observer, c = 2.5, k_f = 0.25;
 without it, c = 2.85, k_f = 5) run as sweeps of ClosedLoop.fmu (smc_cosim.sweep), from the
@@ -23,6 +24,8 @@ index, which counts from t = 2 s here as in the sweeps (metrics' own is over the
   Theorem 1, tau_a = tau_D / (N0 + 2) = 0.5 s with tau_D = 2 s and N0 = 2, both designs over
   --seeds switching signals (default 50), against the same at two modes: the median and
   quartiles of each metric, and whether every run visited every mode.
+- stick-slip: the physical plant with stick-slip friction alone under a slow sinusoidal
+  torque: theta, theta', the friction torque and the stuck phases, from the plant's log.
 
 Each writes its runs (the sweeps' <spec>.parquet, modes' modes-runs.parquet), a figure and a
 Markdown table into results/analysis/<analysis>/."""
@@ -36,7 +39,7 @@ from ..locations import RESULTS
 from ..sweep.cluster import CLOSED_LOOP, SweepError, connected
 from ..sweep.spec import SpecError
 from ..values import Parser
-from . import dwell, modes, pareto, physical
+from . import dwell, modes, pareto, physical, stick_slip
 from .shared import run_specs
 
 # analysis -> the sweep specifications it runs; physical and modes run the fmpy master instead,
@@ -46,17 +49,24 @@ ANALYSES = {
     "pareto": pareto.SPECS,
     "physical": (),
     "modes": (),
+    "stick-slip": (),
 }
 
 
 def main(arguments: list[str]) -> None:
-    command = Parser(prog="smc-cosim analyze", description=__doc__,
-                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    command = Parser(
+        prog="smc-cosim analyze", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
     command.add_argument("analysis", choices=(*ANALYSES, "all"))
     command.add_argument("--workers", type=int, metavar="N", help="worker processes (default: one per core)")
     command.add_argument("--results", type=Path, metavar="DIR", help="default results/analysis/")
-    command.add_argument("--seeds", type=int, default=modes.SEEDS, metavar="N",
-                         help=f"switching signals per design and mode count in modes (default {modes.SEEDS})")
+    command.add_argument(
+        "--seeds",
+        type=int,
+        default=modes.SEEDS,
+        metavar="N",
+        help=f"switching signals per design and mode count in modes (default {modes.SEEDS})",
+    )
     args = command.parse_args(arguments)
     if args.seeds < 1:
         command.error(f"--seeds {args.seeds}: give at least 1")
@@ -72,6 +82,8 @@ def main(arguments: list[str]) -> None:
                     lines = physical.physical(output)
                 elif analysis == "modes":
                     lines = modes.modes(client, output, args.seeds)
+                elif analysis == "stick-slip":
+                    lines = stick_slip.stick_slip(output)
                 else:
                     tables = run_specs(ANALYSES[analysis], client, output)
                     lines = (dwell.dwell if analysis == "dwell" else pareto.pareto)(tables, output)

@@ -11,8 +11,10 @@ from smc_cosim.analysis.shared import DESIGNS
 def test_the_crossover_is_where_the_observer_stays_better_up_the_grid():
     def designs(with_observer, without):
         grid = np.arange(len(with_observer), dtype=float)
-        return {"paper-with-observer": (grid, {"e_rms": np.array([with_observer])}),
-                "paper-without-observer": (grid, {"e_rms": np.array([without])})}
+        return {
+            "paper-with-observer": (grid, {"e_rms": np.array([with_observer])}),
+            "paper-without-observer": (grid, {"e_rms": np.array([without])}),
+        }
 
     assert dwell.crossover(designs([3, 1, 3, 1, 1], [2, 2, 2, 2, 2])) == 3.0
     assert dwell.crossover(designs([1, 1, 1], [2, 2, 2])) == 0.0
@@ -55,12 +57,13 @@ def test_the_pareto_front_holds_exactly_the_configurations_no_other_beats_on_bot
 
 # --- physical and modes: every number recomputed from runs of the master made here ----------
 
+
 def table_rows(text: str, header: str) -> list[list[str]]:
     """The cells of the Markdown table whose header row starts with `header`."""
     lines = text.splitlines()
     start = next(i for i, line in enumerate(lines) if line.startswith(header))
     rows = []
-    for line in lines[start + 2:]:
+    for line in lines[start + 2 :]:
         if not line.startswith("|"):
             break
         rows.append([cell.strip() for cell in line.strip("|").split("|")])
@@ -74,8 +77,10 @@ def close(cell: str, value: float) -> bool:
 
 def test_the_average_dwell_excess_is_the_worst_interval_of_the_switches():
     def brute_force(times, tau_a):
-        return max(((j - i + 1) - (times[j] - times[i]) / tau_a for i in range(len(times))
-                    for j in range(i, len(times))), default=0.0)
+        return max(
+            ((j - i + 1) - (times[j] - times[i]) / tau_a for i in range(len(times)) for j in range(i, len(times))),
+            default=0.0,
+        )
 
     rng = np.random.default_rng(3)
     for _ in range(20):
@@ -93,8 +98,7 @@ def test_the_physical_table_holds_the_description_s_parameters_and_the_runs_meas
     assert (folder / "physical_plant.png").stat().st_size > 50_000
     text = (folder / "physical.md").read_text()
     # the parameters, against the plant archive's own description
-    described = {v.name: v for v in read_model_description(str(master.archive("SwitchedManipulator")))
-                 .modelVariables}
+    described = {v.name: v for v in read_model_description(str(master.archive("SwitchedManipulator"))).modelVariables}
     rows = {row[0]: row for row in table_rows(text, "| parameter |")}
     for stem in ("I", "dI", "d", "dd", "delta0", "m", "l", "F_v", "F_c"):
         name = stem + "_" if stem == "delta0" else stem
@@ -106,8 +110,11 @@ def test_the_physical_table_holds_the_description_s_parameters_and_the_runs_meas
         assert close(rows["a = 1/I"][1 + mode], a) and close(rows["b = d/I"][1 + mode], b)
     # the designs, run again here: the paper's two and the Pareto front's best
     paper = scenarios.load()
-    designs = [("paper-with-observer", {}), ("paper-without-observer", {}),
-               ("paper-with-observer", {"reaching_law": 2, "k_f": 5.0, "phi": 0.00464})]
+    designs = [
+        ("paper-with-observer", {}),
+        ("paper-without-observer", {}),
+        ("paper-with-observer", {"reaching_law": 2, "k_f": 5.0, "phi": 0.00464}),
+    ]
     measured = table_rows(text, "| design |")
     assert len(measured) == len(designs)
     for (base, changes), row in zip(designs, measured, strict=True):
@@ -152,7 +159,8 @@ def check_modes(folder, seeds: int) -> None:
                 scenario = paper[base]
                 result = master.run(
                     {"switching_law": 2, "tau_a": tau_a, "N0": 2, "seed": row["seed"], "n_modes": n_modes},
-                    {**scenario.controller, "n_modes": n_modes})
+                    {**scenario.controller, "n_modes": n_modes},
+                )
                 t, e, u, sigma = result["time"], result["e"], result["u"], result["sigma"]
                 # every mode visited, by the recorded switching signal itself
                 assert set(np.unique(sigma)) == set(range(1, n_modes + 1)) and row["modes_visited"] == n_modes
@@ -160,8 +168,11 @@ def check_modes(folder, seeds: int) -> None:
                 measured["e_rms"].append(np.sqrt(np.mean(e[late] ** 2)))
                 measured["e_10"].append(np.max(np.abs(e[t >= 10.0])))
                 measured["variation"].append(np.sum(np.abs(np.diff(u[late]))) / (t[-1] - 2.0))
-                for key, column in (("e_rms", "e_rms"), ("e_10", "e_abs_max_after_10s"),
-                                    ("variation", "u_variation_per_s")):
+                for key, column in (
+                    ("e_rms", "e_rms"),
+                    ("e_10", "e_abs_max_after_10s"),
+                    ("variation", "u_variation_per_s"),
+                ):
                     assert row[column] == pytest.approx(measured[key][-1], rel=1e-9)
                 # and inside the average-dwell-time class with N0 = 2
                 assert modes.dwell_excess(t[1:][np.diff(sigma) != 0], tau_a) <= 2 + 1e-9
@@ -190,3 +201,15 @@ def test_the_full_modes_analysis_ran_every_seed_and_visited_every_mode(analysed)
         base = next(b for b, name in DESIGNS.items() if name == design)
         mine = [r["e_rms"] for r in runs if r["n_modes"] == n_modes and r["base"] == base]
         assert close(row[2].split()[0], float(np.median(mine)))
+
+
+def test_the_stick_slip_analysis_draws_the_phases_the_plant_logged(analysed):
+    folder = analysed / "stick-slip"
+    assert (folder / "stick_slip.png").stat().st_size > 10_000
+    rows = [line.split("|")[1:4] for line in (folder / "stick-slip.md").read_text().splitlines()[2:]]
+    kinds = [kind.strip() for kind, _, _ in rows]
+    # held at the start and three times more, each stuck phase between two slides
+    assert kinds.count("stuck") == 4
+    assert all((a == "stuck") != (b == "stuck") for a, b in zip(kinds, kinds[1:], strict=False))
+    # contiguous: each phase starts where the one before ended
+    assert all(float(end) == float(start) for (_, _, end), (_, start, _) in zip(rows, rows[1:], strict=False))
