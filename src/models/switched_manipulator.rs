@@ -207,6 +207,7 @@ impl SwitchedManipulator {
 
     /// The state and friction phase after `duration` from `now` in `mode` with `u` held;
     /// stick-slip's stops and breakaways go to `transitions`, timed from `now`.
+    #[inline(always)]
     fn advance(
         &self,
         mode: Mode,
@@ -683,7 +684,9 @@ impl Model for SwitchedManipulator {
                 segment_end - now,
                 &mut transitions,
             )?;
-            log_transitions(&mut transitions, now, events);
+            if !transitions.is_empty() {
+                log_transitions(&mut transitions, now, events);
+            }
             now = segment_end;
             signal.switch();
             events(format_args!(
@@ -702,7 +705,9 @@ impl Model for SwitchedManipulator {
         if now < end {
             (joint, phase) =
                 self.advance(signal.mode(), joint, phase, now, end - now, &mut transitions)?;
-            log_transitions(&mut transitions, now, events);
+            if !transitions.is_empty() {
+                log_transitions(&mut transitions, now, events);
+            }
         }
         if !joint.is_finite() {
             return Err(format!(
@@ -718,6 +723,8 @@ impl Model for SwitchedManipulator {
 }
 
 /// Logs stick-slip's stops and breakaways of a segment that began at `start`.
+#[cold]
+#[inline(never)]
 fn log_transitions(
     transitions: &mut Vec<Transition>,
     start: f64,
