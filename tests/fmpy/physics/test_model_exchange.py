@@ -78,10 +78,11 @@ def co_simulation(fmi: int, plant_model: str):
     return simulate(fmi, "CoSimulation", {"plant_model": PLANT_MODELS[plant_model]}, step_size=STEP)
 
 
-# CVode's own error at rtol = 1e-10 stays within 1e-8 rad on the lumped plant; on the
-# physical one, whose friction tanh(omega / v_s) is stiff near rest, it reaches 7e-8, so that
-# plant runs at 1e-11 (at 1e-12 the two interfaces agree within 7e-10 rad).
-@pytest.mark.parametrize("plant_model, rtol", [("lumped", 1e-10), ("physical", 1e-11)])
+# At rtol = 1e-11: 4.7e-9 rad (lumped) and 6.2e-9 (physical); at 1e-12, 7.6e-10 and 6.1e-10.
+# At 1e-10, 4.1e-8 and 7.0e-8: fmpy's CVode applies the input table only in its root function
+# (fmpy.sundials.CVodeSolver.g, not f), so a root check of the plant's event indicator
+# beyond the current millisecond hands the next u to the steps still inside it.
+@pytest.mark.parametrize("plant_model, rtol", [("lumped", 1e-11), ("physical", 1e-11)])
 @pytest.mark.parametrize("fmi", [2, 3])
 def test_the_plant_under_cvode_matches_the_co_simulation_plant(fmi, plant_model, rtol):
     reference = co_simulation(fmi, plant_model)
