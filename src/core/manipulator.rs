@@ -109,28 +109,7 @@ impl PhysicalMode {
         }
         let start = Vector2::new(state.theta, state.omega);
         let held = HeldTorque { mode: self, u };
-        // the solver's defaults, but for its stiffness test: near rest the tanh friction makes
-        // eq. (1) stiff for a while, which an explicit method crosses with small stable steps
-        // rather than a failure; a step that needs too many still fails
-        let mut solver = Dopri5::from_param(
-            held,
-            0.0,
-            duration,
-            duration,
-            start,
-            tolerances.relative,
-            tolerances.absolute,
-            0.9,
-            0.04,
-            0.2,
-            10.0,
-            duration,
-            0.0,
-            MAX_SOLVER_STEPS,
-            u32::MAX,
-            // every accepted step is kept, the last one ending at `duration` exactly
-            OutputType::Sparse,
-        );
+        let mut solver = solver(held, duration, start, tolerances, 0.0);
         solver.integrate().map_err(|why| why.to_string())?;
         let end = solver.y_out().last().copied().unwrap_or(start);
         Ok(JointState {
@@ -138,6 +117,38 @@ impl PhysicalMode {
             omega: end[1],
         })
     }
+}
+
+/// Dormand-Prince 5(4) over `[0, duration]` from `start`: the solver's defaults, but for
+/// its stiffness test, since near rest the tanh friction makes eq. (1) stiff for a while,
+/// which an explicit method crosses with small stable steps rather than a failure (a
+/// segment that needs too many still fails). Every accepted step is kept, the last one
+/// ending at `duration` exactly. `first` is the first step to try (0: the solver's guess).
+pub(crate) fn solver<S: System<f64, Vector2<f64>>>(
+    system: S,
+    duration: f64,
+    start: Vector2<f64>,
+    tolerances: Tolerances,
+    first: f64,
+) -> Dopri5<f64, Vector2<f64>, S> {
+    Dopri5::from_param(
+        system,
+        0.0,
+        duration,
+        duration,
+        start,
+        tolerances.relative,
+        tolerances.absolute,
+        0.9,
+        0.04,
+        0.2,
+        10.0,
+        duration,
+        first,
+        MAX_SOLVER_STEPS,
+        u32::MAX,
+        OutputType::Sparse,
+    )
 }
 
 /// Eq. (1) as a first-order system in `(theta, theta')` with the torque held.

@@ -18,13 +18,10 @@
 //! solver's own solution), to `1e-15 max(1, t)` s; a stuck phase needs no integration, its
 //! state is constant with `u` held, and it ends only at a step's start or a switch.
 
-use super::manipulator::{PhysicalMode, Tolerances};
+use super::manipulator::{self, PhysicalMode, Tolerances};
 use super::plant::JointState;
-use ode_solvers::{Dopri5, OutputType, System, Vector2};
+use ode_solvers::{Dopri5, System, Vector2};
 use serde::{Deserialize, Serialize};
-
-/// The most steps one sliding segment may take (the solver's default).
-const MAX_SOLVER_STEPS: u32 = 100_000;
 
 /// Stops a runaway step (a chatter of stops and breakaways) with an error.
 const MAX_TRANSITIONS_PER_STEP: u32 = 10_000;
@@ -304,8 +301,8 @@ enum Slid {
     Stopped { after: f64, theta: f64 },
 }
 
-/// The solver of the smooth model, with a first step small enough that a phase starting at
-/// rest moves off it before any sign change is looked for.
+/// The smooth model's solver, with a first step small enough that a phase starting at rest
+/// moves off it before any sign change is looked for.
 fn solver(
     system: Sliding<'_>,
     duration: f64,
@@ -318,24 +315,8 @@ fn solver(
     } else {
         0.0
     };
-    Dopri5::from_param(
-        system,
-        0.0,
-        duration,
-        duration,
-        Vector2::new(start.theta, start.omega),
-        tolerances.relative,
-        tolerances.absolute,
-        0.9,
-        0.04,
-        0.2,
-        10.0,
-        duration,
-        first,
-        MAX_SOLVER_STEPS,
-        u32::MAX,
-        OutputType::Sparse,
-    )
+    let start = Vector2::new(start.theta, start.omega);
+    manipulator::solver(system, duration, start, tolerances, first)
 }
 
 /// A sliding phase as a first-order system; while watching, it stops the integration at

@@ -84,6 +84,27 @@ impl<M: Model, S: Standard> ModelInstance<M, S> {
         )))
     }
 
+    /// The state check of a call that passes the continuous states' array, and its size.
+    fn check_states_array(&self, call: Call, function: &str, given: usize) -> Result<(), Status> {
+        self.check_model_exchange(call, function)?;
+        self.check_length(
+            function,
+            S::STATE_COUNT,
+            given,
+            M::CONTINUOUS_STATES.len(),
+            "continuous states",
+        )
+    }
+
+    /// The values of variables computed only when read (derivatives, event indicators), at
+    /// the instance's time.
+    fn evaluated(&mut self, variables: &[M::Real], values: &mut [f64]) {
+        self.model.evaluate(self.time);
+        for (value, &variable) in values.iter_mut().zip(variables) {
+            *value = self.model.real_value(variable);
+        }
+    }
+
     pub(super) fn enter_event_mode_checked(&mut self, function: &str) -> Result<(), Status> {
         self.check_model_exchange(Call::EnterEventMode, function)?;
         self.phase = Phase::EventMode;
@@ -253,14 +274,7 @@ impl<M: Model, S: Standard> ModelInstance<M, S> {
         function: &str,
         states: &[f64],
     ) -> Result<(), Status> {
-        self.check_model_exchange(Call::SetContinuousStates, function)?;
-        self.check_length(
-            function,
-            S::STATE_COUNT,
-            states.len(),
-            M::CONTINUOUS_STATES.len(),
-            "continuous states",
-        )?;
+        self.check_states_array(Call::SetContinuousStates, function, states.len())?;
         if let Some((i, value)) = states.iter().enumerate().find(|(_, x)| !x.is_finite()) {
             return Err(self.log.error(format_args!(
                 "{function}: state {} = {value:?} is not finite; the states keep their values",
@@ -277,19 +291,9 @@ impl<M: Model, S: Standard> ModelInstance<M, S> {
         function: &str,
         derivatives: &mut [f64],
     ) -> Result<(), Status> {
-        self.check_model_exchange(Call::GetDerivatives, function)?;
-        self.check_length(
-            function,
-            S::STATE_COUNT,
-            derivatives.len(),
-            M::CONTINUOUS_STATES.len(),
-            "continuous states",
-        )?;
+        self.check_states_array(Call::GetDerivatives, function, derivatives.len())?;
         self.refresh_finite(function)?;
-        self.model.evaluate(self.time);
-        for (value, &variable) in derivatives.iter_mut().zip(M::DERIVATIVES) {
-            *value = self.model.real_value(variable);
-        }
+        self.evaluated(M::DERIVATIVES, derivatives);
         if let Some((i, value)) = derivatives.iter().enumerate().find(|(_, d)| !d.is_finite()) {
             self.phase = S::AFTER_FAILURE;
             return Err(self.log.error(format_args!(
@@ -316,10 +320,7 @@ impl<M: Model, S: Standard> ModelInstance<M, S> {
             "event indicators",
         )?;
         self.refresh_finite(function)?;
-        self.model.evaluate(self.time);
-        for (value, &variable) in indicators.iter_mut().zip(M::EVENT_INDICATORS) {
-            *value = self.model.real_value(variable);
-        }
+        self.evaluated(M::EVENT_INDICATORS, indicators);
         Ok(())
     }
 
@@ -328,14 +329,7 @@ impl<M: Model, S: Standard> ModelInstance<M, S> {
         function: &str,
         states: &mut [f64],
     ) -> Result<(), Status> {
-        self.check_model_exchange(Call::GetContinuousStates, function)?;
-        self.check_length(
-            function,
-            S::STATE_COUNT,
-            states.len(),
-            M::CONTINUOUS_STATES.len(),
-            "continuous states",
-        )?;
+        self.check_states_array(Call::GetContinuousStates, function, states.len())?;
         // in Initialization Mode the states follow the parameters set so far
         self.refresh();
         self.model.continuous_states(states);
@@ -348,13 +342,10 @@ impl<M: Model, S: Standard> ModelInstance<M, S> {
         function: &str,
         nominals: &mut [f64],
     ) -> Result<(), Status> {
-        self.check_model_exchange(Call::GetNominalsOfContinuousStates, function)?;
-        self.check_length(
+        self.check_states_array(
+            Call::GetNominalsOfContinuousStates,
             function,
-            S::STATE_COUNT,
             nominals.len(),
-            M::CONTINUOUS_STATES.len(),
-            "continuous states",
         )?;
         nominals.fill(1.0);
         Ok(())
