@@ -2,11 +2,11 @@
 //! one observer propagation, one plant step. `cargo bench --bench cores`.
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use smc_fmu::core::observer::{DisturbanceObserver, ObserverGains, ObserverInputs};
+use smc_controller::observer::{DisturbanceObserver, ObserverGains, ObserverInputs};
+use smc_controller::reaching_law::ReachingLaw;
+use smc_controller::reference::SineReference;
+use smc_controller::sliding_mode::{NominalMode, SlidingModeLaw};
 use smc_fmu::core::plant::{Disturbance, JointState, ModeDynamics};
-use smc_fmu::core::reaching_law::ReachingLaw;
-use smc_fmu::core::reference::SineReference;
-use smc_fmu::core::sliding_mode::{NominalMode, SlidingModeLaw};
 use std::hint::black_box;
 
 const H: f64 = 1e-3;

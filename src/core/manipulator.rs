@@ -66,7 +66,7 @@ impl PhysicalMode {
     pub fn friction(&self, omega: f64) -> f64 {
         let link = &self.link;
         link.viscous_friction * omega
-            + link.coulomb_friction * (omega / self.stiction_velocity).tanh()
+            + link.coulomb_friction * libm::tanh(omega / self.stiction_velocity)
     }
 
     /// The torques other than `u` and inertia's: eq. (1)'s left side without the inertia
@@ -75,7 +75,7 @@ impl PhysicalMode {
         let link = &self.link;
         (link.damping + link.damping_error) * omega
             + link.stiffness * theta
-            + link.mass * link.length * self.gravity * theta.cos()
+            + link.mass * link.length * self.gravity * libm::cos(theta)
             + self.friction(omega)
     }
 

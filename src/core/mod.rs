@@ -1,19 +1,13 @@
 //! Pure model cores: the switched plant in its lumped form and as the physical manipulator
-//! (with smooth or stick-slip friction),
-//! the switching signals, the sliding-mode law and its
-//! reaching laws, the actuator's limits, the disturbance observer, the reference
-//! generator and the tracking monitor. Nothing here knows about FMI, and
-//! nothing here is `unsafe`.
+//! (with smooth or stick-slip friction) and the switching signals. Nothing here knows about
+//! FMI, and nothing here is `unsafe`. The controller's cores are the `smc-controller` crate,
+//! which builds without the standard library for the firmware too.
+//!
+//! Every transcendental function comes from the `libm` crate, as in the controller, so that
+//! the plant computes the same bits on every platform.
 
-pub mod actuator;
 pub mod manipulator;
-pub mod monitor;
-pub mod observer;
 pub mod plant;
-pub mod reaching_law;
-pub mod reference;
-pub mod sign;
-pub mod sliding_mode;
 pub mod stick_slip;
 pub mod switching;
 pub mod time;

@@ -28,7 +28,7 @@ pub struct Disturbance {
 
 impl Disturbance {
     pub fn at(&self, t: f64) -> f64 {
-        self.offset + self.amplitude * (self.frequency * t).sin()
+        self.offset + self.amplitude * libm::sin(self.frequency * t)
     }
 }
 
@@ -49,7 +49,7 @@ impl ModeDynamics {
     /// The state at `t0 + dt` reached from `state` at `t0` with the torque `u` held.
     pub fn advance(&self, state: JointState, u: f64, t0: f64, dt: f64) -> JointState {
         let x = self.b * dt;
-        let decay = (-x).exp();
+        let decay = libm::exp(-x);
         // integral of e^{-b s} over [0, dt], and of that integral once more
         let decay_integral = dt * phi1(x);
         let decay_double_integral = dt * dt * phi2(x);
@@ -80,10 +80,11 @@ impl ModeDynamics {
         // y_p(t) = A sin(w t) + B cos(w t) solves y' = -b y - amplitude sin(w t)
         let sin_coefficient = -amplitude * b / norm;
         let cos_coefficient = amplitude * w / norm;
-        let steady = |t: f64| sin_coefficient * (w * t).sin() + cos_coefficient * (w * t).cos();
+        let steady =
+            |t: f64| sin_coefficient * libm::sin(w * t) + cos_coefficient * libm::cos(w * t);
         let omega = steady(t0 + dt) - steady(t0) * decay;
         // the integral of y_p over the interval, written without cancelling differences
-        let steady_integral = 2.0 * (0.5 * w * dt).sin() / w * steady(t0 + 0.5 * dt);
+        let steady_integral = 2.0 * libm::sin(0.5 * w * dt) / w * steady(t0 + 0.5 * dt);
         let theta = steady_integral - steady(t0) * decay_integral;
         (omega, theta)
     }
@@ -94,7 +95,7 @@ fn phi1(x: f64) -> f64 {
     if x == 0.0 {
         1.0
     } else {
-        -(-x).exp_m1() / x
+        -libm::expm1(-x) / x
     }
 }
 
@@ -103,7 +104,7 @@ fn phi2(x: f64) -> f64 {
     if x.abs() < 1e-3 {
         0.5 - x / 6.0 + x * x / 24.0 - x * x * x / 120.0 + x * x * x * x / 720.0
     } else {
-        (x + (-x).exp_m1()) / (x * x)
+        (x + libm::expm1(-x)) / (x * x)
     }
 }
 
@@ -201,5 +202,54 @@ mod tests {
         assert!((phi2(x) - series).abs() < 1e-12);
         assert!((phi2(x * 0.999) - phi2(x * 1.001)).abs() < 1e-6);
         assert!((phi1(1e-12) - 1.0).abs() < 1e-11);
+    }
+
+    /// With a perfect disturbance estimate the closed loop reaches s = 0 and stays near it:
+    /// in sampled data, within a band of order k_f h.
+    #[test]
+    fn sliding_variable_reaches_and_stays_near_zero() {
+        use smc_controller::reaching_law::ReachingLaw;
+        use smc_controller::reference::SineReference;
+        use smc_controller::sliding_mode::{NominalMode, SlidingModeLaw};
+        let plant = ModeDynamics {
+            a: 6.0,
+            b: 12.0,
+            disturbance: Disturbance {
+                offset: 3.0,
+                amplitude: 0.0,
+                frequency: 1.0,
+            },
+        };
+        let law = SlidingModeLaw {
+            c: 2.5,
+            reaching: ReachingLaw::Sign { k_f: 0.25 },
+        };
+        let reference = SineReference {
+            amplitude: 1.0,
+            frequency: 1.0,
+            phase: 0.0,
+        };
+        let h = 1e-3;
+        let mut state = JointState {
+            theta: 0.3,
+            omega: 0.0,
+        };
+        let mut late_s: f64 = 0.0;
+        for k in 0..10_000 {
+            let t = k as f64 * h;
+            let action = law.control(
+                NominalMode { a: 6.0, b: 12.0 },
+                reference.sample(t),
+                state.theta,
+                state.omega,
+                3.0,
+                0.0,
+            );
+            if t > 5.0 {
+                late_s = late_s.max(action.s.abs());
+            }
+            state = plant.advance(state, action.u, t, h);
+        }
+        assert!(late_s < 10.0 * 0.25 * h, "|s| reached {late_s}");
     }
 }

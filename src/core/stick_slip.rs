@@ -64,7 +64,7 @@ impl StickSlipMode {
     /// `tau(theta, u)`: the torque friction must hold at rest.
     pub fn held_torque(&self, theta: f64, u: f64) -> f64 {
         let link = &self.mode.link;
-        u - link.stiffness * theta - link.mass * link.length * self.mode.gravity * theta.cos()
+        u - link.stiffness * theta - link.mass * link.length * self.mode.gravity * libm::cos(theta)
     }
 
     /// The phase of a joint at rest: stuck while friction can hold it, else sliding the way
@@ -122,7 +122,7 @@ impl StickSlipMode {
     /// stuck it is `u / I`: eq. (3) then holds with `theta'' = theta' = 0`.
     pub fn lumped_disturbance(&self, phase: FrictionPhase, state: JointState, u: f64) -> f64 {
         let link = &self.mode.link;
-        let gravity = link.mass * link.length * self.mode.gravity * state.theta.cos();
+        let gravity = link.mass * link.length * self.mode.gravity * libm::cos(state.theta);
         (link.inertia_error * self.acceleration(phase, state, u)
             + link.damping_error * state.omega
             + link.stiffness * state.theta

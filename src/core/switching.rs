@@ -17,8 +17,7 @@
 
 use serde::{Deserialize, Serialize};
 
-/// The most modes a plant has.
-pub const MAX_MODES: usize = 8;
+pub use smc_controller::MAX_MODES;
 
 /// A mode's number as FMI variables carry it: 1 to [`MAX_MODES`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -192,7 +191,7 @@ impl SwitchingSignal {
                 seed,
                 ..
             } => {
-                let dwell = -average_dwell * (1.0 - unit_uniform(seed, self.switches)).ln();
+                let dwell = -average_dwell * libm::log(1.0 - unit_uniform(seed, self.switches));
                 let tokens_then = self.tokens + dwell / average_dwell;
                 if tokens_then >= 1.0 {
                     self.last_switch + dwell

@@ -19,7 +19,7 @@ pub struct SineReference {
 impl SineReference {
     pub fn sample(&self, t: f64) -> ReferenceSample {
         let angle = self.frequency * t + self.phase;
-        let (sin, cos) = angle.sin_cos();
+        let (sin, cos) = libm::sincos(angle);
         ReferenceSample {
             r: self.amplitude * sin,
             r_dot: self.amplitude * self.frequency * cos,

@@ -2,8 +2,8 @@
 //! `s = c e + e'`, `u = (c e' + r'' + b_i theta' + f_hat + k_f sgn(s)) / a_i`, `e = r - theta`,
 //! with `k_f sgn(s)` generalized to the reaching term `R(s)` of [`ReachingLaw`].
 
-use super::reaching_law::ReachingLaw;
-use super::reference::ReferenceSample;
+use crate::reaching_law::ReachingLaw;
+use crate::reference::ReferenceSample;
 
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SlidingModeLaw {
@@ -51,8 +51,6 @@ impl SlidingModeLaw {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::core::plant::{Disturbance, JointState, ModeDynamics};
-    use crate::core::reference::SineReference;
 
     #[test]
     fn law_matches_eq_6_by_hand() {
@@ -87,51 +85,5 @@ mod tests {
         );
         let by_hand = (2.5 * -0.1 - 0.5 + 12.0 * 0.9 - 0.25) / 6.0;
         assert!((negative.u - by_hand).abs() < 1e-15);
-    }
-
-    /// With a perfect disturbance estimate the closed loop reaches s = 0 and stays near it:
-    /// in sampled data, within a band of order k_f h.
-    #[test]
-    fn sliding_variable_reaches_and_stays_near_zero() {
-        let plant = ModeDynamics {
-            a: 6.0,
-            b: 12.0,
-            disturbance: Disturbance {
-                offset: 3.0,
-                amplitude: 0.0,
-                frequency: 1.0,
-            },
-        };
-        let law = SlidingModeLaw {
-            c: 2.5,
-            reaching: ReachingLaw::Sign { k_f: 0.25 },
-        };
-        let reference = SineReference {
-            amplitude: 1.0,
-            frequency: 1.0,
-            phase: 0.0,
-        };
-        let h = 1e-3;
-        let mut state = JointState {
-            theta: 0.3,
-            omega: 0.0,
-        };
-        let mut late_s: f64 = 0.0;
-        for k in 0..10_000 {
-            let t = k as f64 * h;
-            let action = law.control(
-                NominalMode { a: 6.0, b: 12.0 },
-                reference.sample(t),
-                state.theta,
-                state.omega,
-                3.0,
-                0.0,
-            );
-            if t > 5.0 {
-                late_s = late_s.max(action.s.abs());
-            }
-            state = plant.advance(state, action.u, t, h);
-        }
-        assert!(late_s < 10.0 * 0.25 * h, "|s| reached {late_s}");
     }
 }

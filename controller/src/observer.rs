@@ -12,7 +12,7 @@
 //! That stays exact and stable for any step, where forward Euler with the paper's k2 = 250
 //! diverges beyond h = 8 ms.
 
-use nalgebra::{Matrix2, Matrix4, Vector2};
+use crate::matrix::{exponential_and_integral, Matrix2};
 use serde::{Deserialize, Serialize};
 
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -24,8 +24,8 @@ pub struct ObserverGains {
 impl ObserverGains {
     /// `A` of `z' = A z + g` for `z = (f_hat, x_hat)`; its characteristic polynomial is
     /// `s^2 + k2 s + k1`, the observer's error dynamics.
-    pub fn system_matrix(&self) -> Matrix2<f64> {
-        Matrix2::new(0.0, -self.k1, 1.0, -self.k2)
+    pub fn system_matrix(&self) -> Matrix2 {
+        Matrix2([[0.0, -self.k1], [1.0, -self.k2]])
     }
 }
 
@@ -51,50 +51,43 @@ pub struct DisturbanceObserver {
     discretization: Option<Discretization>,
 }
 
-/// The largest `|k1 h|`, `|k2 h|` or `h` the exact propagation accepts: (4e25)^10 is far
-/// below the largest double.
+/// The largest `|k1 h|`, `|k2 h|` or `h` the exact propagation accepts: it halves the
+/// augmented matrix below a norm of 1/2 in at most 87 exact steps, and its Taylor terms and
+/// their squares stay far from overflow.
 pub const MAX_SCALED_ENTRY: f64 = 1e25;
 
 #[derive(Clone, Copy, Debug)]
 struct Discretization {
     gains: ObserverGains,
     step: f64,
-    transition: Matrix2<f64>,
-    input: Matrix2<f64>,
+    transition: Matrix2,
+    input: Matrix2,
 }
 
 impl Discretization {
-    /// None when `A h` is beyond the range of the exponential: nalgebra's scaling and
-    /// squaring estimates norms of powers of `A h` up to the tenth, and once those overflow it
-    /// would square forever. Entries up to `MAX_SCALED_ENTRY` keep them finite.
+    /// None when `A h` or `h` is beyond `MAX_SCALED_ENTRY`, or not finite.
     fn new(gains: ObserverGains, step: f64) -> Option<Self> {
         let a = gains.system_matrix();
-        let mut augmented = Matrix4::zeros();
-        augmented
-            .fixed_view_mut::<2, 2>(0, 0)
-            .copy_from(&(a * step));
-        augmented
-            .fixed_view_mut::<2, 2>(0, 2)
-            .copy_from(&(Matrix2::identity() * step));
-        if !augmented.iter().all(|x| x.abs() <= MAX_SCALED_ENTRY) {
+        let within = |x: f64| x.abs() <= MAX_SCALED_ENTRY;
+        if !(a.scaled(step).entries().all(within) && within(step)) {
             return None;
         }
-        let exponential = augmented.exp();
+        let (transition, input) = exponential_and_integral(a, step);
         Some(Discretization {
             gains,
             step,
-            transition: exponential.fixed_view::<2, 2>(0, 0).into_owned(),
-            input: exponential.fixed_view::<2, 2>(0, 2).into_owned(),
+            transition,
+            input,
         })
     }
 }
 
 /// The constant forcing `g` for inputs held over a step.
-fn forcing(gains: ObserverGains, i: &ObserverInputs) -> Vector2<f64> {
-    Vector2::new(
+fn forcing(gains: ObserverGains, i: &ObserverInputs) -> [f64; 2] {
+    [
         gains.k1 * i.e_dot,
         gains.k2 * i.e_dot - i.a * i.u + i.r_ddot + i.b * i.omega,
-    )
+    ]
 }
 
 impl DisturbanceObserver {
@@ -120,9 +113,9 @@ impl DisturbanceObserver {
                 .discretization
                 .insert(Discretization::new(gains, step)?),
         };
-        let z =
-            d.transition * Vector2::new(self.f_hat, self.x_hat) + d.input * forcing(gains, inputs);
-        Some((z[0], z[1]))
+        let free = d.transition.apply([self.f_hat, self.x_hat]);
+        let forced = d.input.apply(forcing(gains, inputs));
+        Some((free[0] + forced[0], free[1] + forced[1]))
     }
 }
 
@@ -135,21 +128,28 @@ mod tests {
         k2: 250.0,
     };
 
+    /// The real eigenvalues of a 2 x 2 matrix, in ascending order (None if complex).
+    fn real_eigenvalues(m: Matrix2) -> Option<[f64; 2]> {
+        let [[a, b], [c, d]] = m.0;
+        let half_trace = 0.5 * (a + d);
+        let discriminant = half_trace * half_trace - (a * d - b * c);
+        (discriminant >= 0.0).then(|| {
+            let root = libm::sqrt(discriminant);
+            [half_trace - root, half_trace + root]
+        })
+    }
+
     #[test]
     fn error_dynamics_have_the_poles_of_s2_plus_k2_s_plus_k1() {
-        let eigenvalues = PAPER.system_matrix().complex_eigenvalues();
-        let discriminant = (PAPER.k2 * PAPER.k2 - 4.0 * PAPER.k1).sqrt();
-        let mut expected = [
+        let found = real_eigenvalues(PAPER.system_matrix()).expect("real poles");
+        let discriminant = libm::sqrt(PAPER.k2 * PAPER.k2 - 4.0 * PAPER.k1);
+        let expected = [
             (-PAPER.k2 - discriminant) / 2.0,
             (-PAPER.k2 + discriminant) / 2.0,
         ];
-        let mut found = [eigenvalues[0].re, eigenvalues[1].re];
-        found.sort_by(f64::total_cmp);
-        expected.sort_by(f64::total_cmp);
         for (f, e) in found.iter().zip(expected) {
             assert!((f - e).abs() < 1e-9 * e.abs(), "{f} vs {e}");
         }
-        assert!(eigenvalues.iter().all(|l| l.im.abs() < 1e-12));
     }
 
     #[test]
@@ -169,16 +169,13 @@ mod tests {
             .discretization
             .expect("built by the step")
             .transition;
-        let discriminant = (PAPER.k2 * PAPER.k2 - 4.0 * PAPER.k1).sqrt();
+        let discriminant = libm::sqrt(PAPER.k2 * PAPER.k2 - 4.0 * PAPER.k1);
         let poles = [
             (-PAPER.k2 - discriminant) / 2.0,
             (-PAPER.k2 + discriminant) / 2.0,
         ];
-        let mut expected = poles.map(|l| (l * h).exp());
-        let eigenvalues = transition.complex_eigenvalues();
-        let mut found = [eigenvalues[0].re, eigenvalues[1].re];
-        found.sort_by(f64::total_cmp);
-        expected.sort_by(f64::total_cmp);
+        let expected = poles.map(|l| libm::exp(l * h));
+        let found = real_eigenvalues(transition).expect("real poles");
         for (f, e) in found.iter().zip(expected) {
             assert!((f - e).abs() < 1e-12, "{f} vs {e}");
         }
@@ -255,7 +252,7 @@ mod tests {
         }
         assert!(observer.f_hat.abs() < 1e-6 && observer.x_hat.abs() < 1e-6);
         // forward Euler's amplification at the fast pole for the same step
-        let fast_pole = (-PAPER.k2 - (PAPER.k2 * PAPER.k2 - 4.0 * PAPER.k1).sqrt()) / 2.0;
+        let fast_pole = (-PAPER.k2 - libm::sqrt(PAPER.k2 * PAPER.k2 - 4.0 * PAPER.k1)) / 2.0;
         assert!((1.0 + fast_pole * 0.1).abs() > 1.0);
     }
 
@@ -269,7 +266,7 @@ mod tests {
             a: 6.0,
             b: 12.0,
         };
-        // finite, but its tenth power overflows inside the exponential's norm estimates
+        // finite, but beyond the scale the propagation accepts
         let stiff = ObserverGains { k1: 1e60, k2: 1e60 };
         let mut observer = DisturbanceObserver::new(0.0, 0.0);
         assert_eq!(observer.propagated(stiff, &inputs, 1.0), None);

@@ -75,7 +75,7 @@ impl TrackingMonitor {
         let e_rms = if with_now.samples == 0 {
             0.0
         } else {
-            (with_now.e_squares.value() / with_now.samples as f64).sqrt()
+            libm::sqrt(with_now.e_squares.value() / with_now.samples as f64)
         };
         let u_variation_per_s = if time > start {
             with_now.u_variation.value() / (time - start)
@@ -117,7 +117,7 @@ mod tests {
         monitor.record(1.0, 1.5, -4.0, 2.0);
         let measures = monitor.measures(1.0, 2.0, 0.0, -1.0);
         // e: 3, -4, 0; u: 1, 2, -1
-        assert_eq!(measures.e_rms, (25.0f64 / 3.0).sqrt());
+        assert_eq!(measures.e_rms, libm::sqrt(25.0 / 3.0));
         assert_eq!(measures.e_abs_max, 4.0);
         assert_eq!(measures.u_variation_per_s, 4.0 / 1.0);
         // asking does not take the sample

@@ -7,7 +7,7 @@
 //! `|d/dt f| <= L`, the usual gain condition of the continuous-time algorithm is
 //! `beta > L` and `alpha > 1.5 sqrt(L)` (one common sufficient form); it is not enforced.
 
-use super::sign::sgn;
+use crate::sign::sgn;
 
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum ReachingLaw {
@@ -29,9 +29,9 @@ impl ReachingLaw {
         match *self {
             ReachingLaw::Sign { k_f } => k_f * sgn(s),
             ReachingLaw::Saturation { k_f, phi } => k_f * (s / phi).clamp(-1.0, 1.0),
-            ReachingLaw::Tanh { k_f, phi } => k_f * (s / phi).tanh(),
+            ReachingLaw::Tanh { k_f, phi } => k_f * libm::tanh(s / phi),
             ReachingLaw::Exponential { k_f, q } => k_f * sgn(s) + q * s,
-            ReachingLaw::SuperTwisting { alpha, .. } => alpha * s.abs().sqrt() * sgn(s) + v,
+            ReachingLaw::SuperTwisting { alpha, .. } => alpha * libm::sqrt(s.abs()) * sgn(s) + v,
         }
     }
 
@@ -61,7 +61,7 @@ mod tests {
         assert_eq!(ReachingLaw::Saturation { k_f, phi }.term(0.05, 0.0), 0.125);
         assert_eq!(ReachingLaw::Saturation { k_f, phi }.term(-4.0, 0.0), -0.25);
         let tanh = ReachingLaw::Tanh { k_f, phi }.term(0.05, 0.0);
-        assert!((tanh - 0.25 * 0.5f64.tanh()).abs() < 1e-17);
+        assert!((tanh - 0.25 * libm::tanh(0.5)).abs() < 1e-17);
         assert_eq!(
             ReachingLaw::Exponential { k_f, q: 2.0 }.term(0.5, 0.0),
             1.25
