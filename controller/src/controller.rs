@@ -193,9 +193,8 @@ impl Controller {
         }
     }
 
-    /// The state at the next sample, `step` after the one the last outputs were computed at
-    /// (`time` is that sample's instant as the caller reckons it).
-    pub fn step(&mut self, settings: &Settings, time: f64, step: f64) -> Result<(), StepError> {
+    /// The state at the next sample, `step` after the one the last outputs were computed at.
+    pub fn step(&mut self, settings: &Settings, step: f64) -> Result<(), StepError> {
         let sample = self.sample;
         let mut observer = self.observer.clone();
         // the estimate the mode left holds, stored once the step has succeeded
@@ -236,7 +235,7 @@ impl Controller {
         }
         self.last_mode = Some(sample.mode);
         self.twisting = twisting;
-        self.last_applied = Some((time, sample.u));
+        self.last_applied = Some((sample.time, sample.u));
         self.monitor
             .record(settings.monitor_start, sample.time, sample.e, sample.u);
         Ok(())

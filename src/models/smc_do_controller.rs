@@ -287,12 +287,12 @@ impl Model for SmcDoController {
 
     fn do_step(
         &mut self,
-        time: f64,
+        _time: f64,
         step: f64,
         _events: &mut dyn FnMut(fmt::Arguments),
     ) -> Result<(), String> {
         self.controller
-            .step(&self.settings(), time, step)
+            .step(&self.settings(), step)
             .map_err(|error| match error {
                 StepError::ObserverOutOfRange => format!(
                     "the observer cannot be propagated over {step:?}: k1 = {:?}, k2 = {:?} \
