@@ -55,8 +55,27 @@ ensure_cross_toolchains() {
 # cargo-zigbuild).
 package_fmus() {
   ensure_cross_toolchains
-  step "Build and package the FMUs for linux64, win64 and darwin64, and the SSP (dist/)"
+  step "Build and package the FMUs for linux64, aarch64-linux (FMI 3.0), win64 and darwin64, and the SSP (dist/)"
   cargo run --quiet --release -p fmu-package
+}
+
+# The controller firmware (firmware/) for the Cortex-M7 and the Cortex-M4F, into dist/firmware/,
+# with Debian's toolchain: rustc-web builds `core` from rust-web-src for the bare-metal target,
+# and its rust-lld (a link to lld-22, which rust-web-llvm does not pull in) links. Debian's
+# qemu-system-arm runs it (smc_cosim.pil).
+build_firmware() {
+  ensure_cross_toolchains
+  ensure_debian_packages lld-22 qemu-system-arm
+  step "Build the controller firmware for the Cortex-M7 and the Cortex-M4F (dist/firmware/)"
+  mkdir -p dist/firmware
+  local core cpu
+  for core in m7:cortex-m7 m4f:cortex-m4; do
+    cpu="${core#*:}"
+    core="${core%%:*}"
+    (cd firmware && RUSTC=/usr/bin/rustc RUSTC_BOOTSTRAP=1 /usr/bin/cargo build --quiet --release --locked \
+      --target-dir "target/$core" --config "target.thumbv7em-none-eabihf.rustflags=[\"-Ctarget-cpu=$cpu\"]")
+    cp "firmware/target/$core/thumbv7em-none-eabihf/release/smc-firmware" "dist/firmware/smc-firmware-$core.elf"
+  done
 }
 
 # The example model of the FMI layer, the first-order lag, packaged by the same packager.

@@ -3,7 +3,8 @@
 # both), their FMI 3.0 twins into dist/fmi3/ and the SSP dist/ClosedLoop.ssp, check them with
 # fmpy, run the paper's scenarios into results/ and through the FMI 3.0 archives into
 # results/fmi3/, run the example sweeps into results/sweeps/ and the analysis of where the
-# observer pays off into results/analysis/.
+# observer pays off into results/analysis/, and run the controller as Cortex-M firmware in the
+# loop under QEMU into results/pil/.
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 
 ensure_python
@@ -23,6 +24,12 @@ python -m smc_cosim --fmi 3 --expect-metrics results
 step "Example sweeps on Dask (results/sweeps/)"
 python -m smc_cosim sweep scenarios/monte-carlo.sweep.toml --quiet
 python -m smc_cosim sweep scenarios/gain-grid.sweep.toml --quiet
+
+build_firmware
+for core in m7 m4f; do
+  step "The controller firmware in the loop on the $core (results/pil/$core/), against the FMU loop"
+  python -m smc_cosim pil --core "$core" --scenario paper-with-observer
+done
 
 step "Where the observer pays off: dwell times and Pareto fronts (results/analysis/)"
 python -m smc_cosim analyze all

@@ -9,9 +9,11 @@ source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 # header bindings (fmi-headers); binutils: nm/objdump for the
 # binary checks; libtbb12: the ecos engine; gcc and valgrind: the C host and the leak check;
 # wine64: the Windows binaries under a C host built with MinGW-w64 (which the packager
-# installs); libxml2, libminizip1, zlib1g and libsundials-cvode6: the prebuilt fmusim.
+# installs); libxml2, libminizip1, zlib1g and libsundials-cvode6: the prebuilt fmusim;
+# qemu-user, libc6-arm64-cross and gcc-aarch64-linux-gnu: the aarch64-linux binaries under a C
+# host (qemu-system-arm, for the firmware, comes with build_firmware).
 ensure_debian_packages libclang-dev binutils libtbb12 gcc valgrind wine64 \
-  libxml2 libminizip1 zlib1g libsundials-cvode6
+  libxml2 libminizip1 zlib1g libsundials-cvode6 qemu-user libc6-arm64-cross gcc-aarch64-linux-gnu
 ensure_python
 ensure_fmi_sim
 
@@ -24,6 +26,7 @@ ruff check --quiet .
 
 package_fmus
 package_example
+build_firmware
 
 step "cargo test"
 cargo test --workspace --quiet

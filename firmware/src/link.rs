@@ -39,7 +39,10 @@ impl Link {
         self.read(&mut header);
         let length = usize::from(u16::from_le_bytes([header[1], header[2]]));
         if length > MAX_PAYLOAD {
-            return Err(refusal(ErrorCode::Length, "the frame is longer than 512 bytes"));
+            return Err(refusal(
+                ErrorCode::Length,
+                "the frame is longer than 512 bytes",
+            ));
         }
         let mut trailer = [0; 4];
         let (input, payload) = (self.input, &mut self.payload[..length]);
@@ -49,7 +52,10 @@ impl Link {
         digest.update(&header);
         digest.update(payload);
         if digest.finalize() != u32::from_le_bytes(trailer) {
-            return Err(refusal(ErrorCode::Checksum, "the frame's checksum does not match"));
+            return Err(refusal(
+                ErrorCode::Checksum,
+                "the frame's checksum does not match",
+            ));
         }
         Ok(Frame {
             kind: header[0],

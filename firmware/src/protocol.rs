@@ -38,10 +38,43 @@ pub const GREETING: &str = "smc-firmware 1;";
 /// The settings in the order a configure frame carries them, named as the SmcDoController
 /// FMU's parameters; Enumerations and Booleans by their FMU values.
 pub const SETTINGS: [&str; 38] = [
-    "c", "k_f", "k1", "k2", "use_observer", "a1", "a2", "a3", "a4", "a5", "a6", "a7", "a8",
-    "b1", "b2", "b3", "b4", "b5", "b6", "b7", "b8", "f_hat_start", "x_hat_start",
-    "observer_init", "observer_mode", "internal_reference", "r_amplitude", "r_frequency",
-    "r_phase", "reaching_law", "phi", "q", "st_alpha", "st_beta", "u_min", "u_max", "du_max",
+    "c",
+    "k_f",
+    "k1",
+    "k2",
+    "use_observer",
+    "a1",
+    "a2",
+    "a3",
+    "a4",
+    "a5",
+    "a6",
+    "a7",
+    "a8",
+    "b1",
+    "b2",
+    "b3",
+    "b4",
+    "b5",
+    "b6",
+    "b7",
+    "b8",
+    "f_hat_start",
+    "x_hat_start",
+    "observer_init",
+    "observer_mode",
+    "internal_reference",
+    "r_amplitude",
+    "r_frequency",
+    "r_phase",
+    "reaching_law",
+    "phi",
+    "q",
+    "st_alpha",
+    "st_beta",
+    "u_min",
+    "u_max",
+    "du_max",
     "monitor_start",
 ];
 
@@ -51,8 +84,18 @@ pub const SAMPLE_FIELDS: [&str; 8] = [
 
 /// The outputs, then the SysTick ticks the sample's computation took.
 pub const OUTPUT_FIELDS: [&str; 12] = [
-    "u", "u_demand", "u_saturated", "e", "e_dot", "s", "f_hat", "x_hat", "e_rms",
-    "e_abs_max", "u_variation_per_s", "ticks",
+    "u",
+    "u_demand",
+    "u_saturated",
+    "e",
+    "e_dot",
+    "s",
+    "f_hat",
+    "x_hat",
+    "e_rms",
+    "e_abs_max",
+    "u_variation_per_s",
+    "ticks",
 ];
 
 /// The deepest the stack has reached, and SysTick's ticks for 4,096 `nop`s: the host turns
@@ -83,7 +126,10 @@ pub fn refusal(code: ErrorCode, message: &'static str) -> Refusal {
 /// The `N` values of a payload of `N` doubles.
 pub fn doubles<const N: usize>(payload: &[u8]) -> Result<[f64; N], Refusal> {
     if payload.len() != 8 * N {
-        return Err(refusal(ErrorCode::Length, "the payload's length is not the frame's"));
+        return Err(refusal(
+            ErrorCode::Length,
+            "the payload's length is not the frame's",
+        ));
     }
     let mut values = [0.0; N];
     for (value, bytes) in values.iter_mut().zip(payload.chunks_exact(8)) {
@@ -102,7 +148,10 @@ pub fn settings(v: &[f64; SETTINGS.len()]) -> Result<Settings, Refusal> {
     let flag = |x: f64| match x {
         0.0 => Ok(false),
         1.0 => Ok(true),
-        _ => Err(refusal(ErrorCode::Value, "a Boolean setting is neither 0 nor 1")),
+        _ => Err(refusal(
+            ErrorCode::Value,
+            "a Boolean setting is neither 0 nor 1",
+        )),
     };
     let (k_f, phi, q) = (v[1], v[30], v[31]);
     // the FMU's Enumeration ReachingLaw: sign, saturation, tanh, exponential, super_twisting

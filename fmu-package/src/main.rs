@@ -1,7 +1,8 @@
 //! The one writer of a crate's archives (`dist/` for this workspace's own crate):
 //!
 //! - `fmu-package [--crate DIR] [--out DIR] [--platform NAME ...]` builds the crate's library
-//!   in release mode for each platform (default all: `linux64`, `win64`, `darwin64`; see
+//!   in release mode for each platform (default all: `linux64`, `aarch64-linux`, `win64`,
+//!   `darwin64`; see
 //!   `platforms.rs`) and writes two archives for every model description of the crate (see
 //!   `fmi_description::Layout`; default `DIR` is `dist/` of the crate):
 //!   - `DIR/<modelIdentifier>.fmu`, FMI 2.0: `modelDescription.xml` (the committed file, byte
@@ -41,7 +42,7 @@ use fmi_description::{Layout, Topology};
 use platforms::Platform;
 
 const USAGE: &str = "usage: fmu-package [--crate DIR] [--out DIR] \
-                     [--platform linux64|win64|darwin64 ...] | fmu-package compose [--crate DIR] \
+                     [--platform linux64|aarch64-linux|win64|darwin64 ...] | fmu-package compose [--crate DIR] \
                      | fmu-package ssp [--crate DIR] [--dist DIR] [--out FILE] \
                      [--set COMPONENT.NAME=VALUE ...]";
 
@@ -153,11 +154,13 @@ fn package(
     let mut fmi3_binaries = Vec::new();
     for library in platforms::build(platforms, layout, &target)? {
         let extension = library.platform.extension();
-        fmi2_binaries.push(Binary {
-            folder: library.platform.folder(),
-            extension,
-            bytes: read(&library.fmi2)?,
-        });
+        if let Some(fmi2) = &library.fmi2 {
+            fmi2_binaries.push(Binary {
+                folder: library.platform.folder(),
+                extension,
+                bytes: read(fmi2)?,
+            });
+        }
         for (folder, path) in &library.fmi3 {
             fmi3_binaries.push(Binary {
                 folder,

@@ -3,6 +3,9 @@
 //! (`scripts/lib.sh` installs them):
 //!
 //! - `linux64`: cargo-zigbuild (PyPI, with zig from the `ziglang` wheel) against glibc 2.17;
+//! - `aarch64-linux`: the same against the same glibc, with the standard library built from
+//!   source by Debian's `rustc-web`. FMI 3.0 only: FMI 2.0 names no folder for 64-bit Arm
+//!   Linux, so its archives do not carry it;
 //! - `win64`: Debian's `rustc-web` with `-Zbuild-std` from `rust-web-src`, linked by MinGW-w64;
 //! - `darwin64`: the same compiler for x86_64 (macOS 10.12) and arm64 (macOS 11.0), linked by
 //!   the toolchain's `rust-lld` against the `libSystem.tbd` stub of the `ziglang` wheel, and
@@ -21,11 +24,17 @@ use std::process::Command;
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Platform {
     Linux64,
+    Aarch64Linux,
     Win64,
     Darwin64,
 }
 
-pub const ALL: [Platform; 3] = [Platform::Linux64, Platform::Win64, Platform::Darwin64];
+pub const ALL: [Platform; 4] = [
+    Platform::Linux64,
+    Platform::Aarch64Linux,
+    Platform::Win64,
+    Platform::Darwin64,
+];
 
 /// Debian's `rustc-web`: 1.96, whose `rust-web-src` builds std for the other systems.
 const DEBIAN_RUSTC: &str = "/usr/bin/rustc";
@@ -58,10 +67,12 @@ impl Platform {
         })
     }
 
-    /// The folder under `binaries/` (FMI 2.0, section 2.4).
+    /// The platform's name on the command line: its folder under `binaries/` in FMI 2.0
+    /// (section 2.4), or in FMI 3.0 for a platform FMI 2.0 does not name.
     pub fn folder(self) -> &'static str {
         match self {
             Platform::Linux64 => "linux64",
+            Platform::Aarch64Linux => "aarch64-linux",
             Platform::Win64 => "win64",
             Platform::Darwin64 => "darwin64",
         }
@@ -69,7 +80,7 @@ impl Platform {
 
     pub fn extension(self) -> &'static str {
         match self {
-            Platform::Linux64 => "so",
+            Platform::Linux64 | Platform::Aarch64Linux => "so",
             Platform::Win64 => "dll",
             Platform::Darwin64 => "dylib",
         }
@@ -80,6 +91,7 @@ impl Platform {
     fn fmi3_folder(triple: &str) -> &'static str {
         match triple {
             "x86_64-unknown-linux-gnu" => "x86_64-linux",
+            "aarch64-unknown-linux-gnu" => "aarch64-linux",
             "x86_64-pc-windows-gnu" => "x86_64-windows",
             "x86_64-apple-darwin" => "x86_64-darwin",
             "aarch64-apple-darwin" => "aarch64-darwin",
@@ -87,10 +99,11 @@ impl Platform {
         }
     }
 
-    /// The targets of this platform whose standard library is built from source.
+    /// The targets of this platform whose standard library is built from source in one
+    /// shared cargo run (aarch64-linux builds its own with cargo-zigbuild's glibc floor).
     fn std_from_source_targets(self) -> &'static [&'static str] {
         match self {
-            Platform::Linux64 => &[],
+            Platform::Linux64 | Platform::Aarch64Linux => &[],
             Platform::Win64 => &["x86_64-pc-windows-gnu"],
             Platform::Darwin64 => &["x86_64-apple-darwin", "aarch64-apple-darwin"],
         }
@@ -100,8 +113,8 @@ impl Platform {
 /// The library built for one platform.
 pub struct Built {
     pub platform: Platform,
-    /// The binary of `binaries/<platform folder>` (FMI 2.0).
-    pub fmi2: PathBuf,
+    /// The binary of `binaries/<platform folder>` (FMI 2.0), if FMI 2.0 names the platform.
+    pub fmi2: Option<PathBuf>,
     /// The FMI 3.0 folder under `binaries/` and its binary, for each architecture.
     pub fmi3: Vec<(&'static str, PathBuf)>,
 }
@@ -153,7 +166,7 @@ pub fn build(platforms: &[Platform], layout: &Layout, target: &Path) -> Result<V
     for &platform in platforms {
         let one = |triple: &str, library: PathBuf| Built {
             platform,
-            fmi2: library.clone(),
+            fmi2: Some(library.clone()),
             fmi3: vec![(Platform::fmi3_folder(triple), library)],
         };
         let library_of_platform = match platform {
@@ -168,6 +181,27 @@ pub fn build(platforms: &[Platform], layout: &Layout, target: &Path) -> Result<V
                 );
                 run(&mut command, "linux64 (cargo zigbuild)")?;
                 one(triple, built(&linux, triple, &format!("lib{library}.so"))?)
+            }
+            Platform::Aarch64Linux => {
+                let arm = target.join("aarch64-linux");
+                let triple = "aarch64-unknown-linux-gnu";
+                let mut command = cargo(
+                    layout,
+                    "zigbuild",
+                    &[&format!("{triple}.{GLIBC_FLOOR}")],
+                    &arm,
+                );
+                command
+                    .env("RUSTC", DEBIAN_RUSTC)
+                    .env("RUSTC_BOOTSTRAP", "1")
+                    .arg("-Zbuild-std=std,panic_unwind");
+                run(&mut command, "aarch64-linux (cargo zigbuild)")?;
+                let library = built(&arm, triple, &format!("lib{library}.so"))?;
+                Built {
+                    platform,
+                    fmi2: None,
+                    fmi3: vec![(Platform::fmi3_folder(triple), library)],
+                }
             }
             Platform::Win64 => {
                 let triple = "x86_64-pc-windows-gnu";
@@ -194,7 +228,7 @@ pub fn build(platforms: &[Platform], layout: &Layout, target: &Path) -> Result<V
                 run(&mut lipo, "darwin64 (llvm-lipo)")?;
                 Built {
                     platform,
-                    fmi2: universal,
+                    fmi2: Some(universal),
                     fmi3: slices,
                 }
             }

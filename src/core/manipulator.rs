@@ -11,13 +11,13 @@
 //! the lumped disturbance of eq. (4), which [`PhysicalMode::lumped_disturbance`] computes
 //! from the physics so that an observer's estimate can be compared with it.
 //!
-//! With `u` held, a mode is integrated by `ode_solvers`' Dormand-Prince 5(4) method with
-//! step-size control, from the start of a segment to its end exactly.
+//! With `u` held, a mode is integrated by the Dormand-Prince 5(4) method with step-size
+//! control ([`super::dormand_prince`]), from the start of a segment to its end exactly.
 
+use super::dormand_prince::{self, Autonomous};
 use super::plant::JointState;
-use ode_solvers::{Dopri5, OutputType, System, Vector2};
 
-/// The most steps one segment may take (the solver's default).
+/// The most steps one segment may take.
 const MAX_SOLVER_STEPS: u32 = 100_000;
 
 /// The link and its uncertainties in one mode, in SI units.
@@ -107,48 +107,35 @@ impl PhysicalMode {
         if duration <= 0.0 {
             return Ok(state);
         }
-        let start = Vector2::new(state.theta, state.omega);
         let held = HeldTorque { mode: self, u };
-        let mut solver = solver(held, duration, start, tolerances, 0.0);
-        solver.integrate().map_err(|why| why.to_string())?;
-        let end = solver.y_out().last().copied().unwrap_or(start);
-        Ok(JointState {
-            theta: end[0],
-            omega: end[1],
-        })
+        let steps = integrate(&held, state, duration, tolerances, 0.0)?;
+        Ok(steps.last().map_or(state, |&(_, joint)| joint))
     }
 }
 
-/// Dormand-Prince 5(4) over `[0, duration]` from `start`: the solver's defaults, but for
-/// its stiffness test, since near rest the tanh friction makes eq. (1) stiff for a while,
-/// which an explicit method crosses with small stable steps rather than a failure (a
-/// segment that needs too many still fails). Every accepted step is kept, the last one
-/// ending at `duration` exactly. `first` is the first step to try (0: the solver's guess).
-pub(crate) fn solver<S: System<f64, Vector2<f64>>>(
-    system: S,
+/// Dormand-Prince 5(4) over `[0, duration]` from `start`: every accepted step's end time
+/// and state, the last at `duration` exactly (or where the system stops). There is no
+/// stiffness test: near rest the tanh friction makes eq. (1) stiff for a while, which an
+/// explicit method crosses with small stable steps rather than a failure (a segment that
+/// needs too many still fails). `first` is the first step to try (0: the method's guess).
+pub(crate) fn integrate(
+    system: &impl Autonomous,
+    start: JointState,
     duration: f64,
-    start: Vector2<f64>,
     tolerances: Tolerances,
     first: f64,
-) -> Dopri5<f64, Vector2<f64>, S> {
-    Dopri5::from_param(
-        system,
-        0.0,
-        duration,
-        duration,
-        start,
-        tolerances.relative,
-        tolerances.absolute,
-        0.9,
-        0.04,
-        0.2,
-        10.0,
-        duration,
-        first,
-        MAX_SOLVER_STEPS,
-        u32::MAX,
-        OutputType::Sparse,
-    )
+) -> Result<Vec<(f64, JointState)>, String> {
+    let settings = dormand_prince::Settings {
+        relative: tolerances.relative,
+        absolute: tolerances.absolute,
+        first_step: first,
+        max_steps: MAX_SOLVER_STEPS,
+    };
+    let steps = dormand_prince::integrate(system, [start.theta, start.omega], duration, &settings)?;
+    Ok(steps
+        .into_iter()
+        .map(|(x, [theta, omega])| (x, JointState { theta, omega }))
+        .collect())
 }
 
 /// Eq. (1) as a first-order system in `(theta, theta')` with the torque held.
@@ -157,10 +144,9 @@ struct HeldTorque<'a> {
     u: f64,
 }
 
-impl System<f64, Vector2<f64>> for HeldTorque<'_> {
-    fn system(&self, _time: f64, y: &Vector2<f64>, dy: &mut Vector2<f64>) {
-        dy[0] = y[1];
-        dy[1] = self.mode.acceleration(y[0], y[1], self.u);
+impl Autonomous for HeldTorque<'_> {
+    fn derivative(&self, y: [f64; 2]) -> [f64; 2] {
+        [y[1], self.mode.acceleration(y[0], y[1], self.u)]
     }
 }
 

@@ -6,6 +6,7 @@
 //! Every transcendental function comes from the `libm` crate, as in the controller, so that
 //! the plant computes the same bits on every platform.
 
+pub mod dormand_prince;
 pub mod manipulator;
 pub mod plant;
 pub mod stick_slip;

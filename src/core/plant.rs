@@ -80,12 +80,16 @@ impl ModeDynamics {
         // y_p(t) = A sin(w t) + B cos(w t) solves y' = -b y - amplitude sin(w t)
         let sin_coefficient = -amplitude * b / norm;
         let cos_coefficient = amplitude * w / norm;
-        let steady =
-            |t: f64| sin_coefficient * libm::sin(w * t) + cos_coefficient * libm::cos(w * t);
-        let omega = steady(t0 + dt) - steady(t0) * decay;
+        // one argument reduction for both: the libm crate's sin and cos each do their own
+        let steady = |t: f64| {
+            let (sin, cos) = libm::sincos(w * t);
+            sin_coefficient * sin + cos_coefficient * cos
+        };
+        let at_start = steady(t0);
+        let omega = steady(t0 + dt) - at_start * decay;
         // the integral of y_p over the interval, written without cancelling differences
         let steady_integral = 2.0 * libm::sin(0.5 * w * dt) / w * steady(t0 + 0.5 * dt);
-        let theta = steady_integral - steady(t0) * decay_integral;
+        let theta = steady_integral - at_start * decay_integral;
         (omega, theta)
     }
 }

@@ -18,9 +18,9 @@
 //! solver's own solution), to `1e-15 max(1, t)` s; a stuck phase needs no integration, its
 //! state is constant with `u` held, and it ends only at a step's start or a switch.
 
+use super::dormand_prince::Autonomous;
 use super::manipulator::{self, PhysicalMode, Tolerances};
 use super::plant::JointState;
-use ode_solvers::{Dopri5, System, Vector2};
 use serde::{Deserialize, Serialize};
 
 /// Stops a runaway step (a chatter of stops and breakaways) with an error.
@@ -200,25 +200,19 @@ impl StickSlipMode {
             u,
             watching: true,
         };
-        let mut solver = solver(system, duration, state, tolerances, true);
-        solver.integrate().map_err(|why| why.to_string())?;
+        let steps = integrate(&system, state, duration, tolerances, true)?;
         // every accepted step is kept: the last is where theta' turned, the one before it
         // the bracket's other end
-        let (times, states) = (solver.x_out(), solver.y_out());
-        let joint = |y: &Vector2<f64>| JointState {
-            theta: y[0],
-            omega: y[1],
-        };
-        let end = states.last().map_or(state, joint);
+        let end = steps.last().map_or(state, |&(_, joint)| joint);
         if end.omega * phase.direction() >= 0.0 {
             return Ok(Slid::Through(end));
         }
-        let n = times.len();
+        let n = steps.len();
         let (from, start) = match n {
             0 | 1 => (0.0, state),
-            _ => (times[n - 2], joint(&states[n - 2])),
+            _ => steps[n - 2],
         };
-        let to = times[n - 1];
+        let to = steps[n - 1].0;
         let (after, theta) = self.locate_stop(start, phase, u, to - from, tolerances)?;
         Ok(Slid::Stopped {
             after: from + after,
@@ -287,12 +281,8 @@ impl StickSlipMode {
             u,
             watching: false,
         };
-        let mut solver = solver(system, duration, start, tolerances, false);
-        solver.integrate().map_err(|why| why.to_string())?;
-        Ok(solver.y_out().last().map_or(start, |y| JointState {
-            theta: y[0],
-            omega: y[1],
-        }))
+        let steps = integrate(&system, start, duration, tolerances, false)?;
+        Ok(steps.last().map_or(start, |&(_, joint)| joint))
     }
 }
 
@@ -301,22 +291,21 @@ enum Slid {
     Stopped { after: f64, theta: f64 },
 }
 
-/// The smooth model's solver, with a first step small enough that a phase starting at rest
-/// moves off it before any sign change is looked for.
-fn solver(
-    system: Sliding<'_>,
-    duration: f64,
+/// The smooth model's integration, with a first step small enough that a phase starting at
+/// rest moves off it before any sign change is looked for.
+fn integrate(
+    system: &Sliding<'_>,
     start: JointState,
+    duration: f64,
     tolerances: Tolerances,
     watching: bool,
-) -> Dopri5<f64, Vector2<f64>, Sliding<'_>> {
+) -> Result<Vec<(f64, JointState)>, String> {
     let first = if watching {
         (duration * 1e-6).max(f64::MIN_POSITIVE)
     } else {
         0.0
     };
-    let start = Vector2::new(start.theta, start.omega);
-    manipulator::solver(system, duration, start, tolerances, first)
+    manipulator::integrate(system, start, duration, tolerances, first)
 }
 
 /// A sliding phase as a first-order system; while watching, it stops the integration at
@@ -328,17 +317,16 @@ struct Sliding<'a> {
     watching: bool,
 }
 
-impl System<f64, Vector2<f64>> for Sliding<'_> {
-    fn system(&self, _time: f64, y: &Vector2<f64>, dy: &mut Vector2<f64>) {
+impl Autonomous for Sliding<'_> {
+    fn derivative(&self, y: [f64; 2]) -> [f64; 2] {
         let state = JointState {
             theta: y[0],
             omega: y[1],
         };
-        dy[0] = y[1];
-        dy[1] = self.mode.acceleration(self.phase, state, self.u);
+        [y[1], self.mode.acceleration(self.phase, state, self.u)]
     }
 
-    fn solout(&mut self, _x: f64, y: &Vector2<f64>, _dy: &Vector2<f64>) -> bool {
+    fn stops_at(&self, y: [f64; 2]) -> bool {
         self.watching && y[1] * self.phase.direction() < 0.0
     }
 }

@@ -12,8 +12,10 @@ DIST = ROOT / "dist"
 # description
 MODELS = tuple(COMPONENTS.values())
 ARCHIVES = tuple(sorted(path.stem for path in (ROOT / "modelDescription").glob("*.xml")))
-# binaries/<folder>/<model>.<extension> of every archive
-PLATFORMS = {"linux64": "so", "win64": "dll", "darwin64": "dylib"}
+# binaries/<folder>/<model>.<extension> of every archive; aarch64-linux only in FMI 3.0's,
+# since FMI 2.0 names no folder for it
+PLATFORMS = {"linux64": "so", "aarch64-linux": "so", "win64": "dll", "darwin64": "dylib"}
+FMI3_ONLY = {"aarch64-linux"}
 
 
 def archive(model: str, fmi: int = 2) -> Path:

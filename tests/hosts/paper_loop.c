@@ -1,20 +1,24 @@
 /* A plain C host for the paper's closed loop: loads the plant and the controller binaries,
  * couples them Gauss-Seidel at every communication point t_k = k h (plant outputs, controller
- * inputs, controller u, plant u, then fmi2DoStep on both) from 0 to 20 s at h = 1 ms, and
- * prints theta at each of the 20,001 points, so that two builds of the same source on two
- * platforms can be compared number by number.
+ * inputs, controller u, plant u, then a step of both) from 0 to 20 s at h = 1 ms, through the
+ * FMI 2.0 or the FMI 3.0 entry points, and prints theta and u at each of the 20,001 points in
+ * C's hexadecimal notation (%a), so that two builds of the same source on two platforms can be
+ * compared bit for bit.
  *
- * It knows no model facts: the libraries, GUIDs and value references all come from the
- * command line (the test reads them from the archives' model descriptions).
+ * It knows no model facts: the libraries, GUIDs (FMI 3.0: instantiation tokens) and value
+ * references all come from the command line (the test reads them from the archives' model
+ * descriptions).
  *
- * Usage: paper_loop PLANT_LIBRARY PLANT_GUID CONTROLLER_LIBRARY CONTROLLER_GUID
+ * Usage: paper_loop fmi2|fmi3 PLANT_LIBRARY PLANT_GUID CONTROLLER_LIBRARY CONTROLLER_GUID
  *                   PLANT_THETA PLANT_OMEGA PLANT_SIGMA PLANT_U
  *                   CONTROLLER_THETA CONTROLLER_OMEGA CONTROLLER_SIGMA CONTROLLER_U
  *
  * Builds with gcc on Linux (dlopen) and with x86_64-w64-mingw32-gcc for Windows
  * (LoadLibraryW), where it also runs under wine. */
 #include <stdarg.h>
+#include <stdbool.h>
 #include <stddef.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -59,6 +63,19 @@ typedef fmi2Status (*SetInteger)(fmi2Component, const fmi2ValueReference *, size
 typedef fmi2Status (*DoStep)(fmi2Component, fmi2Real, fmi2Real, fmi2Boolean);
 typedef void (*FreeInstance)(fmi2Component);
 
+/* The FMI 3.0 types, likewise; fmi3Int32 is int32_t, fmi3Boolean is bool. */
+typedef void *fmi3Instance;
+typedef uint32_t fmi3ValueReference;
+typedef void (*fmi3LogMessageCallback)(void *, int, const char *, const char *);
+typedef fmi3Instance (*Instantiate3)(const char *, const char *, const char *, bool, bool, bool, bool,
+                                     const fmi3ValueReference *, size_t, void *, fmi3LogMessageCallback, void *);
+typedef int (*EnterInitializationMode3)(fmi3Instance, bool, double, double, bool, double);
+typedef int (*GetFloat64)(fmi3Instance, const fmi3ValueReference *, size_t, double *, size_t);
+typedef int (*SetFloat64)(fmi3Instance, const fmi3ValueReference *, size_t, const double *, size_t);
+typedef int (*GetInt32)(fmi3Instance, const fmi3ValueReference *, size_t, int32_t *, size_t);
+typedef int (*SetInt32)(fmi3Instance, const fmi3ValueReference *, size_t, const int32_t *, size_t);
+typedef int (*DoStep3)(fmi3Instance, double, double, bool, bool *, bool *, bool *, double *);
+
 typedef struct {
     const char *name;
     Library library;
@@ -73,6 +90,14 @@ typedef struct {
     SetInteger set_integer;
     DoStep do_step;
     FreeInstance free_instance;
+    Instantiate3 instantiate3;
+    EnterInitializationMode3 enter_initialization_mode3;
+    GetFloat64 get_float64;
+    SetFloat64 set_float64;
+    GetInt32 get_int32;
+    SetInt32 set_int32;
+    DoStep3 do_step3;
+    bool fmi3;
     fmi2Component component;
 } Slave;
 
@@ -92,6 +117,11 @@ static void log_line(void *environment, const char *instance, fmi2Status status,
     vfprintf(stderr, message ? message : "", arguments);
     fputc('\n', stderr);
     va_end(arguments);
+}
+
+static void log_message(void *environment, int status, const char *category, const char *message) {
+    fprintf(stderr, "[%s] status %d, %s: %s\n", environment ? (const char *)environment : "?", status,
+            category ? category : "", message ? message : "");
 }
 
 #ifdef _WIN32
@@ -144,8 +174,9 @@ static void *load(Slave *slave, const char *name) {
     return function;
 }
 
-static void open_slave(Slave *slave, const char *name, const char *path) {
+static void open_slave(Slave *slave, const char *name, const char *path, bool fmi3) {
     slave->name = name;
+    slave->fmi3 = fmi3;
     slave->library = open_library(path);
     /* ISO C has no conversion from void * to a function pointer; POSIX and Win32 both
      * guarantee that the bits are the function's address, so memcpy moves them */
@@ -154,17 +185,30 @@ static void open_slave(Slave *slave, const char *name, const char *path) {
         void *address = load(slave, function);                   \
         memcpy(&slave->field, &address, sizeof slave->field);    \
     } while (0)
-    BIND(instantiate, "fmi2Instantiate");
-    BIND(setup_experiment, "fmi2SetupExperiment");
-    BIND(enter_initialization_mode, "fmi2EnterInitializationMode");
-    BIND(exit_initialization_mode, "fmi2ExitInitializationMode");
-    BIND(terminate, "fmi2Terminate");
-    BIND(get_real, "fmi2GetReal");
-    BIND(set_real, "fmi2SetReal");
-    BIND(get_integer, "fmi2GetInteger");
-    BIND(set_integer, "fmi2SetInteger");
-    BIND(do_step, "fmi2DoStep");
-    BIND(free_instance, "fmi2FreeInstance");
+    if (fmi3) {
+        BIND(instantiate3, "fmi3InstantiateCoSimulation");
+        BIND(enter_initialization_mode3, "fmi3EnterInitializationMode");
+        BIND(exit_initialization_mode, "fmi3ExitInitializationMode");
+        BIND(terminate, "fmi3Terminate");
+        BIND(get_float64, "fmi3GetFloat64");
+        BIND(set_float64, "fmi3SetFloat64");
+        BIND(get_int32, "fmi3GetInt32");
+        BIND(set_int32, "fmi3SetInt32");
+        BIND(do_step3, "fmi3DoStep");
+        BIND(free_instance, "fmi3FreeInstance");
+    } else {
+        BIND(instantiate, "fmi2Instantiate");
+        BIND(setup_experiment, "fmi2SetupExperiment");
+        BIND(enter_initialization_mode, "fmi2EnterInitializationMode");
+        BIND(exit_initialization_mode, "fmi2ExitInitializationMode");
+        BIND(terminate, "fmi2Terminate");
+        BIND(get_real, "fmi2GetReal");
+        BIND(set_real, "fmi2SetReal");
+        BIND(get_integer, "fmi2GetInteger");
+        BIND(set_integer, "fmi2SetInteger");
+        BIND(do_step, "fmi2DoStep");
+        BIND(free_instance, "fmi2FreeInstance");
+    }
 #undef BIND
 }
 
@@ -178,6 +222,39 @@ static void check(const Slave *slave, const char *function, fmi2Status status, d
     }
 }
 
+/* The calls of the loop in either standard; each returns the call's status. */
+static int get_reals(const Slave *s, const fmi2ValueReference *vr, size_t n, double *values) {
+    return s->fmi3 ? s->get_float64(s->component, vr, n, values, n) : s->get_real(s->component, vr, n, values);
+}
+
+static int set_reals(const Slave *s, const fmi2ValueReference *vr, size_t n, const double *values) {
+    return s->fmi3 ? s->set_float64(s->component, vr, n, values, n) : s->set_real(s->component, vr, n, values);
+}
+
+static int get_integer(const Slave *s, fmi2ValueReference vr, int32_t *value) {
+    return s->fmi3 ? s->get_int32(s->component, &vr, 1, value, 1) : s->get_integer(s->component, &vr, 1, value);
+}
+
+static int set_integer(const Slave *s, fmi2ValueReference vr, const int32_t *value) {
+    return s->fmi3 ? s->set_int32(s->component, &vr, 1, value, 1) : s->set_integer(s->component, &vr, 1, value);
+}
+
+static int do_step(const Slave *s, double t, double h) {
+    if (!s->fmi3) return s->do_step(s->component, t, h, fmi2True);
+    bool event = false, terminate = false, early = false;
+    double reached = t;
+    return s->do_step3(s->component, t, h, true, &event, &terminate, &early, &reached);
+}
+
+static void instantiate(Slave *s, const char *token, const fmi2CallbackFunctions *callbacks) {
+    if (s->fmi3)
+        s->component = s->instantiate3(s->name, token, NULL, false, false, false, false, NULL, 0, (void *)s->name,
+                                       log_message, NULL);
+    else
+        s->component = s->instantiate(s->name, fmi2CoSimulation, token, "", callbacks, fmi2False, fmi2False);
+    if (!s->component) die("instantiation failed", s->name);
+}
+
 static fmi2ValueReference reference(const char *text) {
     char *end = NULL;
     unsigned long value = strtoul(text, &end, 10);
@@ -186,63 +263,66 @@ static fmi2ValueReference reference(const char *text) {
 }
 
 int main(int argc, char **argv) {
-    if (argc != 13)
-        die("usage", "PLANT_LIBRARY PLANT_GUID CONTROLLER_LIBRARY CONTROLLER_GUID PLANT_THETA PLANT_OMEGA "
-                     "PLANT_SIGMA PLANT_U CONTROLLER_THETA CONTROLLER_OMEGA CONTROLLER_SIGMA CONTROLLER_U");
+    if (argc != 14 || (strcmp(argv[1], "fmi2") != 0 && strcmp(argv[1], "fmi3") != 0))
+        die("usage", "fmi2|fmi3 PLANT_LIBRARY PLANT_GUID CONTROLLER_LIBRARY CONTROLLER_GUID PLANT_THETA "
+                     "PLANT_OMEGA PLANT_SIGMA PLANT_U CONTROLLER_THETA CONTROLLER_OMEGA CONTROLLER_SIGMA "
+                     "CONTROLLER_U");
+    const bool fmi3 = strcmp(argv[1], "fmi3") == 0;
+    char **arguments = argv + 1;
     const double start = 0.0, stop = 20.0, h = 1e-3;
     const long steps = 20000;
     /* plant: theta, omega (Real) then sigma (Integer), u (Real input); controller likewise */
-    const fmi2ValueReference plant_measured[2] = {reference(argv[5]), reference(argv[6])};
-    const fmi2ValueReference plant_sigma = reference(argv[7]), plant_u = reference(argv[8]);
-    const fmi2ValueReference controller_measured[2] = {reference(argv[9]), reference(argv[10])};
-    const fmi2ValueReference controller_sigma = reference(argv[11]), controller_u = reference(argv[12]);
+    const fmi2ValueReference plant_measured[2] = {reference(arguments[5]), reference(arguments[6])};
+    const fmi2ValueReference plant_sigma = reference(arguments[7]), plant_u = reference(arguments[8]);
+    const fmi2ValueReference controller_measured[2] = {reference(arguments[9]), reference(arguments[10])};
+    const fmi2ValueReference controller_sigma = reference(arguments[11]), controller_u = reference(arguments[12]);
 
     Slave plant, controller;
     memset(&plant, 0, sizeof plant);
     memset(&controller, 0, sizeof controller);
-    open_slave(&plant, "plant", argv[1]);
-    open_slave(&controller, "controller", argv[3]);
+    open_slave(&plant, "plant", arguments[1], fmi3);
+    open_slave(&controller, "controller", arguments[3], fmi3);
 
     /* no memory callbacks: the archives declare canNotUseMemoryManagementFunctions; no
      * resource location: they ship no resources */
     const fmi2CallbackFunctions callbacks = {log_line, NULL, NULL, NULL, NULL};
-    plant.component = plant.instantiate("plant", fmi2CoSimulation, argv[2], "", &callbacks, fmi2False, fmi2False);
-    if (!plant.component) die("fmi2Instantiate failed", "plant");
-    controller.component =
-        controller.instantiate("controller", fmi2CoSimulation, argv[4], "", &callbacks, fmi2False, fmi2False);
-    if (!controller.component) die("fmi2Instantiate failed", "controller");
+    instantiate(&plant, arguments[2], &callbacks);
+    instantiate(&controller, arguments[4], &callbacks);
 
     Slave *both[2] = {&plant, &controller};
     for (int i = 0; i < 2; i++) {
         Slave *s = both[i];
-        check(s, "fmi2SetupExperiment", s->setup_experiment(s->component, fmi2False, 0.0, start, fmi2True, stop),
-              start);
-        check(s, "fmi2EnterInitializationMode", s->enter_initialization_mode(s->component), start);
-        check(s, "fmi2ExitInitializationMode", s->exit_initialization_mode(s->component), start);
+        if (fmi3) {
+            check(s, "fmi3EnterInitializationMode",
+                  s->enter_initialization_mode3(s->component, false, 0.0, start, true, stop), start);
+        } else {
+            check(s, "fmi2SetupExperiment",
+                  s->setup_experiment(s->component, fmi2False, 0.0, start, fmi2True, stop), start);
+            check(s, "fmi2EnterInitializationMode", s->enter_initialization_mode(s->component), start);
+        }
+        check(s, "ExitInitializationMode", s->exit_initialization_mode(s->component), start);
     }
 
     double measured[2];
-    fmi2Integer sigma;
+    int32_t sigma;
     double u;
     for (long k = 0; k <= steps; k++) {
         /* t_k as k h, not a running sum: no rounding piles up, and the instants are the Python master's */
         const double t = start + (double)k * h;
-        check(&plant, "fmi2GetReal", plant.get_real(plant.component, plant_measured, 2, measured), t);
-        check(&plant, "fmi2GetInteger", plant.get_integer(plant.component, &plant_sigma, 1, &sigma), t);
-        printf("%.17g\n", measured[0]);
+        check(&plant, "get the plant's reals", get_reals(&plant, plant_measured, 2, measured), t);
+        check(&plant, "get the plant's sigma", get_integer(&plant, plant_sigma, &sigma), t);
+        check(&controller, "set the controller's reals", set_reals(&controller, controller_measured, 2, measured), t);
+        check(&controller, "set the controller's sigma", set_integer(&controller, controller_sigma, &sigma), t);
+        check(&controller, "get the controller's u", get_reals(&controller, &controller_u, 1, &u), t);
+        printf("%a %a\n", measured[0], u);
         if (k == steps) break; /* the last point is read, not stepped from */
-        check(&controller, "fmi2SetReal",
-              controller.set_real(controller.component, controller_measured, 2, measured), t);
-        check(&controller, "fmi2SetInteger",
-              controller.set_integer(controller.component, &controller_sigma, 1, &sigma), t);
-        check(&controller, "fmi2GetReal", controller.get_real(controller.component, &controller_u, 1, &u), t);
-        check(&plant, "fmi2SetReal", plant.set_real(plant.component, &plant_u, 1, &u), t);
-        check(&controller, "fmi2DoStep", controller.do_step(controller.component, t, h, fmi2True), t);
-        check(&plant, "fmi2DoStep", plant.do_step(plant.component, t, h, fmi2True), t);
+        check(&plant, "set the plant's u", set_reals(&plant, &plant_u, 1, &u), t);
+        check(&controller, "DoStep", do_step(&controller, t, h), t);
+        check(&plant, "DoStep", do_step(&plant, t, h), t);
     }
 
     for (int i = 0; i < 2; i++) {
-        check(both[i], "fmi2Terminate", both[i]->terminate(both[i]->component), stop);
+        check(both[i], "Terminate", both[i]->terminate(both[i]->component), stop);
         both[i]->free_instance(both[i]->component);
     }
     close_library(controller.library);

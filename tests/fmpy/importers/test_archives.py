@@ -28,7 +28,7 @@ import pytest
 from fmpy import read_model_description
 from fmpy.validation import validate_fmu
 
-from ..archives import ARCHIVES, DIST, PLATFORMS, ROOT
+from ..archives import ARCHIVES, DIST, FMI3_ONLY, PLATFORMS, ROOT
 from . import macho
 from .exports import EXPORTED_FUNCTIONS
 
@@ -37,6 +37,7 @@ PACKAGED_PLATFORMS = os.environ.get("FMU_PACKAGE_PLATFORMS", " ".join(PLATFORMS)
 # FMI 2.0 platform folder -> the FMI 3.0 folders of its architectures, with Mach-O's names
 FMI3_FOLDERS = {
     "linux64": {"x86_64-linux": None},
+    "aarch64-linux": {"aarch64-linux": None},
     "win64": {"x86_64-windows": None},
     "darwin64": {"x86_64-darwin": "x86_64", "aarch64-darwin": "arm64"},
 }
@@ -59,7 +60,9 @@ def packaged(model: str, fmi: int) -> Path:
 def binary_folders(platform: str, fmi: int) -> list[str]:
     """The folders under binaries/ of one platform's library: FMI 2.0's one, FMI 3.0's one per
     architecture."""
-    return [platform] if fmi == 2 else list(FMI3_FOLDERS[platform])
+    if fmi == 2:
+        return [] if platform in FMI3_ONLY else [platform]
+    return list(FMI3_FOLDERS[platform])
 
 
 def derived_token(xml: str) -> str:
@@ -181,7 +184,7 @@ def test_binary_exports_the_functions_of_both_standards_and_nothing_else(any_arc
 def test_binaries_are_the_fmi2_archives_library_one_architecture_each(any_archive):
     model = any_archive
     with zipfile.ZipFile(packaged(model, 2)) as fmi2, zipfile.ZipFile(packaged(model, 3)) as fmi3:
-        for platform in PACKAGED_PLATFORMS:
+        for platform in set(PACKAGED_PLATFORMS) - FMI3_ONLY:
             extension = PLATFORMS[platform]
             library = fmi2.read(f"binaries/{platform}/{model}.{extension}")
             for folder, architecture in FMI3_FOLDERS[platform].items():
