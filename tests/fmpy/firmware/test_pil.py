@@ -2,7 +2,10 @@
 under QEMU against the plant FMU, bit for bit the loop of the two FMUs; the link's framing
 and its refusals; the firmware's footprint."""
 
+import re
+import shutil
 import struct
+import subprocess
 
 import numpy as np
 import pytest
@@ -132,3 +135,21 @@ def test_the_footprint_is_a_few_kib_of_stack_and_the_m7_needs_fewer_instructions
     median = np.median(run.instructions)
     bounds = {"m7": (200, 5_000), "m4f": (5_000, 100_000)}[core]
     assert bounds[0] < median < bounds[1]
+
+
+@pytest.mark.parametrize("core", CORES)
+def test_the_m7_image_computes_f64_in_its_fpu_and_the_m4f_image_in_software(core):
+    """The M7 build (target-cpu cortex-m7) holds double-precision FPU instructions and no call
+    to the run-time's software doubles; the M4F build, whose FPU is single-precision only,
+    the other way round."""
+    objdump = shutil.which("llvm-objdump-22")
+    if objdump is None:
+        pytest.fail("llvm-objdump-22 is missing: apt-get install llvm-22")
+    listing = subprocess.run([objdump, "-d", "--mcpu=cortex-m7", str(firmware_image(core))], capture_output=True,
+                             text=True, check=True).stdout
+    hardware = len(re.findall(r"\tv(?:mul|add|sub|div|mla|mls|fma)\.f64\t", listing))
+    software = len(re.findall(r"<__aeabi_d(?:mul|add|sub|div)>", listing))
+    if core == "m7":
+        assert hardware > 50 and software == 0, (hardware, software)
+    else:
+        assert hardware == 0 and software > 50, (hardware, software)
