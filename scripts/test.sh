@@ -17,8 +17,9 @@ ensure_debian_packages libclang-dev binutils libtbb12 gcc valgrind wine64 \
 ensure_python
 ensure_fmi_sim
 
-step "cargo fmt --check"
+step "cargo fmt --check (the workspace and the firmware)"
 cargo fmt --all -- --check
+(cd firmware && cargo fmt -- --check)
 step "cargo clippy"
 cargo clippy --workspace --all-targets --quiet -- -D warnings
 step "ruff check (the Python side, configured in pyproject.toml)"
