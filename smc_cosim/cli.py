@@ -15,15 +15,16 @@ def main(arguments: list[str] | None = None) -> None:
         from . import pil
 
         return pil.main(arguments[1:])
-    if arguments[:1] in (["sweep"], ["analyze"]):
-        # imported only here: they need the package's sweep extra, which a run does not
+    if arguments[:1] == ["sweep"]:
+        from .sweep.cli import main as command
+
+        return command(arguments[1:])
+    if arguments[:1] == ["analyze"]:
         try:
-            if arguments[0] == "sweep":
-                from .sweep.cli import main as command
-            else:
-                from .analysis.cli import main as command
+            from .analysis.cli import main as command
         except ImportError as error:
-            raise SystemExit(f"smc-cosim {arguments[0]}: needs the package's sweep extra "
-                             f"(pip install 'smc-cosim[sweep]'): {error}") from None
+            from .sweep.cli import EXTRA
+
+            raise SystemExit(f"smc-cosim analyze: needs {EXTRA}; {error}") from None
         return command(arguments[1:])
     return run.main(arguments)

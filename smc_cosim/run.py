@@ -14,17 +14,29 @@ from __future__ import annotations
 
 import argparse
 import json
+import sys
 from pathlib import Path
+from typing import NoReturn
 
 from fmpy import read_model_description
 from fmpy.fmi1 import FMICallException
 
-from . import figures, master, scenarios
+from . import __version__, figures, master, scenarios
 from .locations import RESULTS, archive
 from .metrics import metrics
 from .outputs import differing_metrics, rebuild_comparison, write_time_series
 from .topology import COMPONENTS
-from .values import Parser, checked_overrides, existing_file, fmu_file, parse_override, positive_seconds
+from .values import (
+    Parser,
+    as_text,
+    checked_archives,
+    checked_overrides,
+    existing_file,
+    fmu_file,
+    ignored_values,
+    parse_override,
+    positive_seconds,
+)
 
 # beyond this a run would not end in a day; it also keeps stop / step a finite number
 MOST_STEPS = 10**9
@@ -48,6 +60,9 @@ def whole_steps(step: float, stop: float, name: str, blamed: str) -> None:
 
 def parser() -> Parser:
     parser = Parser(prog="smc-cosim", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--version", action="version", version=f"smc-cosim {__version__}")
+    parser.add_argument("--list", action="store_true",
+                        help="the scenarios of --scenario-file, each with its description, and exit")
     parser.add_argument("--scenario", action="append", metavar="NAME",
                         help="a scenario name (repeatable; default: every one)")
     parser.add_argument("--scenario-file", type=existing_file, default=scenarios.SCENARIO_FILE, metavar="TOML",
@@ -91,7 +106,14 @@ def main(arguments: list[str]) -> None:
     try:
         defined = scenarios.load(args.scenario_file)
     except (ValueError, TypeError) as error:  # tomllib.TOMLDecodeError is a ValueError
-        command.error(f"--scenario-file {args.scenario_file}: {error}")
+        text = str(error)
+        where = "" if text.startswith(str(args.scenario_file)) else f"{args.scenario_file}: "
+        command.error(f"--scenario-file {where}{text}")
+    if args.list:
+        print(f"{args.scenario_file}:")
+        for name, scenario in defined.items():
+            print(f"  {name} (v{scenario.version}, {scenario.stop:g} s at {scenario.step:g} s): {scenario.description}")
+        return
     chosen = args.scenario or list(defined)
     unknown = [name for name in chosen if name not in defined]
     if unknown:
@@ -105,7 +127,17 @@ def main(arguments: list[str]) -> None:
         command.error("--plant, --controller: the archives must speak one FMI version; these are "
                       + ", ".join(f"{c} FMI {d.fmiVersion}" for c, d in descriptions.items()))
     try:
+        checked_archives(descriptions, archives)
+        repeated = {f"{fmu}.{name}" for i, (fmu, name, _) in enumerate(args.overrides)
+                    if any(later[:2] == (fmu, name) for later in args.overrides[i + 1:])}
+        for name in sorted(repeated):
+            warn(f"--set {name} is given more than once; the last value is used")
         overrides = checked_overrides(args.overrides, descriptions)
+        for name in chosen:
+            scenario = defined[name]
+            given = [(fmu, variable, as_text(value)) for fmu in COMPONENTS
+                     for variable, value in getattr(scenario, fmu).items()]
+            checked_overrides(given, descriptions, source=f"--scenario-file {args.scenario_file}: scenario {name}:")
         timing = {}
         for name in chosen:
             step = defined[name].step if args.step is None else args.step
@@ -126,14 +158,20 @@ def main(arguments: list[str]) -> None:
         values = {"plant": dict(scenario.plant), "controller": dict(scenario.controller)}
         for fmu, variable, value in overrides:
             values[fmu][variable] = value
+        for warning in ignored_values(values, descriptions):
+            warn(f"{name}: {warning}")
         label = run_name(name, overridden)
         errors = ErrorLines()
         step, stop = timing[name]
         try:
             result = master.run(values["plant"], values["controller"], step=step, stop=stop,
                                 plant_fmu=archives["plant"], controller_fmu=archives["controller"], logger=errors)
-        except FMICallException:
+        except FMICallException as failure:
             blamed = "--set" if overrides else "--scenario-file"
+            # a value refused at set-up is the user's to change, like any usage error; a step
+            # that fails is the run's
+            if "DoStep" in str(failure.function):
+                failed(f"the run {label} failed at {failure.function}: {errors.last()}")
             command.error(f"{blamed}: the FMUs refused the run {label}: {errors.last()}")
         except master.RunRefused as refusal:
             blamed = "--set" if overrides else "--scenario-file"
@@ -150,13 +188,36 @@ def main(arguments: list[str]) -> None:
         write_time_series(result, directory / "timeseries.csv")
         figures.scenario_figures(result, label, directory, paper_figures)
         results[label] = result
-        print(f"{label} (v{scenario.version}): " + ", ".join(f"{k} = {v}" for k, v in summary.items()))
+        print(f"{label} (v{scenario.version}): " + ", ".join(f"{k} = {_shown(k, v)}" for k, v in summary.items()))
     rebuild_comparison(output, list(defined))
     if args.expect_metrics:
         differing = differing_metrics(results, args.expect_metrics)
         if differing:
             raise SystemExit(f"metrics differ from {args.expect_metrics}:\n" + "\n".join(differing))
         print(f"every metric but the wall time equals {args.expect_metrics}'s")
+
+
+# the exit status of a run that failed while stepping: usage errors, values the FMUs refuse
+# at set-up included, exit with 2
+RUN_FAILED = 3
+
+
+def warn(message: str) -> None:
+    print(f"smc-cosim: warning: {message}", file=sys.stderr)
+
+
+def failed(message: str) -> NoReturn:
+    print(f"smc-cosim: {message}", file=sys.stderr)
+    raise SystemExit(RUN_FAILED)
+
+
+def _shown(metric: str, value) -> str:
+    """A metric as the summary line shows it: one over a window the run does not reach is
+    said to be empty, where metrics.json holds null."""
+    if value is None:
+        window = metric.rpartition("_after_")[2]
+        return f"none (the window after {window.removesuffix('s')} s is empty)" if window != metric else "none"
+    return str(value)
 
 
 class ErrorLines:

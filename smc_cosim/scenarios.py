@@ -29,8 +29,13 @@ def load(path: Path = SCENARIO_FILE) -> dict[str, Scenario]:
         table = tomllib.load(f)
     scenarios = {}
     for name, entry in table.items():
+        if not isinstance(entry, dict):
+            raise ValueError(f"{path}: {name} is not a scenario table ([{name}] with version and description)")
         unknown = set(entry) - {"version", "description", "step", "stop", "plant", "controller", "paper_figures"}
         if unknown:
             raise ValueError(f"{path}: scenario {name} has unknown keys {sorted(unknown)}")
+        missing = [key for key in ("version", "description") if key not in entry]
+        if missing:
+            raise ValueError(f"{path}: scenario {name} lacks {' and '.join(missing)}, which every scenario states")
         scenarios[name] = Scenario(name=name, **entry)
     return scenarios

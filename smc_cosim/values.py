@@ -131,11 +131,31 @@ def close_names(name: str, known, prefix: str = "") -> str:
     return f"; close names: {', '.join(prefix + c for c in close)}" if close else ""
 
 
+def checked_archives(descriptions: dict[str, ModelDescription], paths: dict[str, Path]) -> None:
+    """Refuses archives that cannot take their place in the loop: each connection's output
+    and input must be the named component's, so that swapped or foreign archives are named
+    before anything runs."""
+    for source, output, target, input_ in CONNECTIONS:
+        for fmu, name, causality in ((source, output, "output"), (target, input_, "input")):
+            description = descriptions[fmu]
+            found = {v.name: v.causality for v in description.modelVariables}
+            if found.get(name) != causality:
+                raise ValueError(f"--{fmu} {paths[fmu]}: this is {description.modelName}, with no {causality} "
+                                 f"{name!r} for the loop's {source}.{output} -> {target}.{input_}; the {fmu} is a "
+                                 f"{COMPONENTS[fmu]} archive")
+
+
+def as_text(value) -> str:
+    """A value as `--set` would spell it: TOML's and Python's Booleans as true or false."""
+    return str(value).lower() if isinstance(value, bool) else str(value)
+
+
 def checked_overrides(
-    overrides: list[tuple[str, str, str]], descriptions: dict[str, ModelDescription]
+    overrides: list[tuple[str, str, str]], descriptions: dict[str, ModelDescription], source: str = "--set"
 ) -> list[tuple[str, str, object]]:
     """Each override with its value typed by the archive's description; an unknown name is
-    refused with the names close to it."""
+    refused with the names close to it. `source` names where the values came from in the
+    messages: `--set`, or a scenario file's scenario."""
     connected = {(target, input_) for _, _, target, input_ in CONNECTIONS}
     variables = {
         fmu: settable(description, {name for target, name in connected if target == fmu})
@@ -143,7 +163,7 @@ def checked_overrides(
     }
     checked = []
     for fmu, name, text in overrides:
-        argument = f"--set {fmu}.{name}"
+        argument = f"{source} {fmu}.{name}"
         if (fmu, name) in connected:
             raise ValueError(f"{argument}: {fmu}.{name} is fed by a connection of the loop, which would "
                              "overwrite it at every step")
@@ -152,3 +172,39 @@ def checked_overrides(
             raise ValueError(f"{argument}: {fmu} has no parameter or unconnected input {name!r}{hint}")
         checked.append((fmu, name, typed(variables[fmu][name], text, argument)))
     return checked
+
+
+# parameters that only one choice of an Enumeration reads: (fmu, name) -> (the Enumeration,
+# the items that read it)
+READ_ONLY_UNDER = {
+    ("plant", "tau_D"): ("switching_law", {"periodic"}),
+    ("plant", "tau_a"): ("switching_law", {"random"}),
+    ("plant", "N0"): ("switching_law", {"random"}),
+    ("plant", "seed"): ("switching_law", {"random"}),
+    ("controller", "phi"): ("reaching_law", {"saturation", "tanh"}),
+    ("controller", "q"): ("reaching_law", {"exponential"}),
+    ("controller", "st_alpha"): ("reaching_law", {"super_twisting"}),
+    ("controller", "st_beta"): ("reaching_law", {"super_twisting"}),
+}
+
+
+def ignored_values(values: dict[str, dict], descriptions: dict[str, ModelDescription]) -> list[str]:
+    """Warnings for the values given that the run will not read: a law's parameter set while
+    another law is chosen (given or by default)."""
+    warnings = []
+    for (fmu, name), (selector, items) in READ_ONLY_UNDER.items():
+        if name not in values.get(fmu, {}):
+            continue
+        variable = next((v for v in descriptions[fmu].modelVariables if v.name == selector), None)
+        if variable is None:
+            continue
+        chosen = typed(variable, as_text(values[fmu].get(selector, variable.start)), f"{fmu}.{selector}")
+        # switching_law_code, for tools without Enumerations, overrides the Enumeration
+        code = values[fmu].get(f"{selector}_code", 0)
+        if code:
+            chosen = typed(variable, as_text(code), f"{fmu}.{selector}_code")
+        if chosen not in items:
+            readers = " and ".join(sorted(items))
+            warnings.append(f"{fmu}.{name} has no effect: {fmu}.{selector} is {chosen}, and only {readers} "
+                            f"read{'s' if len(items) == 1 else ''} it")
+    return warnings

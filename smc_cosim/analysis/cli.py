@@ -38,7 +38,7 @@ from pathlib import Path
 from ..locations import RESULTS
 from ..sweep.cluster import CLOSED_LOOP, SweepError, connected
 from ..sweep.spec import SpecError
-from ..values import Parser
+from ..values import Parser, positive_count
 from . import dwell, modes, pareto, physical, stick_slip
 from .shared import run_specs
 
@@ -58,7 +58,7 @@ def main(arguments: list[str]) -> None:
         prog="smc-cosim analyze", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
     )
     command.add_argument("analysis", choices=(*ANALYSES, "all"))
-    command.add_argument("--workers", type=int, metavar="N", help="worker processes (default: one per core)")
+    command.add_argument("--workers", type=positive_count, metavar="N", help="worker processes (default: one per core)")
     command.add_argument("--results", type=Path, metavar="DIR", help="default results/analysis/")
     command.add_argument(
         "--seeds",

@@ -1,5 +1,9 @@
-"""smc-cosim sweep SPEC.toml [--scheduler tcp://HOST:PORT] [--workers N] [--batch N]
-[--results DIR] [--archive FMU] [--shared-archive] [--quiet] [--no-figures]
+"""smc-cosim sweep SPEC [--scheduler tcp://HOST:PORT] [--workers N] [--batch N]
+[--results DIR] [--archive FMU] [--shared-archive] [--quiet] [--no-figures] [--allow-failures]
+smc-cosim sweep --list
+
+SPEC is a specification file, or the name of a bundled one (`gain-grid`, `monte-carlo`;
+`--list` shows them and where they are, to copy and edit).
 
 Monte-Carlo and parameter sweeps of the closed loop on Dask distributed: thousands of runs of
 dist/ClosedLoop.fmu, on an embedded LocalCluster (one worker process per core) or on the
@@ -73,20 +77,54 @@ import time as clock
 from pathlib import Path
 
 import numpy as np
-import pyarrow.parquet as pq
 
-from ..locations import RESULTS, SCENARIO_FILE
+from ..locations import RESULTS, ROOT, SCENARIO_FILE, archive
 from ..metrics import MONITOR_METRICS
 from ..values import Parser, positive_count
-from .cluster import CLOSED_LOOP, SweepError, connected, cores, execute
-from .figures import rerun, sweep_figures
-from .spec import SpecError, load
-from .table import Columns
+
+# the sweeps this package carries (scenarios/*.sweep.toml), by name
+BUNDLED = ROOT / "scenarios"
+# the exit status of a sweep with failed runs (usage errors exit with 2)
+RUNS_FAILED = 3
+EXTRA = "the sweep extra: pip install '<checkout or sdist>[sweep]' (dask, distributed, pyarrow, tqdm)"
+
+
+def bundled() -> dict[str, Path]:
+    return {path.name.removesuffix(".sweep.toml"): path for path in sorted(BUNDLED.glob("*.sweep.toml"))}
+
+
+def specification(text: str) -> Path:
+    """A specification file, or a bundled specification's name."""
+    path = Path(text)
+    if path.is_file():
+        return path
+    found = bundled().get(text.removesuffix(".sweep.toml"))
+    if found is None:
+        names = ", ".join(bundled())
+        raise argparse.ArgumentTypeError(f"{text!r} is neither a file nor a bundled sweep ({names}; "
+                                         "smc-cosim sweep --list shows where they are)")
+    return found
+
+
+def listing() -> str:
+    """Each bundled sweep: its name, the first sentence of its opening comment and its path."""
+    lines = []
+    for name, path in bundled().items():
+        comment = []
+        for line in path.read_text().splitlines():
+            if not line.startswith("#"):
+                break
+            comment.append(line.lstrip("#").strip())
+        first = " ".join(comment).split(": ")[0].split(". ")[0].rstrip(".")
+        lines.append(f"{name}: {first}\n    {path}")
+    return "\n".join(lines)
 
 
 def parser() -> Parser:
     command = Parser(prog="smc-cosim sweep", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    command.add_argument("spec", type=Path, metavar="SPEC.toml", help="the sweep's specification")
+    command.add_argument("spec", type=specification, nargs="?", metavar="SPEC",
+                         help="the sweep's specification file, or a bundled one's name")
+    command.add_argument("--list", action="store_true", help="the bundled specifications, and where they are")
     command.add_argument("--scheduler", metavar="tcp://HOST:PORT",
                          help="run on this Dask cluster (default: a LocalCluster of --workers processes)")
     command.add_argument("--workers", type=positive_count, metavar="N",
@@ -97,7 +135,7 @@ def parser() -> Parser:
     command.add_argument("--results", type=Path, metavar="DIR",
                          help="where runs.parquet, sweep.json and the figures go "
                               "(default results/sweeps/<spec name>/)")
-    command.add_argument("--archive", type=Path, default=CLOSED_LOOP, metavar="FMU",
+    command.add_argument("--archive", type=Path, default=archive("ClosedLoop"), metavar="FMU",
                          help="the closed-loop archive (default: the built dist/ClosedLoop.fmu)")
     command.add_argument("--shared-archive", action="store_true",
                          help="the workers read --archive at its path instead of receiving its bytes "
@@ -107,12 +145,28 @@ def parser() -> Parser:
     command.add_argument("--quiet", action="store_true", help="no progress bar and no summary")
     command.add_argument("--no-figures", action="store_true",
                          help="only runs.parquet and sweep.json: no figures, no re-run of the worst run")
+    command.add_argument("--allow-failures", action="store_true",
+                         help=f"exit 0 when runs failed (default: exit {RUNS_FAILED}, after writing the results)")
     return command
 
 
 def main(arguments: list[str]) -> None:
     command = parser()
     args = command.parse_args(arguments)
+    if args.list:
+        print(listing())
+        return
+    if args.spec is None:
+        command.error("give a specification file or a bundled sweep's name (smc-cosim sweep --list)")
+    try:
+        import pyarrow.parquet as pq
+
+        from .cluster import SweepError, connected, cores, execute
+        from .figures import rerun, sweep_figures
+        from .spec import SpecError, load
+        from .table import Columns
+    except ImportError as error:
+        command.exit(2, f"smc-cosim sweep: needs {EXTRA}; {error}\n")
     if not args.archive.is_file():
         command.error(f"--archive {args.archive}: missing; build it with scripts/main.sh")
     if args.workers and args.scheduler:
@@ -174,6 +228,12 @@ def main(arguments: list[str]) -> None:
             print(f"  worst run {worst['run']} (largest e_rms) re-run with the fmpy master: metrics within "
                   f"{worst['max_relative_difference']:.1e} relative")
         print(f"  {output / 'runs.parquet'}")
+    if summary["failed"] and not args.allow_failures:
+        first = results.row(int(np.argmin(results.ok)))
+        print(f"smc-cosim sweep: {summary['failed']} of {plan.total} runs failed (the first, run {first['run']}: "
+              f"{first['message']}); the results are in {output}; --allow-failures accepts failed runs",
+              file=sys.stderr)
+        raise SystemExit(RUNS_FAILED)
 
 
 class _progress_bar:

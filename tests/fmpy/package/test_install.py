@@ -36,3 +36,35 @@ def test_pip_install_gives_a_command_that_finds_the_archives(tmp_path):
     theirs = json.loads((written / "metrics.json").read_text())
     assert {k: v for k, v in ours.items() if k != "wall_seconds"} == {
         k: v for k, v in theirs.items() if k != "wall_seconds"}
+
+
+def test_the_installed_command_lists_helps_and_runs_a_bundled_sweep_with_the_extra(tmp_path):
+    """`smc-cosim sweep --help` works without the sweep extra and a sweep says what to
+    install; with `pip install '<checkout>[sweep]'` the bundled gain-grid runs by name."""
+    archive("ClosedLoop")
+    environment = tmp_path / "venv"
+    venv.create(environment, with_pip=True)
+    python, command = environment / "bin" / "python", environment / "bin" / "smc-cosim"
+
+    def install(target: str) -> None:
+        subprocess.run([python, "-m", "pip", "install", "-q", target], check=True, cwd=tmp_path, capture_output=True,
+                       timeout=900)
+
+    def run(*arguments, timeout=300):
+        return subprocess.run([command, *arguments], cwd=tmp_path, capture_output=True, text=True, timeout=timeout)
+
+    install(str(ROOT))
+    assert run("--version").stdout.startswith("smc-cosim ")
+    assert "paper-with-observer (v1" in run("--list").stdout
+    helped = run("sweep", "--help")
+    assert helped.returncode == 0 and "bundled" in helped.stdout, helped.stderr
+    assert "gain-grid:" in run("sweep", "--list").stdout
+    without = run("sweep", "gain-grid")
+    assert without.returncode == 2 and "Traceback" not in without.stderr
+    assert "needs the sweep extra: pip install '<checkout or sdist>[sweep]'" in without.stderr, without.stderr
+
+    install(f"{ROOT}[sweep]")
+    swept = run("sweep", "gain-grid", "--workers", "2", "--quiet", timeout=600)
+    assert swept.returncode == 0, swept.stderr
+    written = tmp_path / "results" / "sweeps" / "gain-grid"
+    assert (written / "runs.parquet").is_file() and (written / "sweep.json").is_file()

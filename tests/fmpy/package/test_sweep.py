@@ -194,7 +194,8 @@ def test_a_command_line_error_exits_2(tmp_path, capsys):
     spec = write(tmp_path, "")
     for arguments, message in (([str(spec), "--batch", "0"], "--batch: '0' is not a whole number >= 1"),
                                ([str(spec), "--archive", str(tmp_path / "none.fmu")], "--archive"),
-                               ([str(tmp_path / "missing.toml")], "missing.toml: No such file or directory")):
+                               ([str(tmp_path / "missing.toml")],
+                                "missing.toml' is neither a file nor a bundled sweep")):
         with pytest.raises(SystemExit) as exit_:
             cli.main(arguments)
         assert exit_.value.code == 2
@@ -245,8 +246,11 @@ plant.a1 = [-1.0, 6.0, 7.0]
 controller.k1 = [1200.0, 1e30]
 """
     spec = write(tmp_path, text)
-    cli.main([str(spec), "--scheduler", cluster.address, "--batch", "6", "--results", str(tmp_path / "out"),
-                "--quiet", "--no-figures"])
+    with pytest.raises(SystemExit) as exit_:
+        cli.main([str(spec), "--scheduler", cluster.address, "--batch", "6", "--results", str(tmp_path / "out"),
+                  "--quiet", "--no-figures"])
+    # the results are written, and the status says that runs failed
+    assert exit_.value.code == cli.RUNS_FAILED
     table = rows(tmp_path / "out")
     assert [row["status"] for row in table] == ["failed", "failed", "ok", "failed", "ok", "failed"]
     assert "plant.a1 = -1.0 is invalid: the input gain must be > 0" in table[0]["message"]
@@ -266,11 +270,12 @@ def _record(plant: dict, stop: float):
 def test_two_workers_at_the_scheduler_give_one_local_workers_rows(cluster, tmp_path, capsys):
     spec = write(tmp_path, MIXED)
     remote, local = tmp_path / "remote", tmp_path / "local"
-    cli.main([str(spec), "--scheduler", cluster.address, "--batch", "5", "--results", str(remote), "--no-figures"])
-    cli.main([str(spec), "--workers", "1", "--batch", "17", "--results", str(local), "--quiet", "--no-figures"])
+    allowed = ["--no-figures", "--allow-failures"]
+    cli.main([str(spec), "--scheduler", cluster.address, "--batch", "5", "--results", str(remote), *allowed])
+    cli.main([str(spec), "--workers", "1", "--batch", "17", "--results", str(local), "--quiet", *allowed])
     # the workers read the client's file where it is, rather than receive its bytes
     cli.main([str(spec), "--scheduler", cluster.address, "--shared-archive", "--results", str(tmp_path / "shared"),
-                "--quiet", "--no-figures"])
+              "--quiet", *allowed])
     output = capsys.readouterr()
     # not on a terminal: no progress bar
     assert "run/s]" not in output.err and "48 runs" in output.out
