@@ -77,9 +77,12 @@ def metrics(result: Result) -> dict:
 
 def reference_metrics(time: np.ndarray, e: np.ndarray, u: np.ndarray, monitor_start: float) -> dict[str, float]:
     """The monitor's metrics from a recorded run, exactly summed: over the samples
-    t_k >= monitor_start, rms and maximum |e|, and the total variation of u between
-    consecutive samples of that window per second after monitor_start (0 without samples)."""
-    window = np.asarray(time) >= monitor_start
+    t_k >= monitor_start (within the FMUs' same-instant tolerance), rms and maximum |e|, and
+    the total variation of u between consecutive samples of that window per second after
+    monitor_start (0 without samples)."""
+    # the FMUs' same-instant tolerance (smc-controller's time.rs): a clock summed step by step
+    # reaches the start a rounding early
+    window = np.asarray(time) >= monitor_start - 1e-10 * max(abs(monitor_start), 1.0)
     e, u = np.asarray(e)[window], np.asarray(u)[window]
     elapsed = float(time[-1]) - monitor_start
     return {

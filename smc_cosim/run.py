@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import re
 import sys
 from pathlib import Path
 from typing import NoReturn
@@ -171,8 +172,8 @@ def main(arguments: list[str]) -> None:
             # a value refused at set-up is the user's to change, like any usage error; a step
             # that fails is the run's
             if "DoStep" in str(failure.function):
-                failed(f"the run {label} failed at {failure.function}: {errors.last()}")
-            command.error(f"{blamed}: the FMUs refused the run {label}: {errors.last()}")
+                failed(f"the run {label} failed at t = {errors.time()}: {in_users_words(errors.last())}")
+            command.error(f"{blamed}: the FMUs refused the run {label}: {in_users_words(errors.last())}")
         except master.RunRefused as refusal:
             blamed = "--set" if overrides else "--scenario-file"
             command.error(f"{blamed}: the run {label} cannot go: {refusal}")
@@ -188,7 +189,9 @@ def main(arguments: list[str]) -> None:
         write_time_series(result, directory / "timeseries.csv")
         figures.scenario_figures(result, label, directory, paper_figures)
         results[label] = result
-        print(f"{label} (v{scenario.version}): " + ", ".join(f"{k} = {_shown(k, v)}" for k, v in summary.items()))
+        shown = {k: v for k, v in summary.items() if k != "wall_seconds"}
+        print(f"{label} (v{scenario.version}): " + ", ".join(f"{k} = {_shown(k, v)}" for k, v in shown.items())
+              + f" -> {directory}")
     rebuild_comparison(output, list(defined))
     if args.expect_metrics:
         differing = differing_metrics(results, args.expect_metrics)
@@ -212,12 +215,24 @@ def failed(message: str) -> NoReturn:
 
 
 def _shown(metric: str, value) -> str:
-    """A metric as the summary line shows it: one over a window the run does not reach is
-    said to be empty, where metrics.json holds null."""
+    """A metric as the summary line shows it, to 4 significant digits (metrics.json has them
+    all): one over a window the run does not reach is said to be empty, where metrics.json
+    holds null."""
     if value is None:
         window = metric.rpartition("_after_")[2]
         return f"none (the window after {window.removesuffix('s')} s is empty)" if window != metric else "none"
-    return str(value)
+    return f"{value:.4g}" if isinstance(value, float) else str(value)
+
+
+# what the FMUs add for a program that calls them, not for a user of the command
+_FMI_CALL = re.compile(r"^fmi[23][A-Za-z]+: (?:[A-Za-z ]+: )?")
+_FMI_ADVICE = re.compile(r"; (?:(?:set a valid value and )?call fmi[23][A-Za-z]+ again|the FMU keeps its state .*)$")
+
+
+def in_users_words(message: str) -> str:
+    """An FMU's error line without the FMI function it came through and the advice to call
+    it again; the log keeps the whole line."""
+    return _FMI_ADVICE.sub("", _FMI_CALL.sub("", message))
 
 
 class ErrorLines:
@@ -232,3 +247,8 @@ class ErrorLines:
 
     def last(self) -> str:
         return self.lines[-1] if self.lines else "no message"
+
+    def time(self) -> str:
+        """The instant the last error line names ("at t = ..."), or "an unknown time"."""
+        found = re.findall(r"\bt = ([-+0-9.e]+)", self.last())
+        return found[0] if found else "an unknown time"

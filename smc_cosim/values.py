@@ -150,6 +150,11 @@ def as_text(value) -> str:
     return str(value).lower() if isinstance(value, bool) else str(value)
 
 
+def _causality(variable) -> str:
+    return {"output": "an output", "local": "a local variable", "independent": "the time",
+            "calculatedParameter": "a calculated parameter"}.get(variable.causality, variable.causality)
+
+
 def checked_overrides(
     overrides: list[tuple[str, str, str]], descriptions: dict[str, ModelDescription], source: str = "--set"
 ) -> list[tuple[str, str, object]]:
@@ -168,6 +173,10 @@ def checked_overrides(
             raise ValueError(f"{argument}: {fmu}.{name} is fed by a connection of the loop, which would "
                              "overwrite it at every step")
         if name not in variables[fmu]:
+            declared = next((v for v in descriptions[fmu].modelVariables if v.name == name), None)
+            if declared is not None:
+                raise ValueError(f"{argument}: {fmu}.{name} is {_causality(declared)}, which the {fmu} computes; "
+                                 "only parameters and unconnected inputs take a value")
             hint = close_names(name, variables[fmu], f"{fmu}.")
             raise ValueError(f"{argument}: {fmu} has no parameter or unconnected input {name!r}{hint}")
         checked.append((fmu, name, typed(variables[fmu][name], text, argument)))

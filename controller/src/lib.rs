@@ -26,6 +26,7 @@ pub mod reaching_law;
 pub mod reference;
 pub mod sign;
 pub mod sliding_mode;
+pub mod time;
 
 /// The most modes a plant has, and so the most nominal models the controller holds.
 pub const MAX_MODES: usize = 8;

@@ -6,6 +6,7 @@
 //! The sums are compensated (Neumaier), so that over 10^5 samples they stay within a few
 //! ulps of the exact sum of the same samples, which a master can compute from its record.
 
+use crate::time::same_instant_tolerance;
 use serde::{Deserialize, Serialize};
 
 /// A sum with the rounding error of every addition carried beside it.
@@ -31,6 +32,12 @@ impl CompensatedSum {
     }
 }
 
+/// Whether `time` is at or after `start`, an instant within the same-instant tolerance
+/// counting as `start` itself.
+fn reached(start: f64, time: f64) -> bool {
+    time >= start - same_instant_tolerance(start, f64::INFINITY)
+}
+
 /// The samples taken so far; a sample is taken when the step from it begins.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct TrackingMonitor {
@@ -53,9 +60,10 @@ pub struct TrackingMeasures {
 }
 
 impl TrackingMonitor {
-    /// Takes the sample `(e, u)` at `time` if it lies in the window from `start`.
+    /// Takes the sample `(e, u)` at `time` if it lies in the window from `start` (a sample
+    /// at a running sum's `1.99999999999989` is the one at 2).
     pub fn record(&mut self, start: f64, time: f64, e: f64, u: f64) {
-        if time < start {
+        if !reached(start, time) {
             return;
         }
         self.samples += 1;
@@ -77,7 +85,7 @@ impl TrackingMonitor {
         } else {
             libm::sqrt(with_now.e_squares.value() / with_now.samples as f64)
         };
-        let u_variation_per_s = if time > start {
+        let u_variation_per_s = if time > start && reached(start, time) {
             with_now.u_variation.value() / (time - start)
         } else {
             0.0
@@ -122,6 +130,21 @@ mod tests {
         assert_eq!(measures.u_variation_per_s, 4.0 / 1.0);
         // asking does not take the sample
         assert_eq!(monitor.samples, 2);
+    }
+
+    #[test]
+    fn a_sample_a_rounding_before_the_start_is_the_one_at_the_start() {
+        // 2000 steps of 1 ms summed one by one
+        let summed = (0..2000).fold(0.0, |t: f64, _| t + 1e-3);
+        assert!(summed < 2.0);
+        let mut monitor = TrackingMonitor::default();
+        monitor.record(2.0, summed, 3.0, 1.0);
+        assert_eq!(monitor.samples, 1);
+        monitor.record(2.0, 1.999, 3.0, 1.0);
+        assert_eq!(
+            monitor.samples, 1,
+            "a millisecond early is before the window"
+        );
     }
 
     #[test]

@@ -15,6 +15,7 @@ from __future__ import annotations
 import hashlib
 import math
 import os
+import re
 import time as clock
 import uuid
 from collections.abc import Callable, Iterator
@@ -102,6 +103,18 @@ def default_batch(plan: Plan, workers: int) -> int:
     return max(1, min(max(math.ceil(TASK_STEPS / steps), floor), max(balanced, min(floor, one_each))))
 
 
+def missing_module(error: BaseException) -> bool:
+    """Whether a worker failed to import a module: Dask hands a plugin's ImportError back as
+    a plain Exception that carries its text."""
+    return isinstance(error, ImportError) or "ModuleNotFoundError" in str(error) or "No module named" in str(error)
+
+
+def not_installed(error: BaseException) -> str:
+    found = re.search(r"No module named '[^']+'", str(error))
+    return (f"a worker cannot import what the sweep needs ({found.group(0) if found else error}): every worker "
+            "needs the same smc-cosim package installed, with its sweep extra (pip install '<checkout>[sweep]')")
+
+
 def execute(
     plan: Plan,
     client: Client,
@@ -124,8 +137,12 @@ def execute(
     began = clock.perf_counter()
     try:
         client.register_plugin(plugin)
-    except (OSError, RuntimeError) as error:
-        raise SweepError(f"a worker cannot load the archive: {error}") from None
+    except Exception as error:
+        if missing_module(error):
+            raise SweepError(not_installed(error)) from None
+        if isinstance(error, (OSError, RuntimeError)):
+            raise SweepError(f"a worker cannot load the archive: {error}") from None
+        raise
     futures = []
     try:
         [shared_plan] = client.scatter([plan], broadcast=True, hash=False)
@@ -141,8 +158,10 @@ def execute(
             if progress is not None:
                 progress(result.num_rows)
         del shared_plan
-    except BaseException:
+    except BaseException as error:
         client.cancel([future for future in futures if future is not None])
+        if missing_module(error):
+            raise SweepError(not_installed(error)) from None
         raise
     finally:
         client.unregister_worker_plugin(plugin.name)

@@ -11,4 +11,3 @@ pub mod manipulator;
 pub mod plant;
 pub mod stick_slip;
 pub mod switching;
-pub mod time;

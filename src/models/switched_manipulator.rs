@@ -5,7 +5,7 @@ use crate::core::manipulator::{Link, PhysicalMode, Tolerances};
 use crate::core::plant::{Disturbance, JointState, ModeDynamics};
 use crate::core::stick_slip::{FrictionPhase, StickSlipMode, Transition};
 use crate::core::switching::{Mode, ModeCount, SwitchingLaw, SwitchingSignal, MAX_MODES};
-use crate::core::time::same_instant_tolerance;
+use smc_controller::time::same_instant_tolerance;
 use fmi_cosim::Model;
 use serde::{Deserialize, Serialize};
 use std::fmt;

@@ -72,10 +72,13 @@ class Cluster:
     """A `dask scheduler` and `dask worker` processes on 127.0.0.1, without nannies, so that
     killing a worker's pid loses that worker."""
 
-    def __init__(self, directory: Path, workers: int):
+    def __init__(self, directory: Path, workers: int, package: bool = True):
+        """`package`: whether the processes can import smc_cosim (the checkout on their path)."""
         self.directory = directory
         self.address = f"tcp://127.0.0.1:{free_port()}"
-        environment = {**os.environ, "PYTHONPATH": str(ROOT)}
+        environment = {key: value for key, value in os.environ.items() if key != "PYTHONPATH"}
+        if package:
+            environment["PYTHONPATH"] = str(ROOT)
         common = {"cwd": directory, "env": environment, "stdout": subprocess.DEVNULL, "stderr": subprocess.DEVNULL}
         port = self.address.rsplit(":", 1)[1]
         self.scheduler = subprocess.Popen([sys.executable, "-m", "distributed.cli.dask_scheduler", "--host",
@@ -109,6 +112,22 @@ def cluster(tmp_path_factory):
     started = Cluster(tmp_path_factory.mktemp("cluster"), 2)
     yield started
     started.stop()
+
+
+def test_a_worker_without_the_package_is_named_in_one_line(tmp_path, capsys):
+    (tmp_path / "bare").mkdir()
+    bare = Cluster(tmp_path / "bare", 1, package=False)
+    try:
+        spec = write(tmp_path, 'base = "paper-with-observer"\nstop = 0.01\n')
+        with pytest.raises(SystemExit) as exit_:
+            cli.main([str(spec), "--scheduler", bare.address, "--quiet", "--no-figures",
+                      "--results", str(tmp_path / "out")])
+    finally:
+        bare.stop()
+    message = str(exit_.value.code)
+    assert message.startswith("smc-cosim sweep: a worker cannot import what the sweep needs (No module named "
+                              "'smc_cosim')"), message
+    assert "every worker needs the same smc-cosim package installed" in message and "\n" not in message
 
 
 def rows(directory: Path) -> list[dict]:

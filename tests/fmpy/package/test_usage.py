@@ -63,7 +63,9 @@ def test_a_run_that_fails_while_stepping_exits_with_3_and_one_line(tmp_path):
     # k1 h = 1e27 is beyond the observer's exact propagation: the first step fails
     run = smc_cosim("--scenario", "paper-with-observer", "--set", "controller.k1=1e30", "--stop", "0.01",
                     "--results", tmp_path)
-    one_line(run, 3, "failed at fmi2DoStep", "cannot be propagated")
+    line = one_line(run, 3, "failed at t = 0.0", "the observer cannot be propagated")
+    # in the user's words: no FMI function to call again, no FMU state machine
+    assert "fmi2" not in line
 
 
 def test_a_repeated_set_and_a_value_the_law_ignores_are_warned_about(tmp_path):
@@ -89,6 +91,22 @@ def test_an_empty_metrics_window_is_said_to_be_empty(tmp_path):
     assert run.returncode == 0, run.stderr
     assert "rms_e_after_2s = none (the window after 2 s is empty)" in run.stdout
     assert "None" not in run.stdout
+
+
+def test_messages_speak_of_the_run_not_of_fmi_calls(tmp_path):
+    run = smc_cosim("--scenario", "paper-with-observer", "--set", "controller.c=-1", "--results", tmp_path)
+    refused = one_line(run, 2, "c = -1.0 is outside its declared range")
+    assert "fmi2" not in refused
+    one_line(smc_cosim("--scenario", "paper-with-observer", "--set", "controller.u=3"), 2,
+             "controller.u is an output")
+
+
+def test_the_summary_line_rounds_and_says_where_the_files_went(tmp_path):
+    run = smc_cosim("--scenario", "paper-with-observer", "--stop", "3", "--results", tmp_path)
+    assert run.returncode == 0, run.stderr
+    line = run.stdout.strip().splitlines()[-1]
+    assert line.endswith(f"-> {tmp_path / 'paper-with-observer+stop=3.0'}"), line
+    assert "max_abs_u = 2.159," in line, line
 
 
 def test_list_and_version():

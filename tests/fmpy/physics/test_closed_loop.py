@@ -121,6 +121,29 @@ def test_the_tracking_measures_are_the_exact_ones_of_the_record_and_one_long_ste
         loop.free()
 
 
+@pytest.mark.parametrize("name", ["paper-with-observer", "random-dwell-with-observer"])
+def test_a_clock_summed_step_by_step_gives_the_masters_tracking_measures(name):
+    """The FMU Compliance Checker steps `t += h`, so its t = 2 is 1.99999999999989. The
+    plant switches there and the controller's window opens there too: one same-instant
+    tolerance for both, and the measures are those of the master's `t_k = k h`."""
+    result = runs.scenario(name)
+    scenario = SCENARIOS[name]
+    loop = master.Slave(CONTAINER, "summed")
+    try:
+        loop.initialize(0.0, 20.0, {f"{component}.{variable}": value
+                                    for component in ("plant", "controller")
+                                    for variable, value in getattr(scenario, component).items()})
+        t, h = 0.0, 1e-3
+        for _ in range(20_000):
+            loop.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+            t += h
+        assert t != 20.0, "the summed clock is off the grid, as the checker's is"
+        for measure in ("e_rms", "e_abs_max", "u_variation_per_s"):
+            assert loop.get(f"controller.{measure}") == pytest.approx(result[measure][-1], rel=1e-9), measure
+    finally:
+        loop.free()
+
+
 @pytest.mark.parametrize("coupling", master.COUPLINGS)
 @pytest.mark.parametrize("plant_values", [{}, {"plant_model": 2}], ids=["lumped", "physical"])
 def test_the_record_holds_the_torque_the_plant_was_driven_with(coupling, plant_values):
