@@ -1,6 +1,7 @@
-"""The `smc-cosim` command: `smc-cosim sweep ...`, `smc-cosim analyze ...` and `smc-cosim pil
-...` go to their own command lines (smc_cosim.sweep.cli, smc_cosim.analysis.cli,
-smc_cosim.pil); anything else runs the scenarios (smc_cosim.run, whose --help says how)."""
+"""The `smc-cosim` command: `smc-cosim sweep ...`, `smc-cosim analyze ...`, `smc-cosim plot
+...` and `smc-cosim pil ...` go to their own command lines (smc_cosim.sweep.cli,
+smc_cosim.analysis.cli, smc_cosim.plot, smc_cosim.pil); anything else runs the scenarios
+(smc_cosim.run, whose --help says how)."""
 
 from __future__ import annotations
 
@@ -11,6 +12,10 @@ from . import run
 
 def main(arguments: list[str] | None = None) -> None:
     arguments = sys.argv[1:] if arguments is None else arguments
+    if arguments[:1] == ["plot"]:
+        from . import plot
+
+        return plot.main(arguments[1:])
     if arguments[:1] == ["pil"]:
         from . import pil
 

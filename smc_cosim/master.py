@@ -370,6 +370,10 @@ class Result:
     stop: float
     wall_seconds: float
     settings: dict = field(default_factory=dict)
+    # each signal's unit, where its variable declares one
+    units: dict[str, str] = field(default_factory=dict)
+    # the signals of Integer, Enumeration and Boolean variables, held as floats in `signals`
+    whole: set[str] = field(default_factory=set)
 
     def __getitem__(self, name: str) -> np.ndarray:
         return self.signals[name]
@@ -423,6 +427,7 @@ def run(
             name: {p: slave.get_readable(p) for p in slave.names("parameter")} for name, slave in slaves.items()
         }
         exchange = _Exchange(slaves, fast)
+        units, whole = exchange.annotations()
         began = clock.perf_counter()
         recorded = exchange.loop(start, step, steps, coupling == "jacobi")
         wall = clock.perf_counter() - began
@@ -442,8 +447,11 @@ def run(
     if failures:
         raise failures[0]
     signals = {"time": start + np.arange(steps + 1) * step, **recorded}
+    units["time"] = "s"
     if "r" not in signals and {"theta", "e"} <= signals.keys():
         signals["r"] = signals["theta"] + signals["e"]
+        if "theta" in units:
+            units["r"] = units["theta"]
     settings = {
         "plant": values["plant"],
         "controller": values["controller"],
@@ -454,7 +462,7 @@ def run(
         "archives": {name: str(path) for name, path in archives.items()},
         "effective": effective,
     }
-    return Result(signals, steps, stop, wall, settings)
+    return Result(signals, steps, stop, wall, settings, units, whole)
 
 
 @dataclass
@@ -608,19 +616,34 @@ class _Exchange:
                         raise FMICallException(function=name, status=status)
         return self.signals(buffers, records)
 
-    def signals(self, buffers: list[_Outputs], records: list[np.ndarray]) -> dict[str, np.ndarray]:
-        """Each output's record under its own name, or `component.name` where two components
-        share it; integers and Booleans as floats, as a time series holds them."""
+    def keys(self) -> list[tuple[str, _Outputs, str]]:
+        """(key, buffer, name) of every output: its own name, or `component.name` where two
+        components share it."""
         owners: dict[str, list[str]] = {}
         for (component, _), buffer in self.outputs.items():
             for name in buffer.names:
                 owners.setdefault(name, []).append(component)
-        signals = {}
-        for ((component, _), buffer), record in zip(self.outputs.items(), records, strict=True):
-            for name, column in zip(buffer.names, record.T, strict=True):
-                key = name if len(owners[name]) == 1 else f"{component}.{name}"
-                signals[key] = column.astype(float)
-        return signals
+        return [(name if len(owners[name]) == 1 else f"{component}.{name}", buffer, name)
+                for (component, _), buffer in self.outputs.items() for name in buffer.names]
+
+    def signals(self, buffers: list[_Outputs], records: list[np.ndarray]) -> dict[str, np.ndarray]:
+        """Each output's record under its key; integers and Booleans as floats, as a time
+        series holds them."""
+        columns = [column for record in records for column in record.T]
+        return {key: column.astype(float) for (key, _, _), column in zip(self.keys(), columns, strict=True)}
+
+    def annotations(self) -> tuple[dict[str, str], set[str]]:
+        """The outputs' units by key, and the keys of the Integer, Enumeration and Boolean
+        ones."""
+        units, whole = {}, set()
+        for key, buffer, name in self.keys():
+            variable = buffer.slave.variable(name)
+            unit = variable.unit or getattr(variable.declaredType, "unit", None)
+            if unit:
+                units[key] = unit
+            if variable.type not in ("Real", "Float64", "Float32"):
+                whole.add(key)
+        return units, whole
 
 
 def _check_mode_counts(slaves: dict[str, Slave]) -> None:

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import csv
 import json
+import re
 from pathlib import Path
 
 import numpy as np
@@ -17,18 +18,26 @@ COMPARISON = "comparison"
 
 
 def write_time_series(result: master.Result, path: Path) -> None:
-    """Every recorded signal, one row per communication point, each number in the shortest
-    form that reads back to the same double."""
+    """Every recorded signal, one row per communication point, headed `name [unit]` where the
+    variable declares a unit; Reals in the shortest form that reads back to the same double,
+    Integers, Enumerations and Booleans as whole numbers."""
     names = list(result.signals)
+    header = [f"{name} [{result.units[name]}]" if name in result.units else name for name in names]
+
+    def column(name: str):
+        values = result[name].tolist()
+        return (str(int(v)) for v in values) if name in result.whole else map(repr, values)
+
     with path.open("w", newline="") as file:
         writer = csv.writer(file)
-        writer.writerow(names)
-        writer.writerows(zip(*(map(repr, result[name].tolist()) for name in names), strict=True))
+        writer.writerow(header)
+        writer.writerows(zip(*(column(name) for name in names), strict=True))
 
 
 def read_time_series(path: Path, names: tuple[str, ...] | None = None) -> dict[str, np.ndarray]:
+    """The columns of a time series by name (the header's units left off), as floats."""
     with path.open(newline="") as file:
-        header = next(csv.reader(file))
+        header = [re.sub(r" \[.*\]$", "", cell) for cell in next(csv.reader(file))]
     columns = [header.index(name) for name in names] if names else list(range(len(header)))
     table = np.loadtxt(path, delimiter=",", skiprows=1, usecols=columns, ndmin=2)
     return {header[c]: table[:, i] for i, c in enumerate(columns)}

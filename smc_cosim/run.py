@@ -2,6 +2,8 @@
 [--plant FMU] [--controller FMU] [--results DIR]
 smc-cosim sweep SPEC.toml [...]   (see `smc-cosim sweep --help`)
 smc-cosim analyze dwell|pareto|physical|modes|all   (see `smc-cosim analyze --help`)
+smc-cosim plot RESULTS   (redraws saved runs' figures)
+smc-cosim pil --core m7|m4f [...]   (the controller firmware in the loop under QEMU)
 
 Runs the scenarios of scenarios/paper.toml (all by default) through the built archives and
 writes, per run, results/<run>/metrics.json, scenario.json, timeseries.csv and figures, then
