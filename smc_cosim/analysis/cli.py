@@ -75,9 +75,11 @@ def main(arguments: list[str]) -> None:
     chosen = list(ANALYSES) if args.analysis == "all" else [args.analysis]
     try:
         with connected(workers=args.workers) as client:
-            for analysis in chosen:
+            for number, analysis in enumerate(chosen, 1):
                 output = (args.results or RESULTS / "analysis") / analysis
                 output.mkdir(parents=True, exist_ok=True)
+                # each analysis says it has begun: the longest take a minute
+                print(f"[{number}/{len(chosen)}] {analysis} ...", flush=True)
                 if analysis == "physical":
                     lines = physical.physical(output)
                 elif analysis == "modes":

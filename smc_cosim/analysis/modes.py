@@ -15,10 +15,11 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pyarrow as pa  # noqa: E402
 import pyarrow.parquet as pq  # noqa: E402
-from distributed import Client  # noqa: E402
+from distributed import Client, as_completed  # noqa: E402
 
 from .. import figures, master, scenarios  # noqa: E402
 from ..locations import SCENARIO_FILE  # noqa: E402
+from ..progress import ProgressBar  # noqa: E402
 from .shared import COLOURS, DESIGNS, measures  # noqa: E402
 
 # the chatter bound N0 of the paper's Theorem 1, the mode counts, the seeds per design and count
@@ -76,6 +77,9 @@ def modes(client: Client, output: Path, seeds: int = SEEDS) -> list[str]:
     tau_d, tau_a = average_dwell()
     jobs = [(base, n, seed) for n in MODE_COUNTS for base in DESIGNS for seed in range(1, seeds + 1)]
     futures = client.map(modes_run, *zip(*jobs, strict=True), tau_a=tau_a)
+    with ProgressBar(len(futures), "modes") as bar:
+        for _ in as_completed(futures):
+            bar.update(1)
     rows = client.gather(futures)
     pq.write_table(pa.Table.from_pylist(rows), output / "modes-runs.parquet")
     groups = {(n, base): [row for row in rows if row["n_modes"] == n and row["base"] == base]

@@ -13,6 +13,7 @@ from distributed import Client
 from .. import master
 from ..locations import ROOT, SCENARIO_FILE
 from ..metrics import metrics, reference_metrics
+from ..progress import ProgressBar
 from ..sweep.cluster import CLOSED_LOOP, SweepError, execute
 from ..sweep.spec import load
 
@@ -28,7 +29,8 @@ def run_specs(names: tuple[str, ...], client: Client, output: Path) -> dict[str,
     tables = {}
     for name in names:
         plan = load(SPECS / f"{name}.sweep.toml", CLOSED_LOOP, SCENARIO_FILE)
-        table, _ = execute(plan, client)
+        with ProgressBar(plan.total, name) as bar:
+            table, _ = execute(plan, client, progress=bar.update)
         pq.write_table(table, output / f"{name}.parquet")
         failed = [m for m, s in zip(table.column("message").to_pylist(), table.column("status").to_pylist(),
                                      strict=True) if s != "ok"]

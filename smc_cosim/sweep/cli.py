@@ -80,6 +80,7 @@ import numpy as np
 
 from ..locations import RESULTS, ROOT, SCENARIO_FILE, archive
 from ..metrics import MONITOR_METRICS
+from ..progress import ProgressBar
 from ..values import Parser, positive_count
 
 # the sweeps this package carries (scenarios/*.sweep.toml), by name
@@ -183,7 +184,7 @@ def main(arguments: list[str]) -> None:
     try:
         with connected(args.scheduler, args.workers or cores()) as client:
             started = clock.perf_counter() - began
-            with _progress_bar(plan.total, args.quiet) as bar:
+            with ProgressBar(plan.total, quiet=args.quiet) as bar:
                 table, timing = execute(plan, client, args.archive, batch=args.batch, shared=args.shared_archive,
                                         progress=bar.update)
     except SweepError as error:
@@ -234,25 +235,3 @@ def main(arguments: list[str]) -> None:
               f"{first['message']}); the results are in {output}; --allow-failures accepts failed runs",
               file=sys.stderr)
         raise SystemExit(RUNS_FAILED)
-
-
-class _progress_bar:
-    """tqdm's bar on a terminal, nothing elsewhere or with --quiet."""
-
-    def __init__(self, total: int, quiet: bool):
-        self.bar = None
-        if not quiet and sys.stderr.isatty():
-            from tqdm import tqdm
-
-            self.bar = tqdm(total=total, unit="run", smoothing=0.1)
-
-    def update(self, runs: int) -> None:
-        if self.bar is not None:
-            self.bar.update(runs)
-
-    def __enter__(self):
-        return self
-
-    def __exit__(self, *exception):
-        if self.bar is not None:
-            self.bar.close()

@@ -138,3 +138,39 @@ def test_a_sweep_with_failed_runs_exits_with_3_unless_allowed(tmp_path):
     allowed = smc_cosim("sweep", spec, "--workers", 1, "--quiet", "--no-figures", "--allow-failures", "--results",
                         tmp_path / "allowed")
     assert allowed.returncode == 0, allowed.stderr
+
+
+def under_a_pseudo_terminal(*arguments, timeout=300) -> tuple[int, str]:
+    """The command with its standard streams on a new pseudo-terminal of no declared size
+    (as `script` and CI runners make them), and everything it wrote there."""
+    import os
+    import pty
+
+    controller, terminal = pty.openpty()
+    process = subprocess.Popen([sys.executable, "-m", "smc_cosim", *map(str, arguments)], cwd=ROOT,
+                               stdin=terminal, stdout=terminal, stderr=terminal)
+    os.close(terminal)
+    written = b""
+    while True:
+        try:
+            chunk = os.read(controller, 65536)
+        except OSError:  # the terminal closes with the last process that holds it
+            break
+        if not chunk:
+            break
+        written += chunk
+    os.close(controller)
+    return process.wait(timeout=timeout), written.decode(errors="replace")
+
+
+def test_sweeps_and_analyses_show_a_progress_bar_on_a_terminal(tmp_path):
+    status, written = under_a_pseudo_terminal("sweep", "gain-grid", "--workers", 2, "--no-figures", "--results",
+                                              tmp_path / "sweep")
+    assert status == 0, written
+    assert "100%" in written and "144/144" in written, written
+    status, written = under_a_pseudo_terminal("analyze", "dwell", "--workers", 2, "--results", tmp_path / "analysis")
+    assert status == 0, written
+    assert "[1/1] dwell ..." in written and "100%" in written, written
+    # and not where the output is a file
+    piped = smc_cosim("sweep", "gain-grid", "--workers", 2, "--no-figures", "--results", tmp_path / "piped")
+    assert piped.returncode == 0 and "100%" not in piped.stderr, piped.stderr
