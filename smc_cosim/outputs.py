@@ -43,9 +43,11 @@ def read_time_series(path: Path, names: tuple[str, ...] | None = None) -> dict[s
     return {header[c]: table[:, i] for i, c in enumerate(columns)}
 
 
-def rebuild_comparison(output: Path, order: list[str]) -> None:
-    """results/comparison/ from every run folder in `output`, the scenario file's ones first
-    in its order, so that running one scenario never drops the others from it."""
+def rebuild_comparison(output: Path, order: list[str], current: tuple[str, ...] = ()) -> None:
+    """results/comparison/ from the run folders in `output`: summary.md lists every one, the
+    scenario file's first in its order, so that running one scenario never drops the others
+    from it; the figure holds the scenario file's own runs and the `current` ones (those the
+    command made), so that it does not pile up every variant ever run."""
     runs = {}
     for folder in sorted(output.iterdir()):
         if folder.name != COMPARISON and (folder / "metrics.json").is_file() and (folder / "timeseries.csv").is_file():
@@ -59,7 +61,8 @@ def rebuild_comparison(output: Path, order: list[str]) -> None:
                                      summaries[name]["wall_seconds"])
     comparison = output / COMPARISON
     comparison.mkdir(parents=True, exist_ok=True)
-    figures.compare_errors(errors, comparison / "tracking_errors_log.png")
+    shown = {name: errors[name] for name in ranked if name in order or name in current}
+    figures.compare_errors(shown or errors, comparison / "tracking_errors_log.png")
     (comparison / "summary.md").write_text(summary_table(summaries))
 
 

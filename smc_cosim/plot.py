@@ -47,5 +47,5 @@ def main(arguments: list[str]) -> None:
             print(f"{run}: {len(drawn)} figures")
         if results is not None:
             order = [json.loads((run / "scenario.json").read_text())["scenario"] for run in runs]
-            rebuild_comparison(results, order)
+            rebuild_comparison(results, order, tuple(run.name for run in runs))
             print(f"{results / COMPARISON}: rebuilt")

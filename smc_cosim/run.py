@@ -194,7 +194,7 @@ def main(arguments: list[str]) -> None:
         shown = {k: v for k, v in summary.items() if k != "wall_seconds"}
         print(f"{label} (v{scenario.version}): " + ", ".join(f"{k} = {_shown(k, v)}" for k, v in shown.items())
               + f" -> {directory}")
-    rebuild_comparison(output, list(defined))
+    rebuild_comparison(output, list(defined), tuple(results))
     if args.expect_metrics:
         differing = differing_metrics(results, args.expect_metrics)
         if differing:

@@ -146,6 +146,8 @@ def parser() -> Parser:
     command.add_argument("--quiet", action="store_true", help="no progress bar and no summary")
     command.add_argument("--no-figures", action="store_true",
                          help="only runs.parquet and sweep.json: no figures, no re-run of the worst run")
+    command.add_argument("--rank-by", choices=MONITOR_METRICS, default="e_rms",
+                         help="the metric whose median names the best grid point (default e_rms)")
     command.add_argument("--allow-failures", action="store_true",
                          help=f"exit 0 when runs failed (default: exit {RUNS_FAILED}, after writing the results)")
     return command
@@ -162,6 +164,7 @@ def main(arguments: list[str]) -> None:
     try:
         import pyarrow.parquet as pq
 
+        from . import points
         from .cluster import SweepError, connected, cores, execute
         from .figures import rerun, sweep_figures
         from .spec import SpecError, load
@@ -205,6 +208,10 @@ def main(arguments: list[str]) -> None:
         **timing,
         "total_seconds": clock.perf_counter() - began,
     }
+    rows = points.point_rows(plan, results)
+    points.write(rows, output)
+    chosen = points.best(rows, args.rank_by)
+    summary["best_point"] = None if chosen is None else {"by": f"median {args.rank_by}", **chosen}
     if not args.no_figures:
         summary["figures"] = [path.name for path in sweep_figures(plan, results, output, stem)]
         worst = results.worst()
@@ -216,11 +223,18 @@ def main(arguments: list[str]) -> None:
         print(f"{plan.total} runs ({summary['failed']} failed) in {timing['sweep_seconds']:.2f} s on "
               f"{timing['workers']} workers, {timing['runs_per_second']:.0f} runs/s, {timing['tasks']} tasks "
               f"of {timing['batch']}; the cluster took {started:.2f} s to start")
-        for metric in MONITOR_METRICS:
-            values = results.metrics[metric][results.ok]
-            if values.size:
-                print(f"  {metric}: median {np.median(values):.4g}, 95% {np.percentile(values, 95):.4g}, "
-                      f"max {values.max():.4g}")
+        # per grid point: every point of a small grid, the best few of a large one
+        ranked = sorted(rows, key=lambda row: (row["failed"] > 0, row[f"{args.rank_by}_median"] is None,
+                                               row[f"{args.rank_by}_median"] or 0.0))
+        shown = ranked if len(rows) <= 10 else ranked[:5]
+        if len(rows) > 1:
+            which = ("each grid point" if len(shown) == len(rows)
+                     else f"the best {len(shown)} of {len(rows)} grid points")
+            print(f"  {which} by median {args.rank_by} (all in {output / 'points.md'}):")
+        for row in shown:
+            print(f"  {points.coordinates_text(plan, row)}: {points.summary_text(row)}")
+        if chosen is not None and len(rows) > 1:
+            print(f"  best by median {args.rank_by}: {points.coordinates_text(plan, chosen)}")
         if summary["failed"]:
             first = results.row(int(np.argmin(results.ok)))
             print(f"  first failure, run {first['run']}: {first['message']}")

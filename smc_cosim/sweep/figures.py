@@ -87,14 +87,23 @@ def _point_label(plan: Plan, point: int) -> str:
     return ", ".join(f"{name} = {_short(value)}" for name, value in coordinates.items()) or "every run"
 
 
+# beyond this many grid points, one colour and one legend entry each would not tell them
+# apart: a box per point instead
+DISTRIBUTIONS_DRAWN = 6
+# the most grid points whose boxes are each labelled; beyond, every k-th is
+LABELLED_POINTS = 40
+
+
 def _distribution(plan: Plan, results: Columns, path: Path, title: str) -> Path:
     e_rms = results.metrics["e_rms"]
     # a logarithmic axis has no place for 0, the metric of a window without samples
     shown = results.ok & (e_rms > 0)
     values = {int(point): e_rms[shown & (results.points == point)] for point in np.unique(results.points[shown])}
+    if len(values) > DISTRIBUTIONS_DRAWN:
+        return _boxes(plan, results, values, path, title)
     bins = np.geomspace(e_rms[shown].min(), e_rms[shown].max(), 60)
     figure, (histogram, cdf) = plt.subplots(1, 2, figsize=(10, 4.2), layout="constrained")
-    for number, point in enumerate(sorted(values)[:10]):
+    for number, point in enumerate(sorted(values)):
         sample = np.sort(values[point])
         colour = f"C{number}"
         label = (f"{_point_label(plan, point)}\nmedian {np.median(sample):.3g}, "
@@ -119,6 +128,43 @@ def _distribution(plan: Plan, results: Columns, path: Path, title: str) -> Path:
     return path
 
 
+def _short_label(plan: Plan, point: int) -> str:
+    """A point's coordinates by their names without the component, where that leaves them
+    apart (`c = 2.5, k_f = 0.5`)."""
+    coordinates = plan.coordinates(point)
+    short = [name.rsplit(".", 1)[-1] for name in coordinates]
+    if len(set(short)) < len(short):
+        return _point_label(plan, point)
+    return ", ".join(f"{name} = {_short(value)}" for name, value in zip(short, coordinates.values(), strict=True))
+
+
+def _boxes(plan: Plan, results: Columns, values: dict[int, np.ndarray], path: Path, title: str) -> Path:
+    """rms e of each grid point's runs as a box (quartiles, median, whiskers at the 5th and 95th
+    percentiles), the points in grid order, the best median marked."""
+    points = sorted(values)
+    figure, axes = plt.subplots(figsize=(min(22.0, 5.0 + 0.28 * len(points)), 5.6), layout="constrained")
+    axes.boxplot([values[p] for p in points], positions=range(len(points)), whis=(5, 95), showfliers=False,
+                 widths=0.6, medianprops={"color": "C3"})
+    medians = [float(np.median(values[p])) for p in points]
+    best = int(np.argmin(medians))
+    axes.plot(best, medians[best], marker="*", markersize=12, color="C2", linestyle="none",
+              label=f"best median: {_point_label(plan, points[best])}, {medians[best]:.3g} rad")
+    every = max(1, -(-len(points) // LABELLED_POINTS))
+    axes.set_xticks(range(0, len(points), every),
+                    [_short_label(plan, p) for p in points[::every]], rotation=60, ha="right", fontsize=7)
+    axes.set_yscale("log")
+    axes.grid(True, axis="y", which="both", alpha=0.3)
+    axes.set_ylabel(f"rms e over t >= {_window(plan)} (rad)")
+    axes.legend(fontsize=8, loc="upper right")
+    failed = int((~results.ok).sum())
+    figure.suptitle(f"{title}: rms tracking error of {results.ok.size} runs ({failed} failed) at {len(points)} grid "
+                    f"points, {plan.runs} runs each\nbox: quartiles and median; whiskers: 5th and 95th percentiles",
+                    fontsize=10)
+    figure.savefig(path, dpi=120)
+    plt.close(figure)
+    return path
+
+
 def _heat_maps(plan: Plan, results: Columns, varying: list[tuple[str, tuple]], path: Path, title: str) -> Path:
     (y_name, y_values), (x_name, x_values) = varying
     cells = {metric: np.full((len(y_values), len(x_values)), np.nan) for metric in MONITOR_METRICS}
@@ -130,7 +176,7 @@ def _heat_maps(plan: Plan, results: Columns, varying: list[tuple[str, tuple]], p
             for metric in MONITOR_METRICS:
                 cells[metric][i, j] = float(np.mean(results.metrics[metric][runs]))
     base = _base_cell(plan, y_name, y_values, x_name, x_values)
-    names = {"e_rms": "rms e (rad)", "e_abs_max": "max |e| (rad)", "u_variation_per_s": "u variation (1/s)"}
+    names = {"e_rms": "rms e (rad)", "e_abs_max": "max |e| (rad)", "u_variation_per_s": "u variation (N.m/s)"}
     figure, axes = plt.subplots(1, len(MONITOR_METRICS), figsize=(5.2 * len(MONITOR_METRICS), 4.8),
                                 layout="constrained")
     annotate = len(x_values) * len(y_values) <= 100

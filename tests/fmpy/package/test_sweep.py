@@ -4,6 +4,7 @@ Dask processes: a scheduler and two workers on 127.0.0.1 giving the same rows as
 worker whatever the batch size, and a sweep that loses a worker midway and still has every run
 exactly once."""
 
+import csv
 import hashlib
 import json
 import os
@@ -15,6 +16,7 @@ import time
 from pathlib import Path
 from types import SimpleNamespace
 
+import numpy as np
 import pyarrow.parquet as pq
 import pytest
 from distributed import Client
@@ -382,3 +384,41 @@ def test_a_sweep_that_loses_a_worker_midway_still_has_every_run_exactly_once(tmp
 def test_the_default_batch(runs, stop, workers, batch):
     plan = plan_of(f"base = 'paper-with-observer'\nruns = {runs}\nstop = {stop}")
     assert default_batch(plan, workers) == batch
+
+
+def test_each_grid_point_gets_its_statistics_and_the_best_point_is_named(tmp_path, capsys):
+    text = """
+base = "random-dwell-with-observer"
+runs = 3
+stop = 2.5
+[grid]
+controller.c = [2.0, 2.5]
+controller.k_f = [0.1, 0.25, 0.5, 1.0]
+[draws]
+plant.seed = { seed = true }
+"""
+    spec = write(tmp_path, text)
+    cli.main([str(spec), "--workers", "1", "--results", str(tmp_path / "out"), "--rank-by", "e_abs_max"])
+    printed = capsys.readouterr().out
+    table = rows(tmp_path / "out")
+    with (tmp_path / "out" / "points.csv").open() as file:
+        points = list(csv.DictReader(file))
+    assert len(points) == 8
+    assert "e_rms_median [rad]" in points[0] and "u_variation_per_s_p95 [N.m/s]" in points[0]
+    for point in points:
+        mine = [row for row in table if row["grid_point"] == int(point["point"])]
+        assert int(point["runs"]) == len(mine) == 3 and point["failed"] == "0"
+        for metric, unit in (("e_rms", "rad"), ("e_abs_max", "rad"), ("u_variation_per_s", "N.m/s")):
+            values = np.array([row[metric] for row in mine])
+            assert float(point[f"{metric}_median [{unit}]"]) == np.median(values)
+            assert float(point[f"{metric}_mean [{unit}]"]) == np.mean(values)
+            assert float(point[f"{metric}_p95 [{unit}]"]) == np.percentile(values, 95)
+            assert float(point[f"{metric}_max [{unit}]"]) == values.max()
+    best = min(points, key=lambda p: float(p["e_abs_max_median [rad]"]))
+    summary = json.loads((tmp_path / "out" / "sweep.json").read_text())
+    assert summary["best_point"]["point"] == int(best["point"]) and summary["best_point"]["by"] == "median e_abs_max"
+    assert (f"best by median e_abs_max: controller.c = {float(best['controller.c']):g}, "
+            f"controller.k_f = {float(best['controller.k_f']):g}") in printed
+    assert "each grid point by median e_abs_max" in printed
+    # eight points with draws: a box each, not eight overlapping histograms
+    assert (tmp_path / "out" / "rms_e_distribution.png").stat().st_size > 10_000
