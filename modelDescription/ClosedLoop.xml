@@ -3,7 +3,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="ClosedLoop"
-  guid="{35efe94a-7a4a-9bd5-efa6-756007bdb09d}"
+  guid="{6106ab6d-d603-10a5-6ef0-9ca48a237a0e}"
   description="SwitchedManipulator and SmcDoController in one FMU, coupled Gauss-Seidel at every internal step: the paper's closed loop (defaults: with observer, periodic switching tau_D = 2 s)"
   author="smc-fmu contributors"
   version="0.1.0"
@@ -138,39 +138,39 @@
       <Real unit="rad/s2"/>
     </ScalarVariable>
     <!-- index 8 -->
-    <ScalarVariable name="plant.a1" valueReference="7" description="Input gain a = 1/I of mode 1 (a &gt; 0)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="plant.a1" valueReference="7" description="Input gain a = 1/I of mode 1 (a &gt; 0; lumped model)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/(N.m.s2)" start="6"/>
     </ScalarVariable>
     <!-- index 9 -->
-    <ScalarVariable name="plant.a2" valueReference="8" description="Input gain a = 1/I of mode 2 (a &gt; 0)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="plant.a2" valueReference="8" description="Input gain a = 1/I of mode 2 (a &gt; 0; lumped model)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/(N.m.s2)" start="8"/>
     </ScalarVariable>
     <!-- index 10 -->
-    <ScalarVariable name="plant.b1" valueReference="9" description="Viscous damping b = d/I of mode 1 (b &gt;= 0)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="plant.b1" valueReference="9" description="Viscous damping b = d/I of mode 1 (b &gt;= 0; lumped model)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0" start="12"/>
     </ScalarVariable>
     <!-- index 11 -->
-    <ScalarVariable name="plant.b2" valueReference="10" description="Viscous damping b = d/I of mode 2 (b &gt;= 0)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="plant.b2" valueReference="10" description="Viscous damping b = d/I of mode 2 (b &gt;= 0; lumped model)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0" start="15"/>
     </ScalarVariable>
     <!-- index 12 -->
-    <ScalarVariable name="plant.f_offset1" valueReference="11" description="Constant part of the disturbance of mode 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="plant.f_offset1" valueReference="11" description="Constant part of the disturbance of mode 1 (lumped model)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s2" start="3"/>
     </ScalarVariable>
     <!-- index 13 -->
-    <ScalarVariable name="plant.f_offset2" valueReference="12" description="Constant part of the disturbance of mode 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="plant.f_offset2" valueReference="12" description="Constant part of the disturbance of mode 2 (lumped model)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s2" start="2"/>
     </ScalarVariable>
     <!-- index 14 -->
-    <ScalarVariable name="plant.f_amplitude1" valueReference="13" description="Amplitude of the sinusoidal part of the disturbance of mode 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="plant.f_amplitude1" valueReference="13" description="Amplitude of the sinusoidal part of the disturbance of mode 1 (lumped model)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s2" start="0.3"/>
     </ScalarVariable>
     <!-- index 15 -->
-    <ScalarVariable name="plant.f_amplitude2" valueReference="14" description="Amplitude of the sinusoidal part of the disturbance of mode 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="plant.f_amplitude2" valueReference="14" description="Amplitude of the sinusoidal part of the disturbance of mode 2 (lumped model)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s2" start="0.2"/>
     </ScalarVariable>
     <!-- index 16 -->
-    <ScalarVariable name="plant.f_frequency" valueReference="15" description="Angular frequency of the sinusoidal part of the disturbance (both modes)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="plant.f_frequency" valueReference="15" description="Angular frequency of the sinusoidal part of the disturbance, the same in every mode (lumped model)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" start="1"/>
     </ScalarVariable>
     <!-- index 17 -->

@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="SwitchedManipulator"
-  guid="{513bda0d-7359-4000-4796-49b2ae08dcd8}"
+  guid="{9c106f44-1e30-b5ac-c0a3-2211b19eab9e}"
   description="Single-link robot joint as a switched plant of 1 to 8 modes, mode i chosen by a switching signal sigma(t): the lumped theta'' = -b_i theta' + a_i u - f_i(t) of eq. (3), or the manipulator of eq. (1)"
   author="smc-fmu contributors"
   version="0.1.0"
@@ -112,39 +112,39 @@
       <Real unit="rad/s2"/>
     </ScalarVariable>
     <!-- index 8 -->
-    <ScalarVariable name="a1" valueReference="7" causality="parameter" variability="fixed" initial="exact" description="Input gain a = 1/I of mode 1 (a > 0)">
+    <ScalarVariable name="a1" valueReference="7" causality="parameter" variability="fixed" initial="exact" description="Input gain a = 1/I of mode 1 (a > 0; lumped model)">
       <Real unit="rad/(N.m.s2)" start="6"/>
     </ScalarVariable>
     <!-- index 9 -->
-    <ScalarVariable name="a2" valueReference="8" causality="parameter" variability="fixed" initial="exact" description="Input gain a = 1/I of mode 2 (a > 0)">
+    <ScalarVariable name="a2" valueReference="8" causality="parameter" variability="fixed" initial="exact" description="Input gain a = 1/I of mode 2 (a > 0; lumped model)">
       <Real unit="rad/(N.m.s2)" start="8"/>
     </ScalarVariable>
     <!-- index 10 -->
-    <ScalarVariable name="b1" valueReference="9" causality="parameter" variability="fixed" initial="exact" description="Viscous damping b = d/I of mode 1 (b >= 0)">
+    <ScalarVariable name="b1" valueReference="9" causality="parameter" variability="fixed" initial="exact" description="Viscous damping b = d/I of mode 1 (b >= 0; lumped model)">
       <Real unit="1/s" start="12" min="0"/>
     </ScalarVariable>
     <!-- index 11 -->
-    <ScalarVariable name="b2" valueReference="10" causality="parameter" variability="fixed" initial="exact" description="Viscous damping b = d/I of mode 2 (b >= 0)">
+    <ScalarVariable name="b2" valueReference="10" causality="parameter" variability="fixed" initial="exact" description="Viscous damping b = d/I of mode 2 (b >= 0; lumped model)">
       <Real unit="1/s" start="15" min="0"/>
     </ScalarVariable>
     <!-- index 12 -->
-    <ScalarVariable name="f_offset1" valueReference="11" causality="parameter" variability="fixed" initial="exact" description="Constant part of the disturbance of mode 1">
+    <ScalarVariable name="f_offset1" valueReference="11" causality="parameter" variability="fixed" initial="exact" description="Constant part of the disturbance of mode 1 (lumped model)">
       <Real unit="rad/s2" start="3"/>
     </ScalarVariable>
     <!-- index 13 -->
-    <ScalarVariable name="f_offset2" valueReference="12" causality="parameter" variability="fixed" initial="exact" description="Constant part of the disturbance of mode 2">
+    <ScalarVariable name="f_offset2" valueReference="12" causality="parameter" variability="fixed" initial="exact" description="Constant part of the disturbance of mode 2 (lumped model)">
       <Real unit="rad/s2" start="2"/>
     </ScalarVariable>
     <!-- index 14 -->
-    <ScalarVariable name="f_amplitude1" valueReference="13" causality="parameter" variability="fixed" initial="exact" description="Amplitude of the sinusoidal part of the disturbance of mode 1">
+    <ScalarVariable name="f_amplitude1" valueReference="13" causality="parameter" variability="fixed" initial="exact" description="Amplitude of the sinusoidal part of the disturbance of mode 1 (lumped model)">
       <Real unit="rad/s2" start="0.3"/>
     </ScalarVariable>
     <!-- index 15 -->
-    <ScalarVariable name="f_amplitude2" valueReference="14" causality="parameter" variability="fixed" initial="exact" description="Amplitude of the sinusoidal part of the disturbance of mode 2">
+    <ScalarVariable name="f_amplitude2" valueReference="14" causality="parameter" variability="fixed" initial="exact" description="Amplitude of the sinusoidal part of the disturbance of mode 2 (lumped model)">
       <Real unit="rad/s2" start="0.2"/>
     </ScalarVariable>
     <!-- index 16 -->
-    <ScalarVariable name="f_frequency" valueReference="15" causality="parameter" variability="fixed" initial="exact" description="Angular frequency of the sinusoidal part of the disturbance (both modes)">
+    <ScalarVariable name="f_frequency" valueReference="15" causality="parameter" variability="fixed" initial="exact" description="Angular frequency of the sinusoidal part of the disturbance, the same in every mode (lumped model)">
       <Real unit="rad/s" start="1"/>
     </ScalarVariable>
     <!-- index 17 -->

@@ -180,11 +180,47 @@ impl<M: Model, S: Standard> ModelInstance<M, S> {
     #[cold]
     #[inline(never)]
     pub(super) fn unknown_reference(&self, function: &str, vr: u32) -> Status {
+        let verb = if function.contains("Set") {
+            "Set"
+        } else {
+            "Get"
+        };
+        let hint = self
+            .variable_of_another_type(vr)
+            .map(|(name, kind)| {
+                format!(
+                    "; it is {name}, {} {kind} variable: use {}{verb}{kind}",
+                    article(kind),
+                    S::PREFIX
+                )
+            })
+            .unwrap_or_default();
+        let kind = Self::type_of(function);
         self.log.error(format_args!(
-            "{function}: {vr} is not the value reference of a {} variable of {}",
-            Self::type_of(function),
+            "{function}: {vr} is not the value reference of {} {kind} variable of {}{hint}",
+            article(kind),
             M::MODEL_IDENTIFIER
         ))
+    }
+
+    /// The name and the standard's type name of the variable `vr` is, whatever its type:
+    /// the hint for a caller who guessed the wrong accessor (an Enumeration is an Int64 in
+    /// FMI 3.0, an Integer in FMI 2.0).
+    #[cold]
+    fn variable_of_another_type(&self, vr: u32) -> Option<(&'static str, &'static str)> {
+        let fmi3 = S::ENUMERATIONS_AS_INT64;
+        if let Some(v) = M::Real::from_value_reference(vr) {
+            return Some((v.info().name, if fmi3 { "Float64" } else { "Real" }));
+        }
+        if let Some(v) = M::Integer::from_value_reference(vr) {
+            let kind = match (fmi3, v.info().enumeration) {
+                (false, _) => "Integer",
+                (true, true) => "Int64",
+                (true, false) => "Int32",
+            };
+            return Some((v.info().name, kind));
+        }
+        M::Boolean::from_value_reference(vr).map(|v| (v.info().name, "Boolean"))
     }
 
     /// Why a variable with this causality and variability cannot be set now, if it cannot.
@@ -340,5 +376,15 @@ impl<M: Model, S: Standard> ModelInstance<M, S> {
         }
         self.outputs_stale |= stales;
         Ok(())
+    }
+}
+
+/// "an" before the standards' type names that begin with a vowel (Integer, Int32), "a" before
+/// the others.
+fn article(kind: &str) -> &'static str {
+    if kind.starts_with(['A', 'E', 'I', 'O', 'U']) {
+        "an"
+    } else {
+        "a"
     }
 }

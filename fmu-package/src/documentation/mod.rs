@@ -272,6 +272,14 @@ nav li{{margin:0}}
                  value of one of its type's items: the number in the tables below, not the \
                  item's name.",
             );
+            html.push_str(if self.fmi_version.starts_with('3') {
+                " In FMI 3.0 an Enumeration is an Int64: set it with <code>fmi3SetInt64</code> \
+                 and read it with <code>fmi3GetInt64</code> (fmpy: <code>setInt64</code>); \
+                 <code>fmi3SetInt32</code> on it is refused with a message that says so."
+            } else {
+                " In FMI 2.0 it is an Integer: <code>fmi2SetInteger</code> and \
+                 <code>fmi2GetInteger</code>."
+            });
             if let Some(example) = self.enumeration_example() {
                 html.push_str(&example);
             }

@@ -5,6 +5,7 @@ than the shortest form that reads back (17 significant digits at most)."""
 import re
 
 import pytest
+from fmpy.fmi1 import FMICallException
 
 from smc_cosim import master, scenarios
 
@@ -70,3 +71,20 @@ def test_the_lines_of_refusals_and_failed_steps_read_too(model, settings, fmi):
         assert not any(dump in message for dump in DUMPS), message
         longest = max((significant_digits(n) for n in NUMBER.findall(message)), default=0)
         assert longest <= 17, message
+
+
+@pytest.mark.parametrize("fmi, accessor, hint", [
+    (3, "setInt32", "it is switching_law, an Int64 variable: use fmi3SetInt64"),
+    (3, "setFloat64", "it is switching_law, an Int64 variable: use fmi3SetInt64"),
+    (2, "setReal", "it is switching_law, an Integer variable: use fmi2SetInteger"),
+])
+def test_the_wrong_accessor_is_told_the_right_one(fmi, accessor, hint):
+    """An Enumeration is an Int64 in FMI 3.0: a caller who guesses Int32 is told so."""
+    lines = []
+    slave = master.Slave(master.archive("SwitchedManipulator", fmi), "wrong", lambda category, line: lines.append(line))
+    try:
+        with pytest.raises(FMICallException):
+            getattr(slave.fmu, accessor)([slave.vr("switching_law")], [2])
+    finally:
+        slave.free(terminate=False)
+    assert lines and lines[-1].endswith(hint), lines
