@@ -68,3 +68,24 @@ def test_the_installed_command_lists_helps_and_runs_a_bundled_sweep_with_the_ext
     assert swept.returncode == 0, swept.stderr
     written = tmp_path / "results" / "sweeps" / "gain-grid"
     assert (written / "runs.parquet").is_file() and (written / "sweep.json").is_file()
+
+    # the examples, against the installed package and its archives, away from the checkout
+    def example(*arguments) -> str:
+        done = subprocess.run([python, *map(str, arguments)], cwd=tmp_path, capture_output=True, text=True,
+                              timeout=300)
+        assert done.returncode == 0, done.stderr
+        return done.stdout
+
+    packaged = example("-c", "from smc_cosim.locations import archive; print(archive('SmcDoController'))").strip()
+    assert str(ROOT) not in packaged
+    assert "rms e after 2 s" in example(ROOT / "examples" / "own_plant_fmpy.py", packaged)
+    assert "rms e after 2 s" in example(ROOT / "examples" / "own_plant_master.py")
+    assert "the smallest rms e" in example(ROOT / "examples" / "sweep_table.py", written / "runs.parquet",
+                                           tmp_path / "plot.png")
+    install("nbclient")
+    install("ipykernel")
+    executed = example("-c", "import nbclient, nbformat, sys; n = nbformat.read(sys.argv[1], as_version=4); "
+                             "nbclient.NotebookClient(n, timeout=300, kernel_name='python3').execute(); "
+                             "print(''.join(o.get('text', '') for c in n.cells for o in c.get('outputs', [])))",
+                       ROOT / "examples" / "own_plant.ipynb")
+    assert "rms e after 2 s" in executed
