@@ -259,7 +259,7 @@ def compare_errors(results: dict[str, Result], path: Path) -> Path:
         )
     axes.set_xlim(min(r["time"][0] for r in results.values()), max(r["time"][-1] for r in results.values()))
     axes.set_ylim(bottom=min(floors, default=1e-12))
-    axes.set_title("Tracking error |e|, logarithmic: the scenario file's runs and the last command's")
+    axes.set_title("Tracking error |e| of each run, logarithmic")
     axes.set_xlabel("t (s)")
     axes.set_ylabel("|e| (rad)")
     axes.grid(True, which="both", alpha=0.2)
