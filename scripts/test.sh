@@ -32,5 +32,5 @@ build_firmware
 step "cargo test"
 cargo test --workspace --quiet
 
-step "pytest tests/fmpy tests/imports tests/example"
-python -m pytest -q -n auto --dist loadfile --durations=12 tests/fmpy tests/imports tests/example
+step "pytest tests/fmpy tests/imports tests/example tests/docs"
+python -m pytest -q -n auto --dist loadfile --durations=12 tests/fmpy tests/imports tests/example tests/docs
