@@ -2,6 +2,7 @@
 archive on a Python plant through fmpy and through smc_cosim.master, the notebook, and the
 sweep table's plot. (test_install.py runs them from an installed package too.)"""
 
+import html
 import os
 import re
 import subprocess
@@ -58,3 +59,14 @@ def test_the_sweep_table_example_plots_a_sweeps_parquet(tmp_path):
     assert (tmp_path / "plot.png").stat().st_size > 10_000
     best = min(pq.read_table(table).to_pylist(), key=lambda row: row["e_rms"])
     assert f"at c = {best['controller.c']:g}, k_f = {best['controller.k_f']:g}" in printed
+
+
+def test_the_loop_on_the_controllers_page_runs_as_written(tmp_path):
+    """The fmpy loop of SmcDoController's page (docs/models/SmcDoController.use.html, on its
+    archive's documentation page), run as a reader would copy it."""
+    page = (ROOT / "docs" / "models" / "SmcDoController.use.html").read_text()
+    (code,) = re.findall(r"<pre>\n(.*?)</pre>", page, flags=re.S)
+    code = html.unescape(code).replace('archive = "SmcDoController.fmu"', f'archive = r"{archive("SmcDoController")}"')
+    script = tmp_path / "loop.py"
+    script.write_text(code)
+    assert float(run(script).strip()) < 1e-3
