@@ -379,10 +379,10 @@ impl<M: Model, S: Standard> ModelInstance<M, S> {
     }
 }
 
-/// "an" before the standards' type names that begin with a vowel (Integer, Int32), "a" before
-/// the others.
+/// "an" before the standards' type names that begin with a vowel sound (Integer, Int32), "a"
+/// before the others (Float64, UInt8).
 fn article(kind: &str) -> &'static str {
-    if kind.starts_with(['A', 'E', 'I', 'O', 'U']) {
+    if kind.starts_with(['A', 'E', 'I', 'O']) {
         "an"
     } else {
         "a"

@@ -161,14 +161,14 @@ pub fn fmi2_bad_arrays(subject: &Subject, cases: &mut Cases) {
         array_cases!(fmi2SetString, texts.as_ptr(), null);
         // a valid reference of another type
         let status = unsafe { (f.fmi2GetInteger)(c, vr.as_ptr(), 1, integers.as_mut_ptr()) };
-        let needle = "not the value reference of a Integer";
+        let needle = refused_as("Integer");
         cases.check(
             host,
             NAME,
             "Real reference read as Integer",
             status,
             ERROR,
-            needle,
+            &needle,
         );
         frozen_variables(cases, host, model, &instance);
         inadmissible_values(cases, host, model, &instance);
@@ -327,8 +327,8 @@ pub fn fmi3_bad_arrays(subject: &Subject, cases: &mut Cases) {
         array_cases!(fmi3SetBoolean, flags.as_ptr(), null);
         // a valid reference of another type, and the types no model here has
         let status = unsafe { (f.fmi3GetInt32)(i, vr.as_ptr(), 1, int32s.as_mut_ptr(), 1) };
-        let needle = "not the value reference of a Int32";
-        cases.check(host, "", "Float64 read as Int32", status, ERROR, needle);
+        let needle = refused_as("Int32");
+        cases.check(host, "", "Float64 read as Int32", status, ERROR, &needle);
         type Absent = fn(&Host, *mut c_void, &u32) -> u32;
         let absent: [(&str, Absent); 5] = [
             ("Float32", |h, i, vr| unsafe {
@@ -348,7 +348,7 @@ pub fn fmi3_bad_arrays(subject: &Subject, cases: &mut Cases) {
             }),
         ];
         for (type_name, call) in absent {
-            let needle = format!("not the value reference of a {type_name}");
+            let needle = refused_as(type_name);
             cases.check(host, "", type_name, call(host, i, &vr[0]), ERROR, &needle);
         }
         // an Enumeration is an Int64 in FMI 3.0, never an Int32, within its items
@@ -497,4 +497,15 @@ pub fn fmi3_bad_arrays(subject: &Subject, cases: &mut Cases) {
             "unknown log category",
         );
     });
+}
+
+/// The start of the refusal of a value reference that is not of `type_name`, in the layer's
+/// English: "an Int32", "a Float64".
+fn refused_as(type_name: &str) -> String {
+    let article = if type_name.starts_with(['A', 'E', 'I', 'O']) {
+        "an"
+    } else {
+        "a"
+    };
+    format!("not the value reference of {article} {type_name} variable")
 }
