@@ -2,7 +2,7 @@
 [--results DIR] [--archive FMU] [--shared-archive] [--quiet] [--no-figures] [--allow-failures]
 smc-cosim sweep --list
 
-SPEC is a specification file, or the name of a bundled one (`gain-grid`, `monte-carlo`;
+SPEC is a specification file, or the name of a bundled one (`gain-grid`, `gain-grid-random`, `monte-carlo`;
 `--list` shows them and where they are, to copy and edit).
 
 Monte-Carlo and parameter sweeps of the closed loop on Dask distributed: thousands of runs of
@@ -91,7 +91,8 @@ EXTRA = "the sweep extra: pip install '<checkout or sdist>[sweep]' (dask, distri
 
 
 def bundled() -> dict[str, Path]:
-    return {path.name.removesuffix(".sweep.toml"): path for path in sorted(BUNDLED.glob("*.sweep.toml"))}
+    found = {path.name.removesuffix(".sweep.toml"): path for path in BUNDLED.glob("*.sweep.toml")}
+    return dict(sorted(found.items()))
 
 
 def specification(text: str) -> Path:

@@ -1,6 +1,6 @@
 """The FMI layer's example model, the first-order lag: its packaged archives (target/examples/,
-written by the test command) in fmpy, and the README's "Adding a model" taken at its word,
-a crate built from exactly the files it lists."""
+written by the test command) in fmpy, and "Adding a model" of docs/ARCHITECTURE.md taken at its
+word, a crate built from exactly the files it lists."""
 
 from __future__ import annotations
 
@@ -51,9 +51,11 @@ def test_fmpy_simulates_the_example_as_its_exact_solution_in_both_standards_bit_
 
 
 def readme_section() -> str:
-    text = (ROOT / "README.md").read_text()
+    """The "Adding a model" section of docs/ARCHITECTURE.md, to its end or the next section."""
+    text = (ROOT / "docs" / "ARCHITECTURE.md").read_text()
     start = text.index("## Adding a model\n")
-    return text[start : text.index("\n## ", start + 1)]
+    end = text.find("\n## ", start + 1)
+    return text[start:] if end < 0 else text[start:end]
 
 
 def listed_files() -> tuple[list[str], list[str]]:
@@ -62,7 +64,7 @@ def listed_files() -> tuple[list[str], list[str]]:
     section = readme_section()
     model = re.findall(r"^\d\. `([^`]+)`", section, re.M)
     scaffolding = re.search(r"what every crate of FMUs has, (.*?), and its tests", section, re.S)
-    assert model and scaffolding, "the README's Adding a model has no list of files"
+    assert model and scaffolding, "docs/ARCHITECTURE.md's Adding a model has no list of files"
     crate = re.findall(r"`([^`]+)`", scaffolding.group(1))
     declared = re.findall(r"declared in `([^`]+)`", section)
 

@@ -17,7 +17,7 @@ from .. import runs
 from ..runners import ssp
 
 ENGINES = {"libcosim": ssp.run_libcosim, "ecos": ssp.run_ecos, "fmpy": ssp.run_fmpy}
-# the parameter set's name that the README gives ecos users, init(parameter_set="initialValues")
+# the parameter set's name that the user guide gives ecos users, init(parameter_set="initialValues")
 PARAMETER_SET = "initialValues"
 
 

@@ -124,7 +124,7 @@ def test_bundled_sweeps_are_listed_and_run_by_name(tmp_path):
     assert "gain-grid: The paper's scenario with the observer" in listed.stdout
     assert str(ROOT / "scenarios" / "monte-carlo.sweep.toml") in listed.stdout
     one_line(smc_cosim("sweep", "gain-grd"), 2, "'gain-grd' is neither a file nor a bundled sweep (gain-grid, "
-                                                 "monte-carlo")
+                                                 "gain-grid-random, monte-carlo")
     one_line(smc_cosim("sweep"), 2, "smc-cosim sweep --list")
 
 
