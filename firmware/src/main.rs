@@ -78,15 +78,13 @@ fn answer(
             let Some((settings, controller)) = configured.as_mut() else {
                 return Err(refusal(ErrorCode::NotConfigured, "no configure frame yet"));
             };
-            // the step changes nothing when it fails, and outputs are computed again at
-            // every sample: a refused sample leaves the controller as it was
-            let mut next = controller.clone();
+            // a failed step changes nothing, and the outputs are computed again at every
+            // sample: a refused sample leaves the controller as it was
             let began = SYST::get_current();
-            let outputs = next.outputs(settings, time, &inputs);
-            let stepped = next.step(settings, step);
+            let outputs = controller.outputs(settings, time, &inputs);
+            let stepped = controller.step(settings, step);
             let ticks = began.wrapping_sub(SYST::get_current()) & 0x00FF_FFFF;
             stepped.map_err(|_| refusal(ErrorCode::Step, "the controller's step failed"))?;
-            *controller = next;
             let m = outputs.measures;
             Ok(Answer::Outputs([
                 outputs.u,

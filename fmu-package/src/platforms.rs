@@ -171,36 +171,18 @@ pub fn build(platforms: &[Platform], layout: &Layout, target: &Path) -> Result<V
         };
         let library_of_platform = match platform {
             Platform::Linux64 => {
-                let linux = target.join("linux64");
                 let triple = "x86_64-unknown-linux-gnu";
-                let mut command = cargo(
-                    layout,
-                    "zigbuild",
-                    &[&format!("{triple}.{GLIBC_FLOOR}")],
-                    &linux,
-                );
-                run(&mut command, "linux64 (cargo zigbuild)")?;
-                one(triple, built(&linux, triple, &format!("lib{library}.so"))?)
+                one(triple, zigbuild(layout, &target, platform, triple, false)?)
             }
             Platform::Aarch64Linux => {
-                let arm = target.join("aarch64-linux");
                 let triple = "aarch64-unknown-linux-gnu";
-                let mut command = cargo(
-                    layout,
-                    "zigbuild",
-                    &[&format!("{triple}.{GLIBC_FLOOR}")],
-                    &arm,
-                );
-                command
-                    .env("RUSTC", DEBIAN_RUSTC)
-                    .env("RUSTC_BOOTSTRAP", "1")
-                    .arg("-Zbuild-std=std,panic_unwind");
-                run(&mut command, "aarch64-linux (cargo zigbuild)")?;
-                let library = built(&arm, triple, &format!("lib{library}.so"))?;
                 Built {
                     platform,
                     fmi2: None,
-                    fmi3: vec![(Platform::fmi3_folder(triple), library)],
+                    fmi3: vec![(
+                        Platform::fmi3_folder(triple),
+                        zigbuild(layout, &target, platform, triple, true)?,
+                    )],
                 }
             }
             Platform::Win64 => {
@@ -236,6 +218,36 @@ pub fn build(platforms: &[Platform], layout: &Layout, target: &Path) -> Result<V
         built_libraries.push(library_of_platform);
     }
     Ok(built_libraries)
+}
+
+/// The library for a Linux `triple` by cargo-zigbuild against glibc `GLIBC_FLOOR`, in
+/// `target/<platform folder>`; `std_from_source` builds the standard library with Debian's
+/// compiler, for a target the installed toolchain has none for.
+fn zigbuild(
+    layout: &Layout,
+    target: &Path,
+    platform: Platform,
+    triple: &str,
+    std_from_source: bool,
+) -> Result<PathBuf, String> {
+    let folder = target.join(platform.folder());
+    let mut command = cargo(
+        layout,
+        "zigbuild",
+        &[&format!("{triple}.{GLIBC_FLOOR}")],
+        &folder,
+    );
+    if std_from_source {
+        command
+            .env("RUSTC", DEBIAN_RUSTC)
+            .env("RUSTC_BOOTSTRAP", "1")
+            .arg("-Zbuild-std=std,panic_unwind");
+    }
+    run(
+        &mut command,
+        &format!("{} (cargo zigbuild)", platform.folder()),
+    )?;
+    built(&folder, triple, &format!("lib{}.so", layout.library))
 }
 
 fn cargo(layout: &Layout, subcommand: &str, triples: &[&str], target: &Path) -> Command {
