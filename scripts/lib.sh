@@ -96,3 +96,39 @@ ensure_fmi_sim() {
     --version "$FMI_SIM_VERSION" --root "$ROOT/target/tools" fmi-sim
   export SMC_FMI_SIM="$ROOT/target/tools/bin/fmi-sim"
 }
+
+# The npm packages of web/package-lock.json (jco: transpiles the fmi-ls-wasm component for
+# JavaScript; uPlot: the page's charts) into web/node_modules, with Node from Debian when the
+# machine has none.
+ensure_node_packages() {
+  command -v node >/dev/null && command -v npm >/dev/null || ensure_debian_packages nodejs npm
+  local stamp="web/node_modules/.package-lock.sha256"
+  local want
+  want="$(sha256sum web/package-lock.json | cut -d' ' -f1)"
+  if [ "$(cat "$stamp" 2>/dev/null)" != "$want" ]; then
+    step "npm ci (web/node_modules: jco, uPlot)"
+    (cd web && npm ci --no-audit --no-fund --loglevel=error)
+    echo "$want" > "$stamp"
+  fi
+}
+
+# The page (web/) into dist/web/, self-contained: its files, uPlot, and ClosedLoop's
+# fmi-ls-wasm component from dist/fmi3/ClosedLoop.fmu, transpiled for the browser by jco,
+# with the archive's modelDescription.xml beside it. Needs package_fmus first.
+build_web() {
+  ensure_node_packages
+  step "Build the page (dist/web/) from web/ and dist/fmi3/ClosedLoop.fmu's WebAssembly binary"
+  rm -rf dist/web target/web
+  mkdir -p dist/web/fmu dist/web/vendor target/web
+  python3 -c 'import sys, zipfile
+archive = zipfile.ZipFile("dist/fmi3/ClosedLoop.fmu")
+for member, target in (("binaries/wasm32-wasip2/ClosedLoop.wasm", "target/web/ClosedLoop.wasm"),
+                       ("modelDescription.xml", "dist/web/fmu/modelDescription.xml")):
+    open(target, "wb").write(archive.read(member))'
+  web/node_modules/.bin/jco transpile target/web/ClosedLoop.wasm --out-dir dist/web/fmu --name ClosedLoop \
+    --instantiation async --no-typescript --quiet
+  cp web/index.html web/style.css dist/web/
+  cp -r web/src dist/web/src
+  cp web/node_modules/uplot/dist/uPlot.iife.min.js web/node_modules/uplot/dist/uPlot.min.css \
+    web/node_modules/uplot/LICENSE dist/web/vendor/
+}

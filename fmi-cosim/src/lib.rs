@@ -10,13 +10,21 @@
 //! - [`ModelInstance`]: one instance of a model: variable access and checks, steps, logging
 //!   through the host's callback, and FMU state.
 //!
+//! - [`wasm`] (feature `fmi-ls-wasm`): FMI 3.0 co-simulation as a WebAssembly component,
+//!   per the layered standard fmi-ls-wasm; [`export_fmus!`] exports it in place of the C
+//!   functions on a WebAssembly target.
+//!
 //! It knows nothing of any model: its own tests export a first-order test equation.
 
 #![deny(unsafe_code)]
 
+// the paths the macros expand to, `::fmi_cosim::...`, resolve here too
+extern crate self as fmi_cosim;
+
 pub mod abi;
 pub mod fmu_state;
 mod instance;
+mod instantiation;
 mod logging;
 mod model;
 mod names;
@@ -25,6 +33,8 @@ mod sample_clock;
 mod standard;
 mod status;
 mod variables;
+#[cfg(feature = "fmi-ls-wasm")]
+pub mod wasm;
 
 pub use abi::{Exports, Logger};
 pub use fmu_state::FmuState;

@@ -2,7 +2,7 @@
 //!
 //! - `fmu-package [--crate DIR] [--out DIR] [--platform NAME ...]` builds the crate's library
 //!   in release mode for each platform (default all: `linux64`, `aarch64-linux`, `win64`,
-//!   `darwin64`; see
+//!   `darwin64`, `wasm32-wasip2`; see
 //!   `platforms.rs`) and writes two archives for every model description of the crate (see
 //!   `fmi_description::Layout`; default `DIR` is `dist/` of the crate):
 //!   - `DIR/<modelIdentifier>.fmu`, FMI 2.0: `modelDescription.xml` (the committed file, byte
@@ -12,7 +12,8 @@
 //!     committed one (`fmi_description::fmi3_description`) and the same library as
 //!     `binaries/<x86_64-linux|x86_64-windows>/<modelIdentifier>.<so|dll>` and
 //!     `binaries/<x86_64-darwin|aarch64-darwin>/<modelIdentifier>.dylib` (one architecture
-//!     each);
+//!     each), and the fmi-ls-wasm component as `binaries/wasm32-wasip2/<modelIdentifier>.wasm`
+//!     with that layered standard's manifest, `extra/org.modelica.fmi-ls-wasm/manifest.xml`;
 //!
 //!   each with `documentation/index.html` generated from its own model description and the
 //!   model's hand-written pages (see `documentation/`), and for every composition its SSP,
@@ -42,7 +43,7 @@ use fmi_description::{Layout, Topology};
 use platforms::Platform;
 
 const USAGE: &str = "usage: fmu-package [--crate DIR] [--out DIR] \
-                     [--platform linux64|aarch64-linux|win64|darwin64 ...] | fmu-package compose [--crate DIR] \
+                     [--platform linux64|aarch64-linux|win64|darwin64|wasm32-wasip2 ...] | fmu-package compose [--crate DIR] \
                      | fmu-package ssp [--crate DIR] [--dist DIR] [--out FILE] \
                      [--set COMPONENT.NAME=VALUE ...]";
 
@@ -281,6 +282,20 @@ fn parsed_settings(settings: &[String]) -> Result<ssp::Parameters, String> {
     Ok(parameters)
 }
 
+const WASM_FOLDER: &str = "wasm32-wasip2";
+const WASM_MANIFEST_PATH: &str = "extra/org.modelica.fmi-ls-wasm/manifest.xml";
+/// The manifest the fmi-ls-wasm draft requires beside its binary, in the form of FMI 3.0's
+/// layered-standard manifests (`fmi3LayeredStandardManifest.xsd`), with the names the draft
+/// gives; the draft, at the commit `fmi-cosim/wit/README.md` pins, numbers no version, so
+/// this is its example's.
+const WASM_MANIFEST: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
+<fmiLayeredStandardManifest
+    xmlns:fmi-ls="http://fmi-standard.org/fmi-ls-manifest"
+    fmi-ls:fmi-ls-name="org.modelica.fmi-ls-wasm"
+    fmi-ls:fmi-ls-version="0.1.0"
+    fmi-ls:fmi-ls-description="FMI Layered Standard for WebAssembly"/>
+"#;
+
 fn write_archive(
     archive: &Path,
     xml: &str,
@@ -307,6 +322,9 @@ fn write_archive(
         ));
     }
     entries.push(("documentation/index.html".into(), html.as_bytes()));
+    if binaries.iter().any(|b| b.folder == WASM_FOLDER) {
+        entries.push((WASM_MANIFEST_PATH.into(), WASM_MANIFEST.as_bytes()));
+    }
     for (name, bytes) in entries.iter() {
         let permissions = if name.starts_with("binaries/") {
             0o755

@@ -13,6 +13,11 @@
 //!   must serve both architectures. FMI 3.0 has a folder per architecture
 //!   (`x86_64-darwin`, `aarch64-darwin`), and gets the thin slices as they come out of the
 //!   linker, each with nothing of the other architecture.
+//! - `wasm32-wasip2` (FMI 3.0 only, the fmi-ls-wasm layered standard): the same compiler
+//!   for `wasm32-unknown-unknown`, with the crate's `fmi-cosim/fmi-ls-wasm` feature, made
+//!   into a WebAssembly component by `wit-component` (see [`component`]). The folder is the
+//!   draft's; the component imports nothing but the FMI interfaces, so it needs no WASI at
+//!   all, and any WASI Preview 2 host, the browser included, can run it.
 //!
 //! The standard library for Windows and macOS is not in this toolchain, and no other toolchain
 //! can be fetched here: Debian ships its sources, so it is built with the crate.
@@ -27,14 +32,19 @@ pub enum Platform {
     Aarch64Linux,
     Win64,
     Darwin64,
+    Wasm32,
 }
 
-pub const ALL: [Platform; 4] = [
+pub const ALL: [Platform; 5] = [
     Platform::Linux64,
     Platform::Aarch64Linux,
     Platform::Win64,
     Platform::Darwin64,
+    Platform::Wasm32,
 ];
+
+/// The core module's target: WASI would add imports the draft's worlds do not list.
+const WASM_TRIPLE: &str = "wasm32-unknown-unknown";
 
 /// Debian's `rustc-web`: 1.96, whose `rust-web-src` builds std for the other systems.
 const DEBIAN_RUSTC: &str = "/usr/bin/rustc";
@@ -75,6 +85,7 @@ impl Platform {
             Platform::Aarch64Linux => "aarch64-linux",
             Platform::Win64 => "win64",
             Platform::Darwin64 => "darwin64",
+            Platform::Wasm32 => "wasm32-wasip2",
         }
     }
 
@@ -83,6 +94,7 @@ impl Platform {
             Platform::Linux64 | Platform::Aarch64Linux => "so",
             Platform::Win64 => "dll",
             Platform::Darwin64 => "dylib",
+            Platform::Wasm32 => "wasm",
         }
     }
 
@@ -95,6 +107,7 @@ impl Platform {
             "x86_64-pc-windows-gnu" => "x86_64-windows",
             "x86_64-apple-darwin" => "x86_64-darwin",
             "aarch64-apple-darwin" => "aarch64-darwin",
+            WASM_TRIPLE => "wasm32-wasip2",
             other => unreachable!("no FMI 3.0 folder for {other}"),
         }
     }
@@ -103,7 +116,7 @@ impl Platform {
     /// shared cargo run (aarch64-linux builds its own with cargo-zigbuild's glibc floor).
     fn std_from_source_targets(self) -> &'static [&'static str] {
         match self {
-            Platform::Linux64 | Platform::Aarch64Linux => &[],
+            Platform::Linux64 | Platform::Aarch64Linux | Platform::Wasm32 => &[],
             Platform::Win64 => &["x86_64-pc-windows-gnu"],
             Platform::Darwin64 => &["x86_64-apple-darwin", "aarch64-apple-darwin"],
         }
@@ -214,6 +227,14 @@ pub fn build(platforms: &[Platform], layout: &Layout, target: &Path) -> Result<V
                     fmi3: slices,
                 }
             }
+            Platform::Wasm32 => Built {
+                platform,
+                fmi2: None,
+                fmi3: vec![(
+                    Platform::fmi3_folder(WASM_TRIPLE),
+                    component(layout, &target)?,
+                )],
+            },
         };
         built_libraries.push(library_of_platform);
     }
@@ -248,6 +269,34 @@ fn zigbuild(
         &format!("{} (cargo zigbuild)", platform.folder()),
     )?;
     built(&folder, triple, &format!("lib{}.so", layout.library))
+}
+
+/// The fmi-ls-wasm component: the crate's library built as a core WebAssembly module with
+/// the component's bindings (the `fmi-ls-wasm` feature of `fmi-cosim`), which carry the
+/// component's type in a custom section; `wit-component` wraps the module in a component of
+/// that type, as `wasm-tools component new` does.
+///
+/// WebAssembly has no unwinding here, so the library is built to abort: a panic traps the
+/// component, and the host's runtime reports the trap.
+fn component(layout: &Layout, target: &Path) -> Result<PathBuf, String> {
+    let folder = target.join(Platform::Wasm32.folder());
+    let mut command = cargo(layout, "build", &[WASM_TRIPLE], &folder);
+    command
+        .env("RUSTC", DEBIAN_RUSTC)
+        .env("RUSTC_BOOTSTRAP", "1")
+        .arg("-Zbuild-std=std,panic_abort")
+        .args(["--features", "fmi-cosim/fmi-ls-wasm"])
+        .args(["--config", "profile.release.panic=\"abort\""]);
+    run(&mut command, "wasm32-wasip2 (the fmi-ls-wasm component)")?;
+    let module = built(&folder, WASM_TRIPLE, &format!("{}.wasm", layout.library))?;
+    let bytes = std::fs::read(&module).map_err(|e| format!("{}: {e}", module.display()))?;
+    let component = wit_component::ComponentEncoder::default()
+        .module(&bytes)
+        .and_then(|encoder| encoder.validate(true).encode())
+        .map_err(|e| format!("{}: not a component's module: {e:#}", module.display()))?;
+    let path = folder.join(format!("{}.component.wasm", layout.library));
+    std::fs::write(&path, component).map_err(|e| format!("{}: {e}", path.display()))?;
+    Ok(path)
 }
 
 fn cargo(layout: &Layout, subcommand: &str, triples: &[&str], target: &Path) -> Command {

@@ -12,10 +12,12 @@ DIST = ROOT / "dist"
 # description
 MODELS = tuple(COMPONENTS.values())
 ARCHIVES = tuple(sorted(path.stem for path in (ROOT / "modelDescription").glob("*.xml")))
-# binaries/<folder>/<model>.<extension> of every archive; aarch64-linux only in FMI 3.0's,
-# since FMI 2.0 names no folder for it
-PLATFORMS = {"linux64": "so", "aarch64-linux": "so", "win64": "dll", "darwin64": "dylib"}
-FMI3_ONLY = {"aarch64-linux"}
+# binaries/<folder>/<model>.<extension> of every archive; aarch64-linux and the fmi-ls-wasm
+# component (wasm32-wasip2) only in FMI 3.0's, since FMI 2.0 names no folder for either
+PLATFORMS = {"linux64": "so", "aarch64-linux": "so", "win64": "dll", "darwin64": "dylib", "wasm32-wasip2": "wasm"}
+FMI3_ONLY = {"aarch64-linux", "wasm32-wasip2"}
+# the layered standard's manifest beside the component
+WASM_MANIFEST = "extra/org.modelica.fmi-ls-wasm/manifest.xml"
 
 
 def archive(model: str, fmi: int = 2) -> Path:

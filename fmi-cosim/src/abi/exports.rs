@@ -35,7 +35,8 @@ pub trait Exports: Instance + Sized {
 /// its C name, each forwarding to its namesake in [`abi::fmi2`](crate::abi::fmi2) or
 /// [`abi::fmi3`](crate::abi::fmi3). Each is checked, when the binary compiles, against the
 /// type the official header gives it (`fmi2DoStepTYPE` for `fmi2DoStep`, ...): a signature
-/// that differs from the standard's is a compile error.
+/// that differs from the standard's is a compile error. On a WebAssembly target, `exports`
+/// holds the fmi-ls-wasm component instead ([`wasm`](crate::wasm), feature `fmi-ls-wasm`).
 ///
 /// Invoke it once per binary, at the root of a module that has the models in scope. A
 /// method added to [`Instance`](crate::Instance) must be added to the forwarding here too;
@@ -187,8 +188,15 @@ macro_rules! export_fmus {
             );
         }
 
+        /// On WebAssembly: the fmi-ls-wasm component, FMI 3.0 co-simulation through its WIT.
+        #[cfg(target_arch = "wasm32")]
+        pub mod exports {
+            $crate::__export_component!(super::AnyInstance<$crate::Fmi3>);
+        }
+
         /// The C functions of FMI 2.0 and FMI 3.0, co-simulation and Model Exchange, in the
         /// types of the official headers.
+        #[cfg(not(target_arch = "wasm32"))]
         #[allow(unsafe_code, non_snake_case, clippy::missing_safety_doc)]
         #[allow(clippy::too_many_arguments)]
         pub mod exports {
@@ -571,5 +579,29 @@ macro_rules! __forward_c {
             }
             const _: $header_type = Some($name);
         )+
+    };
+}
+
+/// Exports the fmi-ls-wasm component for an instance type: the bindings' export macro wants a
+/// plain name, so the type gets one.
+#[cfg(feature = "fmi-ls-wasm")]
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __export_component {
+    ($instances:ty) => {
+        type FmiLsWasmComponent = $crate::wasm::Component<$instances>;
+        $crate::wasm::bindings::__export_fmi_ls_wasm!(FmiLsWasmComponent);
+    };
+}
+
+#[cfg(not(feature = "fmi-ls-wasm"))]
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __export_component {
+    ($instances:ty) => {
+        compile_error!(
+            "a WebAssembly build exports the fmi-ls-wasm component: turn on fmi-cosim's \
+             feature fmi-ls-wasm"
+        );
     };
 }

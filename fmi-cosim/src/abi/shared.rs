@@ -7,7 +7,7 @@ use super::pointers::{getter_arrays, input_slice, output_slice, setter_arrays, t
 use super::{guarded, trace, CStatus, Component, Logger};
 use crate::fmu_state::FmuState;
 use crate::instance::Instance;
-use crate::logging::{Category, LogSink};
+use crate::instantiation::Instantiation;
 use crate::standard::{Call, InterfaceType};
 use crate::status::Status;
 use std::ffi::{c_char, c_void};
@@ -32,52 +32,20 @@ pub(super) unsafe fn instantiate<I: Exports>(
     let created = catch_unwind(std::panic::AssertUnwindSafe(|| {
         // SAFETY: as the caller promises, for both strings.
         let (name, token) = unsafe { (text(instance_name), text(token)) };
-        let Some(name) = name.filter(|n| !n.trim().is_empty()) else {
-            logger("").log(
-                Status::Error,
-                Category::Error,
-                &format!("{function}: instanceName is NULL, empty or not UTF-8"),
-            );
-            return None;
+        let request = Instantiation {
+            function,
+            token_name,
+            name,
+            token,
+            logging_on,
+            interface,
+            refusal,
         };
-        let logger = logger(name);
-        let refuse = |logger: Logger, message: &str| {
-            logger.log(
-                Status::Error,
-                Category::Error,
-                &format!("{function}: {message}"),
-            );
-            None
-        };
-        if let Some(refusal) = refusal {
-            return refuse(logger, &refusal);
-        }
-        let Some(token) = token else {
-            return refuse(logger, &format!("{token_name} is NULL or not UTF-8"));
-        };
-        let Some(new) = I::constructor(token) else {
-            return refuse(
-                logger,
-                &format!(
-                    "{token_name} {token} matches none of the models in this binary ({}); \
-                     the modelDescription.xml and the binary come from different builds",
-                    I::describe()
-                ),
-            );
-        };
-        if interface == InterfaceType::ModelExchange && !I::offers_model_exchange(token) {
-            return refuse(
-                logger,
-                &format!(
-                    "the model of {token_name} {token} implements co-simulation only (its \
-                     description has no <ModelExchange>)"
-                ),
-            );
-        }
-        let component = Component::new(new(Box::new(logger), logging_on, interface));
+        let component = Component::new(request.instance::<I, _>(logger)?);
         trace!(
             component,
-            "{function}(instanceName = {name:?}, {})",
+            "{function}(instanceName = {:?}, {})",
+            name.unwrap_or_default(),
             trace_arguments()
         );
         Some(component.into_handle())

@@ -10,7 +10,8 @@ import pytest
 from ..archives import FMI3_ONLY, PLATFORMS, archive
 
 # FMI 2.0 platform folder -> the FMI 3.0 folder of the same x86_64 or aarch64 binary
-FMI3_FOLDER = {"linux64": "x86_64-linux", "aarch64-linux": "aarch64-linux", "win64": "x86_64-windows"}
+FMI3_FOLDER = {"linux64": "x86_64-linux", "aarch64-linux": "aarch64-linux", "win64": "x86_64-windows",
+               "wasm32-wasip2": "wasm32-wasip2"}
 
 
 def tool(*names: str, package: str) -> str:

@@ -9,7 +9,7 @@ archive's universal binary), and a documentation page generated from that descri
 the model's hand-written part.
 
 FMU_PACKAGE_OUT names another directory that `fmu-package --out` wrote (default dist/), and
-FMU_PACKAGE_PLATFORMS the platforms it was given (default all three), so that the tests run
+FMU_PACKAGE_PLATFORMS the platforms it was given (default all five), so that the tests run
 on archives packaged for one platform: `cargo run -p fmu-package -- --platform linux64 --out
 /tmp/x`, then `FMU_PACKAGE_OUT=/tmp/x FMU_PACKAGE_PLATFORMS=linux64 pytest
 tests/fmpy/importers/test_archives.py`."""
@@ -28,7 +28,7 @@ import pytest
 from fmpy import read_model_description
 from fmpy.validation import validate_fmu
 
-from ..archives import ARCHIVES, DIST, FMI3_ONLY, PLATFORMS, ROOT
+from ..archives import ARCHIVES, DIST, FMI3_ONLY, PLATFORMS, ROOT, WASM_MANIFEST
 from . import macho
 from .exports import EXPORTED_FUNCTIONS
 
@@ -40,6 +40,7 @@ FMI3_FOLDERS = {
     "aarch64-linux": {"aarch64-linux": None},
     "win64": {"x86_64-windows": None},
     "darwin64": {"x86_64-darwin": "x86_64", "aarch64-darwin": "arm64"},
+    "wasm32-wasip2": {"wasm32-wasip2": None},
 }
 FMI2_TO_FMI3_TYPES = {"Real": "Float64", "Integer": "Int32", "Boolean": "Boolean", "Enumeration": "Enumeration"}
 
@@ -131,6 +132,8 @@ def test_archive_holds_the_description_every_platforms_binary_and_documentation(
     expected = {"modelDescription.xml", "documentation/index.html"}
     for platform in PACKAGED_PLATFORMS:
         expected |= {f"binaries/{folder}/{model}.{PLATFORMS[platform]}" for folder in binary_folders(platform, fmi)}
+    if fmi == 3 and "wasm32-wasip2" in PACKAGED_PLATFORMS:
+        expected.add(WASM_MANIFEST)
     assert names == expected
     if fmi == 2:
         # the FMI 2.0 description is the committed file; the FMI 3.0 one is derived from it

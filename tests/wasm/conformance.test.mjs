@@ -1,0 +1,210 @@
+// The conformance groups that apply through the fmi-ls-wasm WIT interface, on the ClosedLoop
+// component: instantiation, the state machine, bad values, FMU state as bytes (round trips and
+// corrupted states) and the functions the FMU does not provide. Each refusal must come with
+// the FMU's log line, and must lose nothing: the instance goes on as if the call had not been
+// made. `node --test` runs it; the plan (SMC_WASM_PLAN, written by
+// tests/fmpy/wasm/test_component.py) names the transpiled components, tokens and variables.
+import { test } from "node:test";
+import assert from "node:assert/strict";
+import { readFileSync } from "node:fs";
+import { dirname, join } from "node:path";
+import { pathToFileURL } from "node:url";
+import { FmiError, loadComponent } from "../../web/src/fmu.js";
+
+const plan = JSON.parse(readFileSync(process.env.SMC_WASM_PLAN, "utf8"));
+const closed = plan.closed;
+const lines = [];
+
+async function load(module) {
+  return loadComponent(pathToFileURL(module).href, {
+    compile: (name) => WebAssembly.compile(readFileSync(join(dirname(module), name))),
+    log: (instance, status, category, message) => lines.push({ instance, status, category, message }),
+  });
+}
+
+const component = await load(closed.module);
+const vr = (name) => new Uint32Array([closed.variables[name].vr]);
+const THETA = vr("plant.theta");
+const STEP = 1e-3;
+
+function fresh() {
+  return component.instantiate("conformance", closed.token);
+}
+
+function initialized(instance = fresh()) {
+  instance.call("enterInitializationMode", undefined, 0, 20);
+  instance.call("exitInitializationMode");
+  return instance;
+}
+
+/** theta at the points from t_first to t_first + n h, stepping as the hosts do. */
+function thetas(instance, first, n) {
+  const out = new Float64Array(n + 1);
+  for (let k = 0; k <= n; k++) {
+    out[k] = instance.call("getFloat64", THETA)[0];
+    if (k < n) instance.call("doStep", (first + k) * STEP, STEP, true);
+  }
+  return out;
+}
+
+const REFERENCE = (() => {
+  const instance = initialized();
+  const run = thetas(instance, 0, 2000);
+  instance.free();
+  return run;
+})();
+
+/** A refusal: status error, and one log line of the logStatusError category matching `why`. */
+function refused(outcome, why) {
+  const status = outcome.status ?? outcome.value;
+  assert.equal(status, "error", `expected a refusal, got ${JSON.stringify(outcome)}`);
+  assert.equal(outcome.logged.length, 1, `one log line, got ${JSON.stringify(outcome.logged)}`);
+  assert.match(outcome.logged[0], /^logStatusError: /);
+  assert.match(outcome.logged[0], why);
+}
+
+test("get-version is FMI 3.0's", () => {
+  assert.equal(component.version(), "3.0");
+});
+
+test("instantiation refuses a token of no model, an empty name and Event Mode, with the reason", () => {
+  for (const [name, token, options, why] of [
+    ["x", "{not-a-token}", {}, /instantiationToken \{not-a-token\} matches none of the models in this binary \(ClosedLoop \{/],
+    ["", closed.token, {}, /instanceName is NULL, empty or not UTF-8/],
+    ["x", closed.token, { eventModeUsed: true }, /eventModeUsed = true, but this FMU has no Event Mode/],
+  ]) {
+    assert.throws(() => component.instantiate(name, token, options), (error) => {
+      assert.ok(error instanceof FmiError);
+      assert.match(error.message, why);
+      return true;
+    });
+  }
+  // each model of the binary answers its own token
+  for (const side of [plan.plant, plan.controller]) {
+    component.instantiate("other", side.token).free();
+  }
+});
+
+test("the state machine refuses every call out of its state, and the instance goes on", () => {
+  const instance = fresh();
+  refused(instance.unchecked("doStep", 0, STEP, true), /fmi3DoStep: illegal call sequence: not allowed in state Instantiated/);
+  refused(instance.unchecked("exitInitializationMode"), /fmi3ExitInitializationMode: illegal call sequence/);
+  refused(instance.unchecked("enterStepMode"), /fmi3EnterStepMode: illegal call sequence: this FMU has no Event Mode/);
+  initialized(instance);
+  refused(instance.unchecked("enterInitializationMode", undefined, 0, 20), /fmi3EnterInitializationMode: illegal call sequence/);
+  refused(instance.unchecked("setFloat64", vr("controller.k1"), new Float64Array([1])), /controller\.k1/);
+  refused(instance.unchecked("updateDiscreteStates"), /fmi3UpdateDiscreteStates/);
+  assert.deepEqual(thetas(instance, 0, 2000), REFERENCE);
+  instance.call("terminate");
+  refused(instance.unchecked("doStep", 2, STEP, true), /fmi3DoStep: illegal call sequence: not allowed in state Terminated/);
+  // a reset instance runs as a new one
+  instance.call("reset");
+  initialized(instance);
+  assert.deepEqual(thetas(instance, 0, 2000), REFERENCE);
+  instance.free();
+});
+
+test("bad values are refused with the reason and lose nothing", () => {
+  const instance = fresh();
+  const c = vr("controller.c");
+  refused(instance.unchecked("setFloat64", new Uint32Array([c[0], c[0]]), new Float64Array([1])),
+    /1 values for 2 value references/);
+  refused(instance.unchecked("setFloat64", new Uint32Array([99999]), new Float64Array([1])),
+    /99999 is not the value reference of a Float64 variable of ClosedLoop/);
+  refused(instance.unchecked("setFloat64", vr("controller.u"), new Float64Array([1])),
+    /cannot set controller\.u .*: it is an output/);
+  refused(instance.unchecked("getInt32", c), /it is controller\.c, a Float64 variable: use fmi3GetFloat64/);
+  refused(instance.unchecked("getFloat32", c), /not the value reference of a Float32 variable/);
+  refused(instance.unchecked("setInt64", vr("controller.reaching_law"), new BigInt64Array([9n])),
+    /controller\.reaching_law/);
+  // a value out of its declared range is refused when initialization ends, and a valid one
+  // then lets it end
+  instance.call("setFloat64", c, new Float64Array([-1]));
+  instance.call("enterInitializationMode", undefined, 0, 20);
+  refused(instance.unchecked("exitInitializationMode"), /controller\.c = -1\.0 is outside its declared range/);
+  instance.call("setFloat64", c, new Float64Array([2.5]));
+  instance.call("exitInitializationMode");
+  assert.deepEqual(thetas(instance, 0, 2000), REFERENCE);
+  // a non-finite input during the run is refused and the run goes on unchanged
+  const after = initialized();
+  thetas(after, 0, 1000);
+  refused(after.unchecked("setFloat64", vr("controller.r"), new Float64Array([NaN])), /controller\.r/);
+  assert.deepEqual(thetas(after, 1000, 1000), REFERENCE.slice(1000));
+  instance.free();
+  after.free();
+});
+
+test("FMU state as bytes: a round trip restores the run bit for bit", () => {
+  const instance = initialized();
+  thetas(instance, 0, 1000);
+  const state = instance.call("getFmuState");
+  assert.ok(state instanceof Uint8Array && state.length > 0);
+  const first = thetas(instance, 1000, 1000);
+  assert.equal(instance.call("setFmuState", state), "ok");
+  assert.deepEqual(thetas(instance, 1000, 1000), first);
+  assert.deepEqual(first, REFERENCE.slice(1000));
+  // into another instance of the same model too
+  const other = initialized();
+  assert.equal(other.call("setFmuState", state), "ok");
+  assert.deepEqual(thetas(other, 1000, 1000), first);
+  instance.free();
+  other.free();
+});
+
+test("a corrupted, truncated or foreign FMU state is refused and changes nothing", () => {
+  const instance = initialized();
+  thetas(instance, 0, 1000);
+  const state = instance.call("getFmuState");
+  const flipped = new Uint8Array(state);
+  flipped[Math.floor(flipped.length / 2)] ^= 0x5a;
+  const controller = component.instantiate("controller", plan.controller.token);
+  controller.call("enterInitializationMode", undefined, 0, 20);
+  controller.call("exitInitializationMode");
+  const foreign = controller.call("getFmuState");
+  controller.free();
+  for (const [bytes, why] of [
+    [flipped, /fmi3DeserializeFMUState: refused the serialized state/],
+    [state.slice(0, 10), /fmi3DeserializeFMUState: refused the serialized state: it is truncated/],
+    [new Uint8Array(0), /fmi3DeserializeFMUState: refused the serialized state/],
+    [foreign, /fmi3DeserializeFMUState: refused the serialized state/],
+  ]) {
+    refused(instance.unchecked("setFmuState", bytes), why);
+  }
+  assert.deepEqual(thetas(instance, 1000, 1000), REFERENCE.slice(1000));
+  instance.free();
+});
+
+test("functions the FMU does not provide refuse with the reason", () => {
+  const instance = initialized();
+  const none = new Uint32Array(0);
+  for (const [name, args, why] of [
+    ["getDirectionalDerivative", [THETA, vr("controller.c"), new Float64Array([1])], /providesDirectionalDerivatives="false"/],
+    ["getAdjointDerivative", [THETA, vr("controller.c"), new Float64Array([1])], /providesAdjointDerivatives="false"/],
+    ["getIntervalDecimal", [none], /this FMU has no clocks/],
+    ["setShiftDecimal", [none, new Float64Array(0)], /this FMU has no clocks/],
+    ["evaluateDiscreteStates", [], /this FMU has no Event Mode/],
+    ["enterConfigurationMode", [], /this FMU has no structural parameters/],
+    ["getOutputDerivatives", [[[THETA[0], 1]]], /maxOutputDerivativeOrder="0"/],
+    ["getVariableDependencies", [THETA[0]], /providesPerElementDependencies="false"/],
+  ]) {
+    refused(instance.unchecked(name, ...args), why);
+  }
+  assert.deepEqual(thetas(instance, 0, 2000), REFERENCE);
+  instance.free();
+});
+
+test("logging: logCalls traces each call through the host's callback, and turns off", () => {
+  const instance = fresh();
+  const before = lines.length;
+  assert.equal(instance.call("setDebugLogging", true, ["logCalls"]), "ok");
+  instance.call("enterInitializationMode", undefined, 0, 20);
+  const traced = lines.slice(before).filter((line) => line.category === "logCalls");
+  assert.ok(traced.some((line) => /fmi3EnterInitializationMode\(startTime = 0/.test(line.message)), JSON.stringify(traced));
+  assert.ok(traced.every((line) => line.instance === "conformance" && line.status === "ok"));
+  instance.call("setDebugLogging", false, ["logCalls"]);
+  const quiet = lines.length;
+  instance.call("exitInitializationMode");
+  assert.equal(lines.length, quiet);
+  refused(instance.unchecked("setDebugLogging", true, ["noSuchCategory"]), /noSuchCategory/);
+  instance.free();
+});
