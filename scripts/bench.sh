@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The benchmarks, apart from the tests: the model cores (criterion), the native closed loop
 # through the FMI C ABI against the direct loop (times, and instructions counted by
-# callgrind), scaling and memory, the Python side and the sweeps on Dask.
+# callgrind), scaling and memory, the Python side, the sweeps on Dask and the WebAssembly
+# component against the native binary.
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 
 # valgrind: the instruction counts of the native loops
@@ -31,3 +32,6 @@ step "ClosedLoop.fmu as Model Exchange under fmpy against co-simulation"
 python -m benches.model_exchange
 step "Sweeps on Dask: throughput with 1 and 2 workers, batch and per-task costs"
 python -m benches.sweep
+ensure_node_packages
+step "The fmi-ls-wasm component in V8 against the native binary"
+python -m benches.component

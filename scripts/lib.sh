@@ -39,9 +39,11 @@ ensure_python() {
 # The cross-building toolchains of fmu-package/src/platforms.rs: MinGW-w64 (the Windows
 # linker), Debian's rustc-web with its standard library's sources (std for Windows and
 # macOS; rust-web-llvm brings the rust-objcopy it strips Apple binaries with) and LLVM 22
-# (llvm-lipo for the universal macOS binary). cargo-zigbuild and zig come with the venv.
+# (llvm-lipo for the universal macOS binary), and lld-22, which the rust-lld of rust-web-llvm
+# links to: it links the WebAssembly library and the firmware. cargo-zigbuild and zig come
+# with the venv.
 ensure_cross_toolchains() {
-  ensure_debian_packages gcc-mingw-w64-x86-64-win32 rustc-web rust-web-src rust-web-llvm llvm-22
+  ensure_debian_packages gcc-mingw-w64-x86-64-win32 rustc-web rust-web-src rust-web-llvm llvm-22 lld-22
   local compiler sources
   compiler="$(dpkg-query -W -f='${Version}' rustc-web)"
   sources="$(dpkg-query -W -f='${Version}' rust-web-src)"
@@ -55,7 +57,7 @@ ensure_cross_toolchains() {
 # cargo-zigbuild).
 package_fmus() {
   ensure_cross_toolchains
-  step "Build and package the FMUs for linux64, aarch64-linux (FMI 3.0), win64 and darwin64, and the SSP (dist/)"
+  step "Build and package the FMUs for linux64, aarch64-linux (FMI 3.0), win64, darwin64 and wasm32-wasip2 (FMI 3.0), and the SSP (dist/)"
   cargo run --quiet --release -p fmu-package
 }
 
@@ -65,7 +67,7 @@ package_fmus() {
 # qemu-system-arm runs it (smc_cosim.pil).
 build_firmware() {
   ensure_cross_toolchains
-  ensure_debian_packages lld-22 qemu-system-arm
+  ensure_debian_packages qemu-system-arm
   step "Build the controller firmware for the Cortex-M7 and the Cortex-M4F (dist/firmware/)"
   mkdir -p dist/firmware
   local core cpu

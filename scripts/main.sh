@@ -4,7 +4,8 @@
 # fmpy, run the paper's scenarios into results/ and through the FMI 3.0 archives into
 # results/fmi3/, run the example sweeps into results/sweeps/ and the analysis of where the
 # observer pays off into results/analysis/, and run the controller as Cortex-M firmware in the
-# loop under QEMU into results/pil/.
+# loop under QEMU into results/pil/, and build the page that runs the closed loop in the
+# browser from the FMI 3.0 archive's WebAssembly binary into dist/web/.
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 
 ensure_python
@@ -33,3 +34,6 @@ done
 
 step "Where the observer pays off: dwell times and Pareto fronts (results/analysis/)"
 python -m smc_cosim analyze all
+
+build_web
+step "The page is in dist/web/: serve it with python3 -m http.server --directory dist/web and open http://localhost:8000/"

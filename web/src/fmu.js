@@ -17,13 +17,20 @@ export class FmiError extends Error {
  * The component of the transpiled module at `moduleUrl`.
  *
  * - `compile(name)`: the compiled core module of that file name beside the transpiled
- *   module (Node reads the file; the browser's default fetches it);
+ *   module (Node reads the file; the default fetches it);
  * - `log(instanceName, status, category, message)`: every line the FMU logs.
  */
 export async function loadComponent(moduleUrl, { compile, log = () => {} } = {}) {
   const { instantiate } = await import(moduleUrl);
+  // compiled from the bytes, not streamed: a static server that does not know the
+  // application/wasm type of .wasm files serves the page as well
   const compileCore =
-    compile ?? ((name) => WebAssembly.compileStreaming(fetch(new URL(name, moduleUrl))));
+    compile ??
+    (async (name) => {
+      const response = await fetch(new URL(name, moduleUrl));
+      if (!response.ok) throw new Error(`${name}: ${response.status} ${response.statusText}`);
+      return WebAssembly.compile(await response.arrayBuffer());
+    });
   const pending = [];
   const callbacks = {
     logMessage(instanceName, status, category, message) {
