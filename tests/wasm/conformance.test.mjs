@@ -1,6 +1,6 @@
 // The conformance groups that apply through the fmi-ls-wasm WIT interface, on the ClosedLoop
 // component: instantiation, the state machine, bad values, FMU state as bytes (round trips and
-// corrupted states) and the functions the FMU does not provide. Each refusal must come with
+// corrupted states), the functions the FMU does not provide, and Model Exchange's own calls. Each refusal must come with
 // the FMU's log line, and must lose nothing: the instance goes on as if the call had not been
 // made. `node --test` runs it; the plan (SMC_WASM_PLAN, written by
 // tests/fmpy/wasm/test_component.py) names the transpiled components, tokens and variables.
@@ -206,5 +206,39 @@ test("logging: logCalls traces each call through the host's callback, and turns 
   instance.call("exitInitializationMode");
   assert.equal(lines.length, quiet);
   refused(instance.unchecked("setDebugLogging", true, ["noSuchCategory"]), /noSuchCategory/);
+  instance.free();
+});
+
+test("Model Exchange through WIT: its counts, its state machine, arrays of the wrong length", () => {
+  const instance = component.instantiateModelExchange("conformance", closed.token);
+  assert.equal(instance.call("getNumberOfContinuousStates"), 2n);
+  assert.equal(instance.call("getNumberOfEventIndicators"), 1n);
+  refused(instance.unchecked("setTime", 0.5), /fmi3SetTime: illegal call sequence/);
+  refused(instance.unchecked("getContinuousStateDerivatives"), /fmi3GetContinuousStateDerivatives: illegal call sequence/);
+  instance.call("enterInitializationMode", undefined, 0, 20);
+  instance.call("exitInitializationMode");
+  let info;
+  do info = instance.call("updateDiscreteStates"); while (info.newDiscreteStatesNeeded);
+  assert.equal(info.nextEventTimeDefined, true, "the controller's first sample is a time event");
+  instance.call("enterContinuousTimeMode");
+  const x = instance.call("getContinuousStates");
+  assert.equal(x.length, 2);
+  refused(instance.unchecked("setContinuousStates", new Float64Array([0])),
+    /fmi3SetContinuousStates: nContinuousStates = 1, but ClosedLoop has 2 continuous states/);
+  refused(instance.unchecked("setContinuousStates", new Float64Array([NaN, 0])),
+    /state plant\.theta = NaN is not finite; the states keep their values/);
+  assert.deepEqual(instance.call("getContinuousStates"), x, "a refused state changes nothing");
+  const state = instance.call("getFmuState");
+  instance.call("setTime", 1e-4);
+  instance.call("setContinuousStates", new Float64Array([0.1, 0.2]));
+  assert.equal(instance.call("setFmuState", state), "ok");
+  assert.deepEqual(instance.call("getContinuousStates"), x);
+  const step = instance.call("completedIntegratorStep", true);
+  assert.deepEqual(step, { enterEventMode: false, terminateSimulation: false });
+  // a co-simulation state is refused by a Model Exchange instance of the same model
+  const cs = initialized();
+  refused(instance.unchecked("setFmuState", cs.call("getFmuState")),
+    /taken by a co-simulation instance and this one is Model Exchange/);
+  cs.free();
   instance.free();
 });

@@ -4,13 +4,16 @@
 //
 //   node tests/wasm/run.mjs PLAN.json
 //
-// PLAN is { "loop": "closed" | "pair", "step", "stop", and
+// PLAN is { "loop": "closed" | "pair" | "model-exchange", "step", "stop", and
 //   closed: "module", "token", "variables", "values": the ClosedLoop run of web/src/loop.js;
 //   pair: "plant" and "controller", each { "module", "token", "variables", "values" }: the
-//         plain C host's loop (tests/hosts/paper_loop.c) through the component's WIT }.
-// It prints theta and u at each point as the 16 hex digits of their IEEE bits, one point a
-// line, then a last line of JSON with the measures (closed loop) and the seconds taken; every
-// line the FMUs log goes to stderr.
+//         plain C host's loop (tests/hosts/paper_loop.c) through the component's WIT;
+//   model-exchange: as closed, run through the model-exchange interface by the forward Euler
+//         of modelExchangeLoop below, at most "step" apart, stepping to each time event }.
+// It prints two signals at each point as the 16 hex digits of their IEEE bits, one point a
+// line (theta and u; for Model Exchange the time and theta after each event), then a last line
+// of JSON with the measures (closed loop) and the seconds taken; every line the FMUs log goes
+// to stderr.
 import { readFileSync } from "node:fs";
 import { pathToFileURL } from "node:url";
 import { dirname, join } from "node:path";
@@ -63,8 +66,65 @@ function pairLoop(plant, controller, { step, stop }) {
   return lines;
 }
 
+/**
+ * Forward Euler through Model Exchange, the same arithmetic as the Python twin in
+ * tests/fmpy/wasm/test_component.py: each step ends at t + step or at the next time event,
+ * whichever comes first; an event (a time event reached, or an event indicator changing
+ * sign) is handled by Event Mode and the event iteration, and the time and theta are
+ * recorded after it.
+ */
+function modelExchangeLoop(instance, variables, { step, stop }) {
+  const theta = new Uint32Array([variables["plant.theta"].vr]);
+  const lines = [];
+  let next;
+  const iterate = () => {
+    let info;
+    do {
+      info = instance.call("updateDiscreteStates");
+    } while (info.newDiscreteStatesNeeded);
+    next = info.nextEventTimeDefined ? info.nextEventTime : Infinity;
+  };
+  instance.call("enterInitializationMode", undefined, 0, stop);
+  instance.call("exitInitializationMode");
+  iterate();
+  instance.call("enterContinuousTimeMode");
+  let t = 0;
+  let x = instance.call("getContinuousStates");
+  let z = instance.call("getEventIndicators");
+  while (t < stop) {
+    const end = Math.min(t + step, next, stop);
+    const dx = instance.call("getContinuousStateDerivatives");
+    const h = end - t;
+    x = x.map((value, i) => value + h * dx[i]);
+    t = end;
+    instance.call("setTime", t);
+    instance.call("setContinuousStates", x);
+    instance.call("completedIntegratorStep", true);
+    const after = instance.call("getEventIndicators");
+    const crossed = after.some((value, i) => (value > 0) !== (z[i] > 0));
+    if (t === next || crossed) {
+      instance.call("enterEventMode");
+      iterate();
+      instance.call("enterContinuousTimeMode");
+      x = instance.call("getContinuousStates");
+      lines.push(`${hex(t)} ${hex(instance.call("getFloat64", theta)[0])}`);
+    }
+    z = instance.call("getEventIndicators");
+  }
+  instance.call("terminate");
+  instance.free();
+  return lines;
+}
+
 const began = performance.now();
-if (plan.loop === "closed") {
+if (plan.loop === "model-exchange") {
+  const component = await load(plan.module);
+  const instance = component.instantiateModelExchange("ClosedLoop", plan.token);
+  setValues(instance, plan.variables, plan.values ?? {});
+  const lines = modelExchangeLoop(instance, plan.variables, plan);
+  const seconds = (performance.now() - began) / 1000;
+  process.stdout.write(lines.join("\n") + "\n" + JSON.stringify({ seconds }) + "\n");
+} else if (plan.loop === "closed") {
   const component = await load(plan.module);
   const run = runClosedLoop(component, plan.token, plan.variables, plan);
   const lines = [];

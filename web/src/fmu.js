@@ -1,7 +1,8 @@
 // An fmi-ls-wasm importer for JavaScript, in the browser and in Node: loads a component that
 // `jco transpile --instantiation async` made from an FMU's binaries/wasm32-wasip2 binary,
-// gives it the host's log callback, and wraps its co-simulation resource so that a call that
-// fails throws an FmiError naming the call and the status, with the FMU's own log line.
+// gives it the host's log callback, and wraps its co-simulation and Model Exchange resources
+// so that a call that fails throws an FmiError naming the call and the status, with the FMU's
+// own log line.
 
 /** A call that returned a status other than ok or warning. */
 export class FmiError extends Error {
@@ -51,13 +52,15 @@ export async function loadComponent(moduleUrl, { compile, log = () => {} } = {})
   };
   const exports = await instantiate(compileCore, imports);
   const coSimulation = exports.coSimulation ?? exports["fmi:fmi3/co-simulation@3.0.0"];
+  const modelExchange = exports.modelExchange ?? exports["fmi:fmi3/model-exchange@3.0.0"];
   const common = exports.common ?? exports["fmi:fmi3/common@3.0.0"];
-  return new Component(coSimulation.CoSimulationInstance, common, pending);
+  return new Component(coSimulation, modelExchange, common, pending);
 }
 
 class Component {
-  constructor(resource, common, pending) {
-    this.resource = resource;
+  constructor(coSimulation, modelExchange, common, pending) {
+    this.coSimulation = coSimulation;
+    this.modelExchange = modelExchange;
     this.common = common;
     this.pending = pending;
   }
@@ -69,11 +72,22 @@ class Component {
   /** A co-simulation instance; throws FmiError, with the FMU's reason, when it refuses. */
   instantiate(instanceName, token, { loggingOn = false, eventModeUsed = false } = {}) {
     this.pending.length = 0;
-    const raw = this.resource.instantiateCoSimulation(
+    const raw = this.coSimulation.CoSimulationInstance.instantiateCoSimulation(
       instanceName, token, "", false, loggingOn, eventModeUsed, false, new Uint32Array(0));
-    if (raw === undefined) {
-      throw new FmiError("instantiate-co-simulation", "none", this.pending.splice(0));
-    }
+    return this.checked("instantiate-co-simulation", raw);
+  }
+
+  /** A Model Exchange instance, likewise; the component must export that interface. */
+  instantiateModelExchange(instanceName, token, { loggingOn = false } = {}) {
+    if (!this.modelExchange) throw new Error("this component exports no model-exchange interface");
+    this.pending.length = 0;
+    const raw = this.modelExchange.ModelExchangeInstance.instantiateModelExchange(
+      instanceName, token, "", false, loggingOn);
+    return this.checked("instantiate-model-exchange", raw);
+  }
+
+  checked(call, raw) {
+    if (raw === undefined) throw new FmiError(call, "none", this.pending.splice(0));
     return new Instance(raw, this.pending);
   }
 }

@@ -1,11 +1,17 @@
-//! FMI 3.0 co-simulation as a WebAssembly component: the layered standard fmi-ls-wasm.
+//! FMI 3.0 as a WebAssembly component: the layered standard fmi-ls-wasm.
 //!
-//! The draft's WIT (in `wit/`, pinned there) maps each FMI 3.0 function onto a method of the
-//! `co-simulation-instance` resource: lists instead of pointer and length, `option<f64>`
+//! The draft's WIT (in `wit/`, pinned there) maps each FMI 3.0 function onto a method of an
+//! instance resource, one per interface: lists instead of pointer and length, `option<f64>`
 //! instead of a flag and a value, records instead of output arguments, FMU state as bytes.
-//! This module implements that resource over the same [`Instance`] the C functions drive,
-//! with the same messages, named after the C function each method stands for. The host's
-//! log callback is the imported `callbacks.log-message`.
+//! This module implements both resources the models offer, `co-simulation-instance`
+//! (`co_simulation.rs`) and `model-exchange-instance` (`model_exchange.rs`), over the same
+//! [`Instance`] the C functions drive, with the same messages, named after the C function
+//! each method stands for; the methods the two share are written once ([`shared_methods!`]).
+//! The host's log callback is the imported `callbacks.log-message`.
+//!
+//! The component exports the draft's `common`, `co-simulation` and `model-exchange`
+//! interfaces and imports only its `callbacks`, so it is a component of both the draft's
+//! `co-simulation-fmu` and `model-exchange-fmu` worlds.
 //!
 //! There is no `unsafe` here: `wit-bindgen` generates the canonical ABI from the WIT.
 //! [`export_fmus!`](crate::export_fmus) exports the component when this feature is on and the
@@ -15,7 +21,6 @@
 //! runtime reports the trap and drops the component, which never touches the host's memory.
 
 use crate::abi::Exports;
-use crate::fmu_state::FmuState;
 use crate::instance::Instance;
 use crate::instantiation::Instantiation;
 use crate::logging::{Category, LogSink};
@@ -24,13 +29,25 @@ use crate::status::Status;
 use std::cell::RefCell;
 use std::marker::PhantomData;
 
-/// The bindings `wit-bindgen` generates from the draft's WIT, for the world of a
-/// co-simulation FMU.
+/// The bindings `wit-bindgen` generates from the draft's WIT, for a world of both of its FMU
+/// worlds' exports.
 #[allow(clippy::all, missing_docs, unsafe_code, unsafe_op_in_unsafe_fn)]
 pub mod bindings {
     wit_bindgen::generate!({
         path: "wit",
-        world: "fmi:fmi3/co-simulation-fmu@3.0.0",
+        inline: "
+            package fmi-cosim:component;
+
+            world fmu {
+                import fmi:fmi3/callbacks@3.0.0;
+                export fmi:fmi3/common@3.0.0;
+                export fmi:fmi3/co-simulation@3.0.0;
+                export fmi:fmi3/model-exchange@3.0.0;
+            }
+        ",
+        world: "fmu",
+        // the draft's interfaces are another package's: bindings for all of them
+        generate_all,
         pub_export_macro: true,
         export_macro_name: "__export_fmi_ls_wasm",
         default_bindings_module: "::fmi_cosim::wasm::bindings",
@@ -41,13 +58,12 @@ pub mod bindings {
 #[doc(hidden)]
 pub use wit_bindgen;
 
-use bindings::exports::fmi::fmi3::co_simulation::{
-    self, DoStepResult, GuestCoSimulationInstance, IntervalFraction, IntervalQualifier,
-    VariableDependency,
-};
-use bindings::exports::fmi::fmi3::common;
+mod co_simulation;
+mod model_exchange;
+
+use bindings::exports::fmi::fmi3::{co_simulation as cs, common, model_exchange as me};
 use bindings::fmi::fmi3::callbacks;
-use bindings::fmi::fmi3::types::{DiscreteStatesInfo, Status as WitStatus};
+use bindings::fmi::fmi3::types::Status as WitStatus;
 
 /// The component's exports for the binary's instance type `I` (the `AnyInstance` of
 /// [`export_fmus!`](crate::export_fmus), instantiated through FMI 3.0).
@@ -59,14 +75,18 @@ impl<I: Exports + 'static> common::Guest for Component<I> {
     }
 }
 
-impl<I: Exports + 'static> co_simulation::Guest for Component<I> {
-    type CoSimulationInstance = CoSimulation<I>;
+impl<I: Exports + 'static> cs::Guest for Component<I> {
+    type CoSimulationInstance = Hosted<I>;
 }
 
-/// One instance, behind the resource handle the host holds. The WIT methods take `&self`;
-/// calls on one resource never overlap (the component runs one call at a time), so the
-/// borrow never fails.
-pub struct CoSimulation<I> {
+impl<I: Exports + 'static> me::Guest for Component<I> {
+    type ModelExchangeInstance = Hosted<I>;
+}
+
+/// One instance, behind the resource handle the host holds, of either interface. The WIT
+/// methods take `&self`; calls on one resource never overlap (the component runs one call
+/// at a time), so the borrow never fails.
+pub struct Hosted<I> {
     instance: RefCell<I>,
 }
 
@@ -105,7 +125,35 @@ fn failed<T>(result: Result<T, Status>) -> Result<T, WitStatus> {
     result.map_err(WitStatus::from)
 }
 
-impl<I: Instance> CoSimulation<I> {
+impl<I: Exports> Hosted<I> {
+    /// A new instance, or none with the reason logged to the host.
+    fn instantiate(
+        function: &'static str,
+        name: &str,
+        token: &str,
+        logging_on: bool,
+        interface: InterfaceType,
+        refusal: Option<String>,
+    ) -> Option<Self> {
+        let request = Instantiation {
+            function,
+            token_name: "instantiationToken",
+            name: Some(name),
+            token: Some(token),
+            logging_on,
+            interface,
+            refusal,
+        };
+        let instance = request.instance::<I, _>(|name| HostLog {
+            name: name.to_owned(),
+        })?;
+        Some(Hosted {
+            instance: RefCell::new(instance),
+        })
+    }
+}
+
+impl<I: Instance> Hosted<I> {
     /// Runs `body` on the instance, tracing the call under `logCalls` first.
     fn call<T>(
         &self,
@@ -214,325 +262,268 @@ macro_rules! none_of_type {
     };
 }
 
-impl<I: Exports + 'static> GuestCoSimulationInstance for CoSimulation<I> {
-    fn instantiate_co_simulation(
-        instance_name: String,
-        instantiation_token: String,
-        _resource_path: String,
-        _visible: bool,
-        logging_on: bool,
-        event_mode_used: bool,
-        _early_return_allowed: bool,
-        _required_intermediate_variables: Vec<u32>,
-    ) -> Option<co_simulation::CoSimulationInstance> {
-        // as in C: no intermediate update ever happens, so steps never return early
-        let refusal = event_mode_used.then(|| {
-            "eventModeUsed = true, but this FMU has no Event Mode (hasEventMode=\"false\")"
-                .to_owned()
-        });
-        let request = Instantiation {
-            function: "fmi3InstantiateCoSimulation",
-            token_name: "instantiationToken",
-            name: Some(&instance_name),
-            token: Some(&instantiation_token),
-            logging_on,
-            interface: InterfaceType::CoSimulation,
-            refusal,
-        };
-        let instance = request.instance::<I, _>(|name| HostLog {
-            name: name.to_owned(),
-        })?;
-        Some(co_simulation::CoSimulationInstance::new(CoSimulation {
-            instance: RefCell::new(instance),
-        }))
-    }
+use none_of_type;
 
-    fn set_debug_logging(&self, logging_on: bool, categories: Vec<String>) -> WitStatus {
-        let function = "fmi3SetDebugLogging";
-        let names: Vec<&str> = categories.iter().map(String::as_str).collect();
-        status(self.call(
-            function,
-            || format!("loggingOn = {logging_on}, categories = {names:?}"),
-            |instance| instance.set_debug_logging(function, logging_on, &names),
-        ))
-    }
+/// The methods both instance resources have, with the same signatures: expanded in each
+/// resource's `impl`, so that they are written once.
+macro_rules! shared_methods {
+    () => {
+        fn set_debug_logging(&self, logging_on: bool, categories: Vec<String>) -> WitStatus {
+            let function = "fmi3SetDebugLogging";
+            let names: Vec<&str> = categories.iter().map(String::as_str).collect();
+            status(self.call(
+                function,
+                || format!("loggingOn = {logging_on}, categories = {names:?}"),
+                |instance| instance.set_debug_logging(function, logging_on, &names),
+            ))
+        }
 
-    fn enter_initialization_mode(
-        &self,
-        _tolerance: Option<f64>,
-        start_time: f64,
-        stop_time: Option<f64>,
-    ) -> WitStatus {
-        let function = "fmi3EnterInitializationMode";
-        status(self.call(
-            function,
-            || format!("startTime = {start_time:?}, stopTime = {stop_time:?}"),
-            |instance| instance.enter_initialization_mode(function, Some((start_time, stop_time))),
-        ))
-    }
+        fn enter_initialization_mode(
+            &self,
+            _tolerance: Option<f64>,
+            start_time: f64,
+            stop_time: Option<f64>,
+        ) -> WitStatus {
+            let function = "fmi3EnterInitializationMode";
+            status(self.call(
+                function,
+                || format!("startTime = {start_time:?}, stopTime = {stop_time:?}"),
+                |instance| {
+                    instance.enter_initialization_mode(function, Some((start_time, stop_time)))
+                },
+            ))
+        }
 
-    fn exit_initialization_mode(&self) -> WitStatus {
-        self.plain("fmi3ExitInitializationMode", I::exit_initialization_mode)
-    }
+        fn exit_initialization_mode(&self) -> WitStatus {
+            self.plain("fmi3ExitInitializationMode", I::exit_initialization_mode)
+        }
 
-    fn enter_event_mode(&self) -> WitStatus {
-        self.plain("fmi3EnterEventMode", I::enter_event_mode)
-    }
+        fn enter_event_mode(&self) -> WitStatus {
+            self.plain("fmi3EnterEventMode", I::enter_event_mode)
+        }
 
-    fn update_discrete_states(&self) -> Result<DiscreteStatesInfo, WitStatus> {
-        let function = "fmi3UpdateDiscreteStates";
-        failed(self.call(function, String::new, |instance| {
-            let update = instance.update_discrete_states(function)?;
-            Ok(DiscreteStatesInfo {
-                new_discrete_states_needed: update.needs_update,
-                terminate_simulation: update.terminate,
-                nominals_of_continuous_states_changed: update.nominals_changed,
-                values_of_continuous_states_changed: update.values_changed,
-                next_event_time_defined: update.next_event_time.is_some(),
-                next_event_time: update.next_event_time.unwrap_or(0.0),
-            })
-        }))
-    }
-
-    fn terminate(&self) -> WitStatus {
-        self.plain("fmi3Terminate", I::terminate)
-    }
-
-    fn reset(&self) -> WitStatus {
-        self.plain("fmi3Reset", I::reset)
-    }
-
-    fn enter_configuration_mode(&self) -> WitStatus {
-        let why = "this FMU has no structural parameters";
-        self.unsupported("fmi3EnterConfigurationMode", why).into()
-    }
-
-    fn exit_configuration_mode(&self) -> WitStatus {
-        let why = "this FMU has no structural parameters";
-        self.unsupported("fmi3ExitConfigurationMode", why).into()
-    }
-
-    fn get_float64(&self, vrs: Vec<u32>) -> Result<Vec<f64>, WitStatus> {
-        let function = "fmi3GetFloat64";
-        self.get(function, &vrs, |i, v, x| i.get_real(function, v, x))
-    }
-
-    fn get_int32(&self, vrs: Vec<u32>) -> Result<Vec<i32>, WitStatus> {
-        let function = "fmi3GetInt32";
-        self.get(function, &vrs, |i, v, x| i.get_integer(function, v, x))
-    }
-
-    fn get_int64(&self, vrs: Vec<u32>) -> Result<Vec<i64>, WitStatus> {
-        let function = "fmi3GetInt64";
-        self.get(function, &vrs, |i, v, x| i.get_int64(function, v, x))
-    }
-
-    fn get_boolean(&self, vrs: Vec<u32>) -> Result<Vec<bool>, WitStatus> {
-        let function = "fmi3GetBoolean";
-        let bytes = self.get::<u8>(function, &vrs, |i, v, x| i.get_boolean(function, v, x))?;
-        Ok(bytes.into_iter().map(|b| b != 0).collect())
-    }
-
-    fn set_float64(&self, vrs: Vec<u32>, values: Vec<f64>) -> WitStatus {
-        let function = "fmi3SetFloat64";
-        self.set(function, &vrs, &values, |i, v, x| {
-            i.set_real(function, v, x)
-        })
-    }
-
-    fn set_int32(&self, vrs: Vec<u32>, values: Vec<i32>) -> WitStatus {
-        let function = "fmi3SetInt32";
-        self.set(function, &vrs, &values, |i, v, x| {
-            i.set_integer(function, v, x)
-        })
-    }
-
-    fn set_int64(&self, vrs: Vec<u32>, values: Vec<i64>) -> WitStatus {
-        let function = "fmi3SetInt64";
-        self.set(function, &vrs, &values, |i, v, x| {
-            i.set_int64(function, v, x)
-        })
-    }
-
-    fn set_boolean(&self, vrs: Vec<u32>, values: Vec<bool>) -> WitStatus {
-        let function = "fmi3SetBoolean";
-        let bytes: Vec<u8> = values.into_iter().map(u8::from).collect();
-        self.set(function, &vrs, &bytes, |i, v, x| {
-            i.set_boolean(function, v, x)
-        })
-    }
-
-    none_of_type! {
-        get_float32, "fmi3GetFloat32", set_float32, "fmi3SetFloat32": f32;
-        get_int8, "fmi3GetInt8", set_int8, "fmi3SetInt8": i8;
-        get_int16, "fmi3GetInt16", set_int16, "fmi3SetInt16": i16;
-        get_uint8, "fmi3GetUInt8", set_uint8, "fmi3SetUInt8": u8;
-        get_uint16, "fmi3GetUInt16", set_uint16, "fmi3SetUInt16": u16;
-        get_uint32, "fmi3GetUInt32", set_uint32, "fmi3SetUInt32": u32;
-        get_uint64, "fmi3GetUInt64", set_uint64, "fmi3SetUInt64": u64;
-        get_string, "fmi3GetString", set_string, "fmi3SetString": String;
-        get_binary, "fmi3GetBinary", set_binary, "fmi3SetBinary": Vec<u8>;
-        get_clock, "fmi3GetClock", set_clock, "fmi3SetClock": bool;
-    }
-
-    fn get_number_of_variable_dependencies(&self, _vr: u32) -> Result<u64, WitStatus> {
-        let function = "fmi3GetNumberOfVariableDependencies";
-        Err(self.unsupported(function, NO_DEPENDENCIES).into())
-    }
-
-    fn get_variable_dependencies(
-        &self,
-        _dependent: u32,
-    ) -> Result<Vec<VariableDependency>, WitStatus> {
-        let function = "fmi3GetVariableDependencies";
-        Err(self.unsupported(function, NO_DEPENDENCIES).into())
-    }
-
-    /// `fmi3GetFMUState` and `fmi3SerializeFMUState` in one, as the draft merges them.
-    fn get_fmu_state(&self) -> Result<Vec<u8>, WitStatus> {
-        let function = "fmi3GetFMUState";
-        failed(self.call(function, String::new, |instance| {
-            let state = instance.get_fmu_state(function)?;
-            instance.serialize_fmu_state("fmi3SerializeFMUState", &state)
-        }))
-    }
-
-    /// `fmi3DeserializeFMUState` and `fmi3SetFMUState` in one: bytes that are not a state
-    /// of this model, of this build, are refused and change nothing.
-    fn set_fmu_state(&self, state: Vec<u8>) -> WitStatus {
-        let function = "fmi3SetFMUState";
-        status(self.call(
-            function,
-            || format!("{} bytes", state.len()),
-            |instance| {
-                let state: FmuState =
-                    instance.deserialize_fmu_state("fmi3DeserializeFMUState", &state)?;
-                instance.set_fmu_state(function, &state)
-            },
-        ))
-    }
-
-    fn get_directional_derivative(
-        &self,
-        _unknowns: Vec<u32>,
-        _knowns: Vec<u32>,
-        _seed: Vec<f64>,
-    ) -> Result<Vec<f64>, WitStatus> {
-        let why = "providesDirectionalDerivatives=\"false\"";
-        Err(self.unsupported("fmi3GetDirectionalDerivative", why).into())
-    }
-
-    fn get_adjoint_derivative(
-        &self,
-        _unknowns: Vec<u32>,
-        _knowns: Vec<u32>,
-        _seed: Vec<f64>,
-    ) -> Result<Vec<f64>, WitStatus> {
-        let why = "providesAdjointDerivatives=\"false\"";
-        Err(self.unsupported("fmi3GetAdjointDerivative", why).into())
-    }
-
-    fn get_interval_decimal(
-        &self,
-        _vrs: Vec<u32>,
-    ) -> Result<Vec<(f64, IntervalQualifier)>, WitStatus> {
-        Err(self.unsupported("fmi3GetIntervalDecimal", NO_CLOCKS).into())
-    }
-
-    fn get_interval_fraction(
-        &self,
-        _vrs: Vec<u32>,
-    ) -> Result<Vec<(IntervalFraction, IntervalQualifier)>, WitStatus> {
-        Err(self
-            .unsupported("fmi3GetIntervalFraction", NO_CLOCKS)
-            .into())
-    }
-
-    fn get_shift_decimal(&self, _vrs: Vec<u32>) -> Result<Vec<f64>, WitStatus> {
-        Err(self.unsupported("fmi3GetShiftDecimal", NO_CLOCKS).into())
-    }
-
-    fn get_shift_fraction(&self, _vrs: Vec<u32>) -> Result<Vec<IntervalFraction>, WitStatus> {
-        Err(self.unsupported("fmi3GetShiftFraction", NO_CLOCKS).into())
-    }
-
-    fn set_interval_decimal(&self, _vrs: Vec<u32>, _intervals: Vec<f64>) -> WitStatus {
-        self.unsupported("fmi3SetIntervalDecimal", NO_CLOCKS).into()
-    }
-
-    fn set_interval_fraction(
-        &self,
-        _vrs: Vec<u32>,
-        _intervals: Vec<IntervalFraction>,
-    ) -> WitStatus {
-        self.unsupported("fmi3SetIntervalFraction", NO_CLOCKS)
-            .into()
-    }
-
-    fn set_shift_decimal(&self, _vrs: Vec<u32>, _shifts: Vec<f64>) -> WitStatus {
-        self.unsupported("fmi3SetShiftDecimal", NO_CLOCKS).into()
-    }
-
-    fn set_shift_fraction(&self, _vrs: Vec<u32>, _shifts: Vec<IntervalFraction>) -> WitStatus {
-        self.unsupported("fmi3SetShiftFraction", NO_CLOCKS).into()
-    }
-
-    fn evaluate_discrete_states(&self) -> WitStatus {
-        self.unsupported("fmi3EvaluateDiscreteStates", NO_EVENT_MODE)
-            .into()
-    }
-
-    fn set_input_derivatives(&self, _requests: Vec<(u32, u32)>, _values: Vec<f64>) -> WitStatus {
-        let why = "no input has canInterpolateInputs; there are no input derivatives to set";
-        self.unsupported("fmi3SetInputDerivatives", why).into()
-    }
-
-    fn get_output_derivatives(&self, _requests: Vec<(u32, u32)>) -> Result<Vec<f64>, WitStatus> {
-        let why = "maxOutputDerivativeOrder=\"0\"";
-        Err(self.unsupported("fmi3GetOutputDerivatives", why).into())
-    }
-
-    fn do_step(
-        &self,
-        current_communication_point: f64,
-        communication_step_size: f64,
-        _no_set_fmu_state_prior_to_current_point: bool,
-    ) -> Result<DoStepResult, WitStatus> {
-        let function = "fmi3DoStep";
-        failed(self.call(
-            function,
-            || {
-                format!(
-                    "currentCommunicationPoint = {current_communication_point:?}, \
-                     communicationStepSize = {communication_step_size:?}"
-                )
-            },
-            |instance| {
-                instance.do_step(
-                    function,
-                    current_communication_point,
-                    communication_step_size,
-                )?;
-                // synchronous steps to the end: no event, no early return, no request to stop
-                Ok(DoStepResult {
-                    last_successful_time: instance.time(),
-                    event_handling_needed: false,
-                    terminate_simulation: false,
-                    early_return: false,
+        fn update_discrete_states(&self) -> Result<DiscreteStatesInfo, WitStatus> {
+            let function = "fmi3UpdateDiscreteStates";
+            failed(self.call(function, String::new, |instance| {
+                let update = instance.update_discrete_states(function)?;
+                Ok(DiscreteStatesInfo {
+                    new_discrete_states_needed: update.needs_update,
+                    terminate_simulation: update.terminate,
+                    nominals_of_continuous_states_changed: update.nominals_changed,
+                    values_of_continuous_states_changed: update.values_changed,
+                    next_event_time_defined: update.next_event_time.is_some(),
+                    next_event_time: update.next_event_time.unwrap_or(0.0),
                 })
-            },
-        ))
-    }
+            }))
+        }
 
-    fn enter_step_mode(&self) -> WitStatus {
-        let function = "fmi3EnterStepMode";
-        self.instance
-            .borrow_mut()
-            .refuse(format_args!(
-                "{function}: illegal call sequence: this FMU has no Event Mode \
+        fn terminate(&self) -> WitStatus {
+            self.plain("fmi3Terminate", I::terminate)
+        }
+
+        fn reset(&self) -> WitStatus {
+            self.plain("fmi3Reset", I::reset)
+        }
+
+        fn enter_configuration_mode(&self) -> WitStatus {
+            let why = "this FMU has no structural parameters";
+            self.unsupported("fmi3EnterConfigurationMode", why).into()
+        }
+
+        fn exit_configuration_mode(&self) -> WitStatus {
+            let why = "this FMU has no structural parameters";
+            self.unsupported("fmi3ExitConfigurationMode", why).into()
+        }
+
+        fn get_float64(&self, vrs: Vec<u32>) -> Result<Vec<f64>, WitStatus> {
+            let function = "fmi3GetFloat64";
+            self.get(function, &vrs, |i, v, x| i.get_real(function, v, x))
+        }
+
+        fn get_int32(&self, vrs: Vec<u32>) -> Result<Vec<i32>, WitStatus> {
+            let function = "fmi3GetInt32";
+            self.get(function, &vrs, |i, v, x| i.get_integer(function, v, x))
+        }
+
+        fn get_int64(&self, vrs: Vec<u32>) -> Result<Vec<i64>, WitStatus> {
+            let function = "fmi3GetInt64";
+            self.get(function, &vrs, |i, v, x| i.get_int64(function, v, x))
+        }
+
+        fn get_boolean(&self, vrs: Vec<u32>) -> Result<Vec<bool>, WitStatus> {
+            let function = "fmi3GetBoolean";
+            let bytes = self.get::<u8>(function, &vrs, |i, v, x| i.get_boolean(function, v, x))?;
+            Ok(bytes.into_iter().map(|b| b != 0).collect())
+        }
+
+        fn set_float64(&self, vrs: Vec<u32>, values: Vec<f64>) -> WitStatus {
+            let function = "fmi3SetFloat64";
+            self.set(function, &vrs, &values, |i, v, x| {
+                i.set_real(function, v, x)
+            })
+        }
+
+        fn set_int32(&self, vrs: Vec<u32>, values: Vec<i32>) -> WitStatus {
+            let function = "fmi3SetInt32";
+            self.set(function, &vrs, &values, |i, v, x| {
+                i.set_integer(function, v, x)
+            })
+        }
+
+        fn set_int64(&self, vrs: Vec<u32>, values: Vec<i64>) -> WitStatus {
+            let function = "fmi3SetInt64";
+            self.set(function, &vrs, &values, |i, v, x| {
+                i.set_int64(function, v, x)
+            })
+        }
+
+        fn set_boolean(&self, vrs: Vec<u32>, values: Vec<bool>) -> WitStatus {
+            let function = "fmi3SetBoolean";
+            let bytes: Vec<u8> = values.into_iter().map(u8::from).collect();
+            self.set(function, &vrs, &bytes, |i, v, x| {
+                i.set_boolean(function, v, x)
+            })
+        }
+
+        none_of_type! {
+            get_float32, "fmi3GetFloat32", set_float32, "fmi3SetFloat32": f32;
+            get_int8, "fmi3GetInt8", set_int8, "fmi3SetInt8": i8;
+            get_int16, "fmi3GetInt16", set_int16, "fmi3SetInt16": i16;
+            get_uint8, "fmi3GetUInt8", set_uint8, "fmi3SetUInt8": u8;
+            get_uint16, "fmi3GetUInt16", set_uint16, "fmi3SetUInt16": u16;
+            get_uint32, "fmi3GetUInt32", set_uint32, "fmi3SetUInt32": u32;
+            get_uint64, "fmi3GetUInt64", set_uint64, "fmi3SetUInt64": u64;
+            get_string, "fmi3GetString", set_string, "fmi3SetString": String;
+            get_binary, "fmi3GetBinary", set_binary, "fmi3SetBinary": Vec<u8>;
+            get_clock, "fmi3GetClock", set_clock, "fmi3SetClock": bool;
+        }
+
+        fn get_number_of_variable_dependencies(&self, _vr: u32) -> Result<u64, WitStatus> {
+            let function = "fmi3GetNumberOfVariableDependencies";
+            Err(self.unsupported(function, NO_DEPENDENCIES).into())
+        }
+
+        fn get_variable_dependencies(
+            &self,
+            _dependent: u32,
+        ) -> Result<Vec<VariableDependency>, WitStatus> {
+            let function = "fmi3GetVariableDependencies";
+            Err(self.unsupported(function, NO_DEPENDENCIES).into())
+        }
+
+        /// `fmi3GetFMUState` and `fmi3SerializeFMUState` in one, as the draft merges them.
+        fn get_fmu_state(&self) -> Result<Vec<u8>, WitStatus> {
+            let function = "fmi3GetFMUState";
+            failed(self.call(function, String::new, |instance| {
+                let state = instance.get_fmu_state(function)?;
+                instance.serialize_fmu_state("fmi3SerializeFMUState", &state)
+            }))
+        }
+
+        /// `fmi3DeserializeFMUState` and `fmi3SetFMUState` in one: bytes that are not a state
+        /// of this model, of this build, are refused and change nothing.
+        fn set_fmu_state(&self, state: Vec<u8>) -> WitStatus {
+            let function = "fmi3SetFMUState";
+            status(self.call(
+                function,
+                || format!("{} bytes", state.len()),
+                |instance| {
+                    let state: FmuState =
+                        instance.deserialize_fmu_state("fmi3DeserializeFMUState", &state)?;
+                    instance.set_fmu_state(function, &state)
+                },
+            ))
+        }
+
+        fn get_directional_derivative(
+            &self,
+            _unknowns: Vec<u32>,
+            _knowns: Vec<u32>,
+            _seed: Vec<f64>,
+        ) -> Result<Vec<f64>, WitStatus> {
+            let why = "providesDirectionalDerivatives=\"false\"";
+            Err(self.unsupported("fmi3GetDirectionalDerivative", why).into())
+        }
+
+        fn get_adjoint_derivative(
+            &self,
+            _unknowns: Vec<u32>,
+            _knowns: Vec<u32>,
+            _seed: Vec<f64>,
+        ) -> Result<Vec<f64>, WitStatus> {
+            let why = "providesAdjointDerivatives=\"false\"";
+            Err(self.unsupported("fmi3GetAdjointDerivative", why).into())
+        }
+
+        fn get_interval_decimal(
+            &self,
+            _vrs: Vec<u32>,
+        ) -> Result<Vec<(f64, IntervalQualifier)>, WitStatus> {
+            Err(self.unsupported("fmi3GetIntervalDecimal", NO_CLOCKS).into())
+        }
+
+        fn get_interval_fraction(
+            &self,
+            _vrs: Vec<u32>,
+        ) -> Result<Vec<(IntervalFraction, IntervalQualifier)>, WitStatus> {
+            Err(self
+                .unsupported("fmi3GetIntervalFraction", NO_CLOCKS)
+                .into())
+        }
+
+        fn get_shift_decimal(&self, _vrs: Vec<u32>) -> Result<Vec<f64>, WitStatus> {
+            Err(self.unsupported("fmi3GetShiftDecimal", NO_CLOCKS).into())
+        }
+
+        fn get_shift_fraction(&self, _vrs: Vec<u32>) -> Result<Vec<IntervalFraction>, WitStatus> {
+            Err(self.unsupported("fmi3GetShiftFraction", NO_CLOCKS).into())
+        }
+
+        fn set_interval_decimal(&self, _vrs: Vec<u32>, _intervals: Vec<f64>) -> WitStatus {
+            self.unsupported("fmi3SetIntervalDecimal", NO_CLOCKS).into()
+        }
+
+        fn set_interval_fraction(
+            &self,
+            _vrs: Vec<u32>,
+            _intervals: Vec<IntervalFraction>,
+        ) -> WitStatus {
+            self.unsupported("fmi3SetIntervalFraction", NO_CLOCKS)
+                .into()
+        }
+
+        fn set_shift_decimal(&self, _vrs: Vec<u32>, _shifts: Vec<f64>) -> WitStatus {
+            self.unsupported("fmi3SetShiftDecimal", NO_CLOCKS).into()
+        }
+
+        fn set_shift_fraction(&self, _vrs: Vec<u32>, _shifts: Vec<IntervalFraction>) -> WitStatus {
+            self.unsupported("fmi3SetShiftFraction", NO_CLOCKS).into()
+        }
+
+        fn evaluate_discrete_states(&self) -> WitStatus {
+            self.unsupported("fmi3EvaluateDiscreteStates", NO_EVENT_MODE)
+                .into()
+        }
+
+        fn get_output_derivatives(
+            &self,
+            _requests: Vec<(u32, u32)>,
+        ) -> Result<Vec<f64>, WitStatus> {
+            let why = "maxOutputDerivativeOrder=\"0\"";
+            Err(self.unsupported("fmi3GetOutputDerivatives", why).into())
+        }
+
+        fn enter_step_mode(&self) -> WitStatus {
+            let function = "fmi3EnterStepMode";
+            self.instance
+                .borrow_mut()
+                .refuse(format_args!(
+                    "{function}: illegal call sequence: this FMU has no Event Mode \
                  (hasEventMode=\"false\"), so fmi3ExitInitializationMode enters Step Mode \
                  itself"
-            ))
-            .into()
-    }
+                ))
+                .into()
+        }
+    };
 }
+use shared_methods;

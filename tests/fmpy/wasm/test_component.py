@@ -7,7 +7,9 @@ runs the conformance groups that apply through WIT.
 
 `python -m pytest tests/fmpy/wasm -s` prints what matched and how long each run took."""
 
+import ctypes
 import json
+import math
 import re
 import subprocess
 import zipfile
@@ -16,7 +18,7 @@ from xml.etree import ElementTree
 import numpy as np
 import pytest
 from fmpy import extract, read_model_description
-from fmpy.fmi3 import FMU3Slave
+from fmpy.fmi3 import FMU3Model, FMU3Slave
 
 from smc_cosim import master, scenarios
 
@@ -47,15 +49,16 @@ def test_the_fmi3_archive_carries_the_component_and_the_layered_standards_manife
 
 @pytest.mark.parametrize("model", ARCHIVES)
 def test_the_component_is_the_co_simulation_world_importing_only_the_fmi_interfaces(model, tmp_path):
-    """What jco reads of the component's type: it exports the draft's `common` and
-    `co-simulation` and imports nothing but FMI's `types` and `callbacks`, no WASI, so that
-    any host of the world, the browser included, can run it as it is."""
+    """What jco reads of the component's type: it exports the draft's `common`,
+    `co-simulation` and `model-exchange`, so it is a component of both of the draft's worlds
+    for these archives' interfaces, and imports nothing but FMI's `types` and `callbacks`, no
+    WASI, so that any host of those worlds, the browser included, can run it as it is."""
     with zipfile.ZipFile(archive(model, 3)) as zf:
         component = zf.extract(COMPONENT.format(model=model), tmp_path)
     wit = subprocess.run([jco(), "wit", component], capture_output=True, text=True, check=True, timeout=60).stdout
     imports = set(re.findall(r"^\s*import ([\w:/.@-]+);", wit, re.MULTILINE))
     exports = set(re.findall(r"^\s*export ([\w:/.@-]+);", wit, re.MULTILINE))
-    assert exports == {"fmi:fmi3/common@3.0.0", "fmi:fmi3/co-simulation@3.0.0"}, wit
+    assert exports == {"fmi:fmi3/common@3.0.0", "fmi:fmi3/co-simulation@3.0.0", "fmi:fmi3/model-exchange@3.0.0"}, wit
     assert imports <= {"fmi:fmi3/types@3.0.0", "fmi:fmi3/callbacks@3.0.0"}, wit
 
 
@@ -128,6 +131,86 @@ def test_closed_loop_through_wit_matches_linux64_bit_for_bit(transpiled, tmp_pat
     report(f"{name}, ClosedLoop component", bits(lines), reference, closing["seconds"])
     ours = [int(closing["measures"][m], 16) for m in ("e_rms", "e_abs_max", "u_variation_per_s")]
     assert ours == list(np.array(measures).view(np.uint64))
+
+
+def model_exchange_on_linux64(values: dict, step: float, stop: float) -> np.ndarray:
+    """ClosedLoop's linux64 binary through fmpy's Model Exchange functions, integrated by the
+    forward Euler of tests/wasm/run.mjs's modelExchangeLoop, the same arithmetic in the same
+    order: the time and theta after each event, as IEEE bits."""
+    path = str(archive("ClosedLoop", 3))
+    description = read_model_description(path)
+    declared = {v.name: v for v in description.modelVariables}
+    model = FMU3Model(guid=description.guid, unzipDirectory=extract(path), modelIdentifier="ClosedLoop",
+                      instanceName="reference")
+    model.instantiate()
+    setters = {"Float64": model.setFloat64, "Int32": model.setInt32, "Enumeration": model.setInt64,
+               "Boolean": model.setBoolean}
+    for name, value in values.items():
+        setters[declared[name].type]([declared[name].valueReference], [value])
+    states, indicators = description.numberOfContinuousStates, description.numberOfEventIndicators
+    x, dx, z, after = np.zeros(states), np.zeros(states), np.zeros(indicators), np.zeros(indicators)
+
+    def pointer(array):
+        return array.ctypes.data_as(ctypes.POINTER(ctypes.c_double))
+
+    def iterate() -> float:
+        while True:
+            needed, _, _, _, defined, when = model.updateDiscreteStates()
+            if not needed:
+                return when if defined else math.inf
+
+    theta = declared["plant.theta"].valueReference
+    model.enterInitializationMode(startTime=0.0, stopTime=stop)
+    model.exitInitializationMode()
+    upcoming = iterate()
+    model.enterContinuousTimeMode()
+    t = 0.0
+    model.getContinuousStates(pointer(x), states)
+    model.getEventIndicators(pointer(z), indicators)
+    rows = []
+    while t < stop:
+        end = min(t + step, upcoming, stop)
+        model.getContinuousStateDerivatives(pointer(dx), states)
+        h = end - t
+        x = x + h * dx
+        t = end
+        model.setTime(t)
+        model.setContinuousStates(pointer(x), states)
+        model.completedIntegratorStep(True)
+        model.getEventIndicators(pointer(after), indicators)
+        if t == upcoming or np.any((after > 0) != (z > 0)):
+            model.enterEventMode()
+            upcoming = iterate()
+            model.enterContinuousTimeMode()
+            model.getContinuousStates(pointer(x), states)
+            rows.append((t, model.getFloat64([theta])[0]))
+        model.getEventIndicators(pointer(z), indicators)
+    model.terminate()
+    model.freeInstance()
+    return np.array(rows).view(np.uint64)
+
+
+@pytest.mark.parametrize("name", ["paper-with-observer", "paper-without-observer"])
+def test_closed_loop_through_wit_model_exchange_matches_linux64_bit_for_bit(transpiled, tmp_path, name):
+    """The component's model-exchange interface: ClosedLoop integrated by the same forward
+    Euler on both sides (at most 0.25 ms, to each of the controller's time events), 2 s of the
+    scenario; the time and theta after each of the 2,000 sample events, bit for bit."""
+    chosen = scenarios.load()[name]
+    values = {f"{component}.{k}": v for component, given in (("plant", chosen.plant), ("controller", chosen.controller))
+              for k, v in given.items()}
+    closed = side("ClosedLoop", transpiled("ClosedLoop"), values)
+    step, stop = 2.5e-4, 2.0
+    plan = {"loop": "model-exchange", "step": step, "stop": stop, "module": closed["module"],
+            "token": closed["token"], "variables": closed["variables"], "values": closed["values"]}
+    lines, closing = run_plan(plan, tmp_path / "plan.json")
+    ours = bits(lines)
+    reference = model_exchange_on_linux64(closed["values"], step, stop)
+    assert ours.shape == reference.shape and len(ours) >= 2000, (ours.shape, reference.shape)
+    assert np.max(np.abs(reference[:, 1].view(np.float64))) > 0.5, "theta follows r = sin t"
+    same = int(np.sum(np.all(ours == reference, axis=1)))
+    print(f"\n{name}, ClosedLoop component through Model Exchange: {same}/{len(reference)} events' time and "
+          f"theta bit-identical with linux64 ({closing['seconds']:.2f} s in the component)")
+    assert same == len(reference)
 
 
 def test_the_conformance_groups_that_apply_through_wit(transpiled, tmp_path):

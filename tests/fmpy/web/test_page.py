@@ -85,12 +85,12 @@ def finished(driver, timeout: float = 60) -> str:
     return state
 
 
-def run_with(driver, fields: dict[str, str], selects: dict[str, str] = {}) -> dict:
+def run_with(driver, fields: dict[str, str], selects: dict[str, str] | None = None) -> dict:
     """Fills the form, clicks run, waits; the page's measures (their text), state and times."""
     from selenium.webdriver.common.by import By
     from selenium.webdriver.support.ui import Select
 
-    for name, value in selects.items():
+    for name, value in (selects or {}).items():
         Select(driver.find_element(By.ID, name)).select_by_value(value)
     for name, value in fields.items():
         element = driver.find_element(By.ID, name)
@@ -126,7 +126,7 @@ def test_the_papers_scenario_in_the_browser_gives_the_fmus_and_smc_cosims_metric
           f"{shown['simulation_ms']:.1f} ms of it in the component")
     # the FMU's own measures, on linux64, for the same settings: the same bits
     _, linux64 = closed_loop_on_linux64(closed_loop_values(name))
-    assert shown["measures"] == {m: repr(v) for m, v in zip(MEASURES, linux64)}
+    assert shown["measures"] == {m: repr(v) for m, v in zip(MEASURES, linux64, strict=True)}
     # smc-cosim's metrics of the paper's run, as metrics.json holds them: every digit
     chosen = scenarios.load()[name]
     ours = metrics.metrics(master.run(dict(chosen.plant), dict(chosen.controller), step=chosen.step,
@@ -154,7 +154,7 @@ def test_settings_the_page_changes_reach_the_fmu_and_travel_in_the_share_link(se
         "controller.u_min": -3.0, "controller.u_max": 3.0, "plant.switching_law": 2, "plant.tau_a": 0.8,
         "plant.seed": 7}
     _, linux64 = closed_loop_on_linux64(values)
-    assert shown["measures"] == {m: repr(v) for m, v in zip(MEASURES, linux64)}
+    assert shown["measures"] == {m: repr(v) for m, v in zip(MEASURES, linux64, strict=True)}
     link = browser.find_element(By.ID, "share").get_attribute("href")
     query = parse_qs(urlparse(link).query)
     assert query["seed"] == ["7"] and query["reaching_law"] == ["5"], link
