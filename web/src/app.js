@@ -378,10 +378,10 @@ const PLOTS = [
   },
   {
     figure: "plot-disturbance",
-    yLabel: "f, f̂ (rad/s²)",
+    yLabel: "f, f_hat (rad/s²)",
     series: [
       { label: "f (rad/s²)", stroke: COLORS.f, data: (run) => run.signals.f },
-      { label: "f̂ (rad/s²)", stroke: COLORS.fHat, dash: [7, 5], data: (run) => run.signals.f_hat },
+      { label: "f_hat (rad/s²)", stroke: COLORS.fHat, dash: [7, 5], data: (run) => run.signals.f_hat },
     ],
   },
 ];
