@@ -54,9 +54,10 @@ ensure_cross_toolchains() {
 }
 
 # Every platform's binary into every archive, and the SSP; needs ensure_python first (zig,
-# cargo-zigbuild).
+# cargo-zigbuild); jco, from the npm packages, makes the WebAssembly component.
 package_fmus() {
   ensure_cross_toolchains
+  ensure_node_packages
   step "Build and package the FMUs for linux64, aarch64-linux (FMI 3.0), win64, darwin64 and wasm32-wasip2 (FMI 3.0), and the SSP (dist/)"
   cargo run --quiet --release -p fmu-package
 }

@@ -10,9 +10,9 @@
 //! - [`ModelInstance`]: one instance of a model: variable access and checks, steps, logging
 //!   through the host's callback, and FMU state.
 //!
-//! - [`wasm`] (feature `fmi-ls-wasm`): FMI 3.0 co-simulation as a WebAssembly component,
-//!   per the layered standard fmi-ls-wasm; [`export_fmus!`] exports it in place of the C
-//!   functions on a WebAssembly target.
+//! - [`wasm`] (feature `fmi-ls-wasm`): FMI 3.0 co-simulation and Model Exchange as a
+//!   WebAssembly component, per the layered standard fmi-ls-wasm; [`export_fmus!`] exports
+//!   it in place of the C functions on a WebAssembly target.
 //!
 //! It knows nothing of any model: its own tests export a first-order test equation.
 
@@ -29,6 +29,7 @@ mod logging;
 mod model;
 mod names;
 mod parameters;
+mod reasons;
 mod sample_clock;
 mod standard;
 mod status;

@@ -15,9 +15,10 @@
 //!   linker, each with nothing of the other architecture.
 //! - `wasm32-wasip2` (FMI 3.0 only, the fmi-ls-wasm layered standard): the same compiler
 //!   for `wasm32-unknown-unknown`, with the crate's `fmi-cosim/fmi-ls-wasm` feature, made
-//!   into a WebAssembly component by `wit-component` (see [`component`]). The folder is the
+//!   into a WebAssembly component by `jco new` (npm `@bytecodealliance/jco`, pinned in
+//!   `web/package-lock.json`; see [`component`]). The folder is the
 //!   draft's; the component imports nothing but the FMI interfaces, so it needs no WASI at
-//!   all, and any WASI Preview 2 host, the browser included, can run it.
+//!   all: any component host can run it, and a browser once jco has transpiled it.
 //!
 //! The standard library for Windows and macOS is not in this toolchain, and no other toolchain
 //! can be fetched here: Debian ships its sources, so it is built with the crate.
@@ -273,8 +274,10 @@ fn zigbuild(
 
 /// The fmi-ls-wasm component: the crate's library built as a core WebAssembly module with
 /// the component's bindings (the `fmi-ls-wasm` feature of `fmi-cosim`), which carry the
-/// component's type in a custom section; `wit-component` wraps the module in a component of
-/// that type, as `wasm-tools component new` does.
+/// component's type in a custom section; `jco new` wraps the module in a component of that
+/// type. It is `wasm-tools component new` compiled to WebAssembly, installed with the page's
+/// npm packages in seconds, where the same code as a crate would add minutes to every build
+/// of this packager.
 ///
 /// WebAssembly has no unwinding here, so the library is built to abort: a panic traps the
 /// component, and the host's runtime reports the trap.
@@ -289,14 +292,30 @@ fn component(layout: &Layout, target: &Path) -> Result<PathBuf, String> {
         .args(["--config", "profile.release.panic=\"abort\""]);
     run(&mut command, "wasm32-wasip2 (the fmi-ls-wasm component)")?;
     let module = built(&folder, WASM_TRIPLE, &format!("{}.wasm", layout.library))?;
-    let bytes = std::fs::read(&module).map_err(|e| format!("{}: {e}", module.display()))?;
-    let component = wit_component::ComponentEncoder::default()
-        .module(&bytes)
-        .and_then(|encoder| encoder.validate(true).encode())
-        .map_err(|e| format!("{}: not a component's module: {e:#}", module.display()))?;
     let path = folder.join(format!("{}.component.wasm", layout.library));
-    std::fs::write(&path, component).map_err(|e| format!("{}: {e}", path.display()))?;
+    let jco = jco()?;
+    let mut new = Command::new(&jco);
+    new.arg("new").arg(&module).arg("--output").arg(&path);
+    run(&mut new, &format!("wasm32-wasip2 ({} new)", jco.display()))?;
     Ok(path)
+}
+
+/// `FMU_PACKAGE_JCO`, or the jco of this workspace's `web/node_modules` (`npm ci` in `web/`;
+/// `scripts/lib.sh` runs it).
+fn jco() -> Result<PathBuf, String> {
+    if let Some(path) = std::env::var_os("FMU_PACKAGE_JCO") {
+        return Ok(PathBuf::from(path));
+    }
+    let installed = Path::new(env!("CARGO_MANIFEST_DIR")).join("../web/node_modules/.bin/jco");
+    if installed.is_file() {
+        Ok(installed)
+    } else {
+        Err(format!(
+            "the wasm32-wasip2 platform needs jco: {} is missing (run `npm ci` in web/, or name \
+             a jco in FMU_PACKAGE_JCO)",
+            installed.display()
+        ))
+    }
 }
 
 fn cargo(layout: &Layout, subcommand: &str, triples: &[&str], target: &Path) -> Command {

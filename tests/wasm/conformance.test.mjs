@@ -85,15 +85,17 @@ test("instantiation refuses a token of no model, an empty name and Event Mode, w
   }
 });
 
-test("the state machine refuses every call out of its state, and the instance goes on", () => {
+test("the state machine refuses calls out of their state, and the instance goes on", () => {
   const instance = fresh();
   refused(instance.unchecked("doStep", 0, STEP, true), /fmi3DoStep: illegal call sequence: not allowed in state Instantiated/);
   refused(instance.unchecked("exitInitializationMode"), /fmi3ExitInitializationMode: illegal call sequence/);
   refused(instance.unchecked("enterStepMode"), /fmi3EnterStepMode: illegal call sequence: this FMU has no Event Mode/);
   initialized(instance);
   refused(instance.unchecked("enterInitializationMode", undefined, 0, 20), /fmi3EnterInitializationMode: illegal call sequence/);
-  refused(instance.unchecked("setFloat64", vr("controller.k1"), new Float64Array([1])), /controller\.k1/);
-  refused(instance.unchecked("updateDiscreteStates"), /fmi3UpdateDiscreteStates/);
+  refused(instance.unchecked("setFloat64", vr("controller.k1"), new Float64Array([1])),
+    /cannot set controller\.k1 .* in state Step Mode: it is a fixed parameter/);
+  refused(instance.unchecked("updateDiscreteStates"),
+    /instantiated for co-simulation, where fmi3UpdateDiscreteStates is not supported/);
   assert.deepEqual(thetas(instance, 0, 2000), REFERENCE);
   instance.call("terminate");
   refused(instance.unchecked("doStep", 2, STEP, true), /fmi3DoStep: illegal call sequence: not allowed in state Terminated/);
@@ -116,7 +118,7 @@ test("bad values are refused with the reason and lose nothing", () => {
   refused(instance.unchecked("getInt32", c), /it is controller\.c, a Float64 variable: use fmi3GetFloat64/);
   refused(instance.unchecked("getFloat32", c), /not the value reference of a Float32 variable/);
   refused(instance.unchecked("setInt64", vr("controller.reaching_law"), new BigInt64Array([9n])),
-    /controller\.reaching_law/);
+    /controller\.reaching_law = 9 is outside its declared range \[1, 5\]/);
   // a value out of its declared range is refused when initialization ends, and a valid one
   // then lets it end
   instance.call("setFloat64", c, new Float64Array([-1]));
@@ -128,7 +130,8 @@ test("bad values are refused with the reason and lose nothing", () => {
   // a non-finite input during the run is refused and the run goes on unchanged
   const after = initialized();
   thetas(after, 0, 1000);
-  refused(after.unchecked("setFloat64", vr("controller.r"), new Float64Array([NaN])), /controller\.r/);
+  refused(after.unchecked("setFloat64", vr("controller.r"), new Float64Array([NaN])),
+    /controller\.r = NaN is not a finite number; controller\.r keeps its value/);
   assert.deepEqual(thetas(after, 1000, 1000), REFERENCE.slice(1000));
   instance.free();
   after.free();
@@ -163,10 +166,10 @@ test("a corrupted, truncated or foreign FMU state is refused and changes nothing
   const foreign = controller.call("getFmuState");
   controller.free();
   for (const [bytes, why] of [
-    [flipped, /fmi3DeserializeFMUState: refused the serialized state/],
+    [flipped, /fmi3DeserializeFMUState: refused the serialized state: its checksum does not match/],
     [state.slice(0, 10), /fmi3DeserializeFMUState: refused the serialized state: it is truncated/],
-    [new Uint8Array(0), /fmi3DeserializeFMUState: refused the serialized state/],
-    [foreign, /fmi3DeserializeFMUState: refused the serialized state/],
+    [new Uint8Array(0), /fmi3DeserializeFMUState: refused the serialized state: it is empty/],
+    [foreign, /refused the serialized state: it was saved by another model, .* not by ClosedLoop/],
   ]) {
     refused(instance.unchecked("setFmuState", bytes), why);
   }
@@ -174,23 +177,57 @@ test("a corrupted, truncated or foreign FMU state is refused and changes nothing
   instance.free();
 });
 
-test("functions the FMU does not provide refuse with the reason", () => {
-  const instance = initialized();
+/** Initialized Model Exchange instance, in Continuous-Time Mode at t = 0. */
+function continuous(instance = component.instantiateModelExchange("conformance", closed.token)) {
+  instance.call("enterInitializationMode", undefined, 0, 20);
+  instance.call("exitInitializationMode");
+  let info;
+  do info = instance.call("updateDiscreteStates"); while (info.newDiscreteStatesNeeded);
+  instance.call("enterContinuousTimeMode");
+  return instance;
+}
+
+test("functions the FMU does not provide refuse with the reason, through both resources", () => {
   const none = new Uint32Array(0);
-  for (const [name, args, why] of [
+  const fraction = [{ counter: 1n, resolution: 1000n }];
+  const unsupported = [
     ["getDirectionalDerivative", [THETA, vr("controller.c"), new Float64Array([1])], /providesDirectionalDerivatives="false"/],
     ["getAdjointDerivative", [THETA, vr("controller.c"), new Float64Array([1])], /providesAdjointDerivatives="false"/],
     ["getIntervalDecimal", [none], /this FMU has no clocks/],
+    ["getIntervalFraction", [none], /this FMU has no clocks/],
+    ["getShiftDecimal", [none], /this FMU has no clocks/],
+    ["getShiftFraction", [none], /this FMU has no clocks/],
+    ["setIntervalDecimal", [none, new Float64Array(0)], /this FMU has no clocks/],
+    ["setIntervalFraction", [none, fraction], /this FMU has no clocks/],
     ["setShiftDecimal", [none, new Float64Array(0)], /this FMU has no clocks/],
-    ["evaluateDiscreteStates", [], /this FMU has no Event Mode/],
+    ["setShiftFraction", [none, fraction], /this FMU has no clocks/],
+    ["evaluateDiscreteStates", [], /providesEvaluateDiscreteStates="false"/],
     ["enterConfigurationMode", [], /this FMU has no structural parameters/],
+    ["exitConfigurationMode", [], /this FMU has no structural parameters/],
     ["getOutputDerivatives", [[[THETA[0], 1]]], /maxOutputDerivativeOrder="0"/],
     ["getVariableDependencies", [THETA[0]], /providesPerElementDependencies="false"/],
+    ["getNumberOfVariableDependencies", [THETA[0]], /providesPerElementDependencies="false"/],
+  ];
+  const coSimulation = initialized();
+  for (const [name, args, why] of [
+    ...unsupported,
+    ["setInputDerivatives", [[[THETA[0], 1]], new Float64Array([1])], /no input of this FMU has a derivative variable/],
+    ["enterStepMode", [], /this FMU has no Event Mode \(hasEventMode="false"\), so fmi3ExitInitializationMode enters Step Mode/],
   ]) {
-    refused(instance.unchecked(name, ...args), why);
+    refused(coSimulation.unchecked(name, ...args), why);
   }
-  assert.deepEqual(thetas(instance, 0, 2000), REFERENCE);
-  instance.free();
+  assert.deepEqual(thetas(coSimulation, 0, 2000), REFERENCE);
+  coSimulation.free();
+  const modelExchange = continuous();
+  const before = modelExchange.call("getContinuousStateDerivatives");
+  for (const [name, args, why] of [
+    ...unsupported,
+    ["enterStepMode", [], /Step Mode is co-simulation's; a Model Exchange instance leaves Event Mode by fmi3EnterContinuousTimeMode/],
+  ]) {
+    refused(modelExchange.unchecked(name, ...args), why);
+  }
+  assert.deepEqual(modelExchange.call("getContinuousStateDerivatives"), before);
+  modelExchange.free();
 });
 
 test("logging: logCalls traces each call through the host's callback, and turns off", () => {
@@ -209,36 +246,39 @@ test("logging: logCalls traces each call through the host's callback, and turns 
   instance.free();
 });
 
-test("Model Exchange through WIT: its counts, its state machine, arrays of the wrong length", () => {
+test("Model Exchange through WIT: its counts, its state machine, refusals that change nothing", () => {
   const instance = component.instantiateModelExchange("conformance", closed.token);
-  assert.equal(instance.call("getNumberOfContinuousStates"), 2n);
-  assert.equal(instance.call("getNumberOfEventIndicators"), 1n);
+  assert.equal(instance.call("getNumberOfContinuousStates"), BigInt(closed.states));
+  assert.equal(instance.call("getNumberOfEventIndicators"), BigInt(closed.indicators));
   refused(instance.unchecked("setTime", 0.5), /fmi3SetTime: illegal call sequence/);
-  refused(instance.unchecked("getContinuousStateDerivatives"), /fmi3GetContinuousStateDerivatives: illegal call sequence/);
-  instance.call("enterInitializationMode", undefined, 0, 20);
-  instance.call("exitInitializationMode");
-  let info;
-  do info = instance.call("updateDiscreteStates"); while (info.newDiscreteStatesNeeded);
-  assert.equal(info.nextEventTimeDefined, true, "the controller's first sample is a time event");
-  instance.call("enterContinuousTimeMode");
-  const x = instance.call("getContinuousStates");
-  assert.equal(x.length, 2);
-  refused(instance.unchecked("setContinuousStates", new Float64Array([0])),
-    /fmi3SetContinuousStates: nContinuousStates = 1, but ClosedLoop has 2 continuous states/);
-  refused(instance.unchecked("setContinuousStates", new Float64Array([NaN, 0])),
+  refused(instance.unchecked("getContinuousStateDerivatives"),
+    /fmi3GetContinuousStateDerivatives: illegal call sequence/);
+  continuous(instance);
+  const untouched = continuous();
+  /** Everything the integrator reads: the states, their derivatives and the indicators. */
+  const seen = (of) => ["getContinuousStates", "getContinuousStateDerivatives", "getEventIndicators"]
+    .map((name) => of.call(name));
+  assert.deepEqual(seen(instance), seen(untouched));
+  refused(instance.unchecked("setContinuousStates", new Float64Array(closed.states - 1)),
+    new RegExp(`nContinuousStates = ${closed.states - 1}, but ClosedLoop has ${closed.states} continuous states`));
+  refused(instance.unchecked("setContinuousStates", new Float64Array(closed.states).fill(NaN)),
     /state plant\.theta = NaN is not finite; the states keep their values/);
-  assert.deepEqual(instance.call("getContinuousStates"), x, "a refused state changes nothing");
+  assert.deepEqual(seen(instance), seen(untouched), "the refusals changed nothing");
+  // a restored state brings back the time as well as the states
   const state = instance.call("getFmuState");
   instance.call("setTime", 1e-4);
-  instance.call("setContinuousStates", new Float64Array([0.1, 0.2]));
+  instance.call("setContinuousStates", new Float64Array(closed.states).fill(0.25));
+  assert.notDeepEqual(seen(instance), seen(untouched));
   assert.equal(instance.call("setFmuState", state), "ok");
-  assert.deepEqual(instance.call("getContinuousStates"), x);
-  const step = instance.call("completedIntegratorStep", true);
-  assert.deepEqual(step, { enterEventMode: false, terminateSimulation: false });
+  assert.deepEqual(seen(instance), seen(untouched));
+  assert.deepEqual(instance.call("completedIntegratorStep", true),
+    { enterEventMode: false, terminateSimulation: false });
   // a co-simulation state is refused by a Model Exchange instance of the same model
-  const cs = initialized();
-  refused(instance.unchecked("setFmuState", cs.call("getFmuState")),
+  const coSimulation = initialized();
+  refused(instance.unchecked("setFmuState", coSimulation.call("getFmuState")),
     /taken by a co-simulation instance and this one is Model Exchange/);
-  cs.free();
+  assert.deepEqual(seen(instance), seen(untouched));
+  coSimulation.free();
+  untouched.free();
   instance.free();
 });

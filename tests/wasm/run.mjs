@@ -1,6 +1,8 @@
 // A WebAssembly host for the tests: runs an fmi-ls-wasm component, transpiled by jco, through
 // its WIT interface, with the importer (web/src/fmu.js) and the loop (web/src/loop.js) the
-// page uses. It knows no model facts: the plan on the command line names everything.
+// page uses. The plan on the command line names the components, tokens, value references and
+// start values; the loops know only the names of the signals the paper's loop couples
+// (theta, omega, sigma, u) and records.
 //
 //   node tests/wasm/run.mjs PLAN.json
 //

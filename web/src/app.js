@@ -494,7 +494,8 @@ async function run() {
   }
 }
 
-/** The message, an FmiError's with the FMU's log line; old results stay, marked stale. */
+/** The message, an FmiError's with the FMU's log line; the measures are cleared and the old
+ * plots stay, dimmed, as no longer the settings' run. */
 function showError(error) {
   console.error(error);
   showMeasures(undefined);

@@ -38,6 +38,8 @@ export async function loadComponent(moduleUrl, { compile, log = () => {} } = {})
       pending.push(`${category}: ${message}`);
       log(instanceName, status, category, message);
     },
+    // the imported callbacks interface has these too; only Scheduled Execution and clocked
+    // FMUs call them
     clockUpdate() {},
     lockPreemption() {},
     unlockPreemption() {},

@@ -20,8 +20,8 @@ export const MEASURES = {
 };
 
 /**
- * The variables of an FMI 3.0 modelDescription.xml, parsed by `parse` (the browser's
- * DOMParser, or any other that gives elements with getAttribute): name -> { vr, type, start }.
+ * The variables of an FMI 3.0 modelDescription.xml, as a parsed XML document (the browser's
+ * DOMParser gives one): name -> { vr, type }, the type being the element's name.
  */
 export function variablesOf(document) {
   const variables = {};
@@ -30,8 +30,6 @@ export function variablesOf(document) {
     variables[element.getAttribute("name")] = {
       vr: Number(element.getAttribute("valueReference")),
       type: element.tagName,
-      start: element.getAttribute("start"),
-      causality: element.getAttribute("causality"),
     };
   }
   return variables;
@@ -41,7 +39,6 @@ const SETTERS = {
   Float64: ["setFloat64", (values) => new Float64Array(values)],
   Int32: ["setInt32", (values) => new Int32Array(values)],
   // FMI 3.0 passes Enumerations as Int64
-  Int64: ["setInt64", (values) => new BigInt64Array(values.map(BigInt))],
   Enumeration: ["setInt64", (values) => new BigInt64Array(values.map(BigInt))],
   Boolean: ["setBoolean", (values) => values.map(Boolean)],
 };
@@ -51,7 +48,7 @@ export function setValues(instance, variables, values) {
   const byType = new Map();
   for (const [name, value] of Object.entries(values)) {
     const variable = variables[name];
-    if (!variable) throw new Error(`ClosedLoop has no variable ${name}`);
+    if (!variable) throw new Error(`the FMU has no variable ${name}`);
     const [setter, array] = SETTERS[variable.type] ?? [];
     if (!setter) throw new Error(`${name} is a ${variable.type}, which this page cannot set`);
     const group = byType.get(setter) ?? { array, vrs: [], values: [] };

@@ -188,7 +188,7 @@ macro_rules! export_fmus {
             );
         }
 
-        /// On WebAssembly: the fmi-ls-wasm component, FMI 3.0 co-simulation through its WIT.
+        /// On WebAssembly: the fmi-ls-wasm component, FMI 3.0 through its WIT.
         #[cfg(target_arch = "wasm32")]
         pub mod exports {
             $crate::__export_component!(super::AnyInstance<$crate::Fmi3>);

@@ -13,6 +13,7 @@ use super::logger::Logger;
 use super::shared;
 use super::{free, guarded, trace, CStatus};
 use crate::instance::Instance;
+use crate::reasons::*;
 use crate::standard::{Call, InterfaceType};
 use crate::status::Status;
 use std::ffi::c_char;
@@ -43,9 +44,7 @@ pub unsafe fn fmi3InstantiateCoSimulation<I: Exports>(
 ) -> Instance3 {
     // no intermediate update ever happens (providesIntermediateUpdate="false"), so the list
     // of intermediate variables constrains nothing; steps never return early
-    let refusal = event_mode_used.then(|| {
-        "eventModeUsed = true, but this FMU has no Event Mode (hasEventMode=\"false\")".to_owned()
-    });
+    let refusal = event_mode_used.then(|| EVENT_MODE_USED.to_owned());
     // SAFETY: as the host promises, for all three strings.
     unsafe {
         shared::instantiate::<I>(
@@ -550,9 +549,7 @@ pub unsafe fn fmi3EnterStepMode<I: Instance>(instance: Instance3) -> CStatus {
     unsafe {
         guarded::<I>(instance, function, |component| {
             Err(component.instance.refuse(format_args!(
-                "{function}: illegal call sequence: this FMU has no Event Mode \
-                 (hasEventMode=\"false\"), so fmi3ExitInitializationMode enters Step Mode \
-                 itself"
+                "{function}: {STEP_MODE_ENTERED_BY_INITIALIZATION}"
             )))
         })
     }
@@ -576,17 +573,12 @@ macro_rules! unsupported {
     };
 }
 
-const NO_EVENT_MODE: &str = "this FMU has no Event Mode (hasEventMode=\"false\")";
-const NO_CLOCKS: &str = "this FMU has no clocks";
-const NO_SCHEDULED_EXECUTION: &str = "this FMU does not implement Scheduled Execution";
-
 unsupported! {
-    fmi3EvaluateDiscreteStates() => NO_EVENT_MODE;
-    fmi3EnterConfigurationMode() => "this FMU has no structural parameters";
-    fmi3ExitConfigurationMode() => "this FMU has no structural parameters";
+    fmi3EvaluateDiscreteStates() => NO_EVALUATE_DISCRETE_STATES;
+    fmi3EnterConfigurationMode() => NO_STRUCTURAL_PARAMETERS;
+    fmi3ExitConfigurationMode() => NO_STRUCTURAL_PARAMETERS;
     fmi3GetNumberOfVariableDependencies(_value_reference: u32, _n_dependencies: *mut usize)
-        => "providesPerElementDependencies=\"false\"; the dependencies are in the \
-            ModelStructure of modelDescription.xml";
+        => NO_DEPENDENCIES;
     fmi3GetVariableDependencies(
         _dependent: u32,
         _element_indices_of_dependent: *mut usize,
@@ -594,8 +586,7 @@ unsupported! {
         _element_indices_of_independents: *mut usize,
         _dependency_kinds: *mut fmi3DependencyKind,
         _n_dependencies: usize
-    ) => "providesPerElementDependencies=\"false\"; the dependencies are in the \
-          ModelStructure of modelDescription.xml";
+    ) => NO_DEPENDENCIES;
     fmi3GetDirectionalDerivative(
         _unknowns: *const u32,
         _n_unknowns: usize,
@@ -605,7 +596,7 @@ unsupported! {
         _n_seed: usize,
         _sensitivity: *mut f64,
         _n_sensitivity: usize
-    ) => "providesDirectionalDerivatives=\"false\"";
+    ) => NO_DIRECTIONAL_DERIVATIVES;
     fmi3GetAdjointDerivative(
         _unknowns: *const u32,
         _n_unknowns: usize,
@@ -615,14 +606,14 @@ unsupported! {
         _n_seed: usize,
         _sensitivity: *mut f64,
         _n_sensitivity: usize
-    ) => "providesAdjointDerivatives=\"false\"";
+    ) => NO_ADJOINT_DERIVATIVES;
     fmi3GetOutputDerivatives(
         _vr: *const u32,
         _nvr: usize,
         _orders: *const i32,
         _values: *mut f64,
         _n_values: usize
-    ) => "maxOutputDerivativeOrder=\"0\"";
+    ) => NO_OUTPUT_DERIVATIVES;
     fmi3GetIntervalDecimal(
         _vr: *const u32, _nvr: usize, _intervals: *mut f64, _qualifiers: *mut fmi3IntervalQualifier
     ) => NO_CLOCKS;

@@ -8,10 +8,10 @@ use super::bindings::fmi::fmi3::types::{
     DiscreteStatesInfo, IntervalFraction, IntervalQualifier, Status as WitStatus,
     VariableDependency,
 };
-use super::{failed, none_of_type, shared_methods, status, Hosted};
-use super::{NO_CLOCKS, NO_DEPENDENCIES, NO_EVENT_MODE};
+use super::{none_of_type, shared_methods, status, wit_result, Hosted};
 use crate::abi::Exports;
 use crate::fmu_state::FmuState;
+use crate::reasons::*;
 use crate::standard::{Call, InterfaceType};
 
 impl<I: Exports + 'static> GuestCoSimulationInstance for Hosted<I> {
@@ -19,22 +19,21 @@ impl<I: Exports + 'static> GuestCoSimulationInstance for Hosted<I> {
     fn instantiate_co_simulation(
         instance_name: String,
         instantiation_token: String,
-        _resource_path: String,
+        resource_path: String,
         _visible: bool,
         logging_on: bool,
         event_mode_used: bool,
+        // as in C: no intermediate update ever happens, so steps never return early and the
+        // list of intermediate variables constrains nothing
         _early_return_allowed: bool,
         _required_intermediate_variables: Vec<u32>,
     ) -> Option<CoSimulationInstance> {
-        // as in C: no intermediate update ever happens, so steps never return early
-        let refusal = event_mode_used.then(|| {
-            "eventModeUsed = true, but this FMU has no Event Mode (hasEventMode=\"false\")"
-                .to_owned()
-        });
+        let refusal = event_mode_used.then(|| EVENT_MODE_USED.to_owned());
         let hosted = Hosted::<I>::instantiate(
             "fmi3InstantiateCoSimulation",
             &instance_name,
             &instantiation_token,
+            &resource_path,
             logging_on,
             InterfaceType::CoSimulation,
             refusal,
@@ -44,9 +43,22 @@ impl<I: Exports + 'static> GuestCoSimulationInstance for Hosted<I> {
 
     shared_methods!();
 
+    /// A method of the draft's WIT with no FMI 3.0 function behind it: in FMI 3.0 an input's
+    /// derivative is a variable of its own, with a `derivative` attribute, and these models
+    /// declare none.
     fn set_input_derivatives(&self, _requests: Vec<(u32, u32)>, _values: Vec<f64>) -> WitStatus {
-        let why = "no input has canInterpolateInputs; there are no input derivatives to set";
-        self.unsupported("fmi3SetInputDerivatives", why).into()
+        let why = "no input of this FMU has a derivative variable";
+        self.unsupported("set-input-derivatives", why).into()
+    }
+
+    fn enter_step_mode(&self) -> WitStatus {
+        let function = "fmi3EnterStepMode";
+        self.instance
+            .borrow_mut()
+            .refuse(format_args!(
+                "{function}: {STEP_MODE_ENTERED_BY_INITIALIZATION}"
+            ))
+            .into()
     }
 
     fn do_step(
@@ -56,7 +68,7 @@ impl<I: Exports + 'static> GuestCoSimulationInstance for Hosted<I> {
         _no_set_fmu_state_prior_to_current_point: bool,
     ) -> Result<DoStepResult, WitStatus> {
         let function = "fmi3DoStep";
-        failed(self.call(
+        wit_result(self.call(
             function,
             || {
                 format!(

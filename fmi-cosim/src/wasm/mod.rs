@@ -13,12 +13,14 @@
 //! interfaces and imports only its `callbacks`, so it is a component of both the draft's
 //! `co-simulation-fmu` and `model-exchange-fmu` worlds.
 //!
-//! There is no `unsafe` here: `wit-bindgen` generates the canonical ABI from the WIT.
+//! No `unsafe` is written here: `wit-bindgen` generates the canonical ABI from the WIT, into
+//! [`bindings`], the one module beside `abi` with `unsafe` code, all of it generated.
 //! [`export_fmus!`](crate::export_fmus) exports the component when this feature is on and the
 //! target is WebAssembly, in place of the C functions.
 //!
-//! A panic cannot be caught on WebAssembly (the target aborts): it traps, and the host's
-//! runtime reports the trap and drops the component, which never touches the host's memory.
+//! A panic cannot be caught on WebAssembly (the target aborts): its message goes to the host
+//! as a `logStatusFatal` line, then the component traps, and the host's runtime reports the
+//! trap. A trapped component never touches the host's memory.
 
 use crate::abi::Exports;
 use crate::instance::Instance;
@@ -28,6 +30,7 @@ use crate::standard::{Call, InterfaceType};
 use crate::status::Status;
 use std::cell::RefCell;
 use std::marker::PhantomData;
+use std::sync::Once;
 
 /// The bindings `wit-bindgen` generates from the draft's WIT, for a world of both of its FMU
 /// worlds' exports.
@@ -86,8 +89,31 @@ impl<I: Exports + 'static> me::Guest for Component<I> {
 /// One instance, behind the resource handle the host holds, of either interface. The WIT
 /// methods take `&self`; calls on one resource never overlap (the component runs one call
 /// at a time), so the borrow never fails.
-pub struct Hosted<I> {
+pub struct Hosted<I: Instance> {
     instance: RefCell<I>,
+}
+
+/// Dropping the resource is `fmi3FreeInstance`: traced as C traces it.
+impl<I: Instance> Drop for Hosted<I> {
+    fn drop(&mut self) {
+        let instance = self.instance.get_mut();
+        if instance.traces_calls() {
+            instance.trace(format_args!("fmi3FreeInstance()"));
+        }
+    }
+}
+
+/// A panic aborts on WebAssembly: before the component traps, its message goes to the host
+/// as a `logStatusFatal` line, as the C functions log the panics they catch. The hook knows
+/// no instance, so the line names none.
+fn report_panics_to_the_host() {
+    static HOOK: Once = Once::new();
+    HOOK.call_once(|| {
+        std::panic::set_hook(Box::new(|info| {
+            let message = format!("{info}; the component traps: drop it and instantiate again");
+            callbacks::log_message("", WitStatus::Fatal, Category::Fatal.name(), &message);
+        }))
+    });
 }
 
 /// Log lines to the host's `log-message`, under the instance's name.
@@ -121,7 +147,7 @@ fn status(result: Result<(), Status>) -> WitStatus {
     result.err().unwrap_or(Status::Ok).into()
 }
 
-fn failed<T>(result: Result<T, Status>) -> Result<T, WitStatus> {
+fn wit_result<T>(result: Result<T, Status>) -> Result<T, WitStatus> {
     result.map_err(WitStatus::from)
 }
 
@@ -131,10 +157,12 @@ impl<I: Exports> Hosted<I> {
         function: &'static str,
         name: &str,
         token: &str,
+        resource_path: &str,
         logging_on: bool,
         interface: InterfaceType,
         refusal: Option<String>,
     ) -> Option<Self> {
+        report_panics_to_the_host();
         let request = Instantiation {
             function,
             token_name: "instantiationToken",
@@ -147,6 +175,11 @@ impl<I: Exports> Hosted<I> {
         let instance = request.instance::<I, _>(|name| HostLog {
             name: name.to_owned(),
         })?;
+        if instance.traces_calls() {
+            instance.trace(format_args!(
+                "{function}(instanceName = {name:?}, resourcePath = {resource_path:?})"
+            ));
+        }
         Some(Hosted {
             instance: RefCell::new(instance),
         })
@@ -168,7 +201,7 @@ impl<I: Instance> Hosted<I> {
         body(&mut instance)
     }
 
-    fn plain(
+    fn without_arguments(
         &self,
         function: &'static str,
         body: impl FnOnce(&mut I, &'static str) -> Result<(), Status>,
@@ -182,7 +215,7 @@ impl<I: Instance> Hosted<I> {
         vrs: &[u32],
         get: impl FnOnce(&mut I, &[u32], &mut [T]) -> Result<(), Status>,
     ) -> Result<Vec<T>, WitStatus> {
-        failed(self.call(
+        wit_result(self.call(
             function,
             || format!("nvr = {}", vrs.len()),
             |instance| {
@@ -229,7 +262,7 @@ impl<I: Instance> Hosted<I> {
     fn none_to_get<T>(&self, function: &'static str, vrs: &[u32]) -> Result<Vec<T>, WitStatus> {
         match self.none_of_type(function, Call::GetValues, vrs) {
             // an empty request of a type the model lacks is answered, as in C
-            WitStatus::Ok | WitStatus::Warning => Ok(Vec::new()),
+            WitStatus::Ok => Ok(Vec::new()),
             refused => Err(refused),
         }
     }
@@ -241,11 +274,6 @@ impl<I: Instance> Hosted<I> {
             .refuse(format_args!("{function} is not supported: {why}"))
     }
 }
-
-const NO_EVENT_MODE: &str = "this FMU has no Event Mode (hasEventMode=\"false\")";
-const NO_CLOCKS: &str = "this FMU has no clocks";
-const NO_DEPENDENCIES: &str = "providesPerElementDependencies=\"false\"; the dependencies are in \
-                               the ModelStructure of modelDescription.xml";
 
 /// Getters and setters of the types no model of this layer has variables of.
 macro_rules! none_of_type {
@@ -271,11 +299,12 @@ macro_rules! shared_methods {
         fn set_debug_logging(&self, logging_on: bool, categories: Vec<String>) -> WitStatus {
             let function = "fmi3SetDebugLogging";
             let names: Vec<&str> = categories.iter().map(String::as_str).collect();
-            status(self.call(
-                function,
-                || format!("loggingOn = {logging_on}, categories = {names:?}"),
-                |instance| instance.set_debug_logging(function, logging_on, &names),
-            ))
+            // untraced, as in C: the call changes whether calls are traced
+            status(
+                self.instance
+                    .borrow_mut()
+                    .set_debug_logging(function, logging_on, &names),
+            )
         }
 
         fn enter_initialization_mode(
@@ -287,7 +316,13 @@ macro_rules! shared_methods {
             let function = "fmi3EnterInitializationMode";
             status(self.call(
                 function,
-                || format!("startTime = {start_time:?}, stopTime = {stop_time:?}"),
+                || {
+                    format!(
+                        "startTime = {start_time:?}, stopTimeDefined = {}, stopTime = {:?}",
+                        stop_time.is_some(),
+                        stop_time.unwrap_or(0.0)
+                    )
+                },
                 |instance| {
                     instance.enter_initialization_mode(function, Some((start_time, stop_time)))
                 },
@@ -295,16 +330,16 @@ macro_rules! shared_methods {
         }
 
         fn exit_initialization_mode(&self) -> WitStatus {
-            self.plain("fmi3ExitInitializationMode", I::exit_initialization_mode)
+            self.without_arguments("fmi3ExitInitializationMode", I::exit_initialization_mode)
         }
 
         fn enter_event_mode(&self) -> WitStatus {
-            self.plain("fmi3EnterEventMode", I::enter_event_mode)
+            self.without_arguments("fmi3EnterEventMode", I::enter_event_mode)
         }
 
         fn update_discrete_states(&self) -> Result<DiscreteStatesInfo, WitStatus> {
             let function = "fmi3UpdateDiscreteStates";
-            failed(self.call(function, String::new, |instance| {
+            wit_result(self.call(function, String::new, |instance| {
                 let update = instance.update_discrete_states(function)?;
                 Ok(DiscreteStatesInfo {
                     new_discrete_states_needed: update.needs_update,
@@ -318,20 +353,20 @@ macro_rules! shared_methods {
         }
 
         fn terminate(&self) -> WitStatus {
-            self.plain("fmi3Terminate", I::terminate)
+            self.without_arguments("fmi3Terminate", I::terminate)
         }
 
         fn reset(&self) -> WitStatus {
-            self.plain("fmi3Reset", I::reset)
+            self.without_arguments("fmi3Reset", I::reset)
         }
 
         fn enter_configuration_mode(&self) -> WitStatus {
-            let why = "this FMU has no structural parameters";
+            let why = NO_STRUCTURAL_PARAMETERS;
             self.unsupported("fmi3EnterConfigurationMode", why).into()
         }
 
         fn exit_configuration_mode(&self) -> WitStatus {
-            let why = "this FMU has no structural parameters";
+            let why = NO_STRUCTURAL_PARAMETERS;
             self.unsupported("fmi3ExitConfigurationMode", why).into()
         }
 
@@ -414,7 +449,7 @@ macro_rules! shared_methods {
         /// `fmi3GetFMUState` and `fmi3SerializeFMUState` in one, as the draft merges them.
         fn get_fmu_state(&self) -> Result<Vec<u8>, WitStatus> {
             let function = "fmi3GetFMUState";
-            failed(self.call(function, String::new, |instance| {
+            wit_result(self.call(function, String::new, |instance| {
                 let state = instance.get_fmu_state(function)?;
                 instance.serialize_fmu_state("fmi3SerializeFMUState", &state)
             }))
@@ -441,7 +476,7 @@ macro_rules! shared_methods {
             _knowns: Vec<u32>,
             _seed: Vec<f64>,
         ) -> Result<Vec<f64>, WitStatus> {
-            let why = "providesDirectionalDerivatives=\"false\"";
+            let why = NO_DIRECTIONAL_DERIVATIVES;
             Err(self.unsupported("fmi3GetDirectionalDerivative", why).into())
         }
 
@@ -451,7 +486,7 @@ macro_rules! shared_methods {
             _knowns: Vec<u32>,
             _seed: Vec<f64>,
         ) -> Result<Vec<f64>, WitStatus> {
-            let why = "providesAdjointDerivatives=\"false\"";
+            let why = NO_ADJOINT_DERIVATIVES;
             Err(self.unsupported("fmi3GetAdjointDerivative", why).into())
         }
 
@@ -500,29 +535,17 @@ macro_rules! shared_methods {
             self.unsupported("fmi3SetShiftFraction", NO_CLOCKS).into()
         }
 
-        fn evaluate_discrete_states(&self) -> WitStatus {
-            self.unsupported("fmi3EvaluateDiscreteStates", NO_EVENT_MODE)
-                .into()
-        }
-
         fn get_output_derivatives(
             &self,
             _requests: Vec<(u32, u32)>,
         ) -> Result<Vec<f64>, WitStatus> {
-            let why = "maxOutputDerivativeOrder=\"0\"";
+            let why = NO_OUTPUT_DERIVATIVES;
             Err(self.unsupported("fmi3GetOutputDerivatives", why).into())
         }
 
-        fn enter_step_mode(&self) -> WitStatus {
-            let function = "fmi3EnterStepMode";
-            self.instance
-                .borrow_mut()
-                .refuse(format_args!(
-                    "{function}: illegal call sequence: this FMU has no Event Mode \
-                 (hasEventMode=\"false\"), so fmi3ExitInitializationMode enters Step Mode \
-                 itself"
-                ))
-                .into()
+        fn evaluate_discrete_states(&self) -> WitStatus {
+            let why = NO_EVALUATE_DISCRETE_STATES;
+            self.unsupported("fmi3EvaluateDiscreteStates", why).into()
         }
     };
 }

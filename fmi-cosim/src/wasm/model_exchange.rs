@@ -8,11 +8,11 @@ use super::bindings::fmi::fmi3::types::{
     DiscreteStatesInfo, IntervalFraction, IntervalQualifier, Status as WitStatus,
     VariableDependency,
 };
-use super::{failed, none_of_type, shared_methods, status, Hosted};
-use super::{NO_CLOCKS, NO_DEPENDENCIES, NO_EVENT_MODE};
+use super::{none_of_type, shared_methods, status, wit_result, Hosted};
 use crate::abi::Exports;
 use crate::fmu_state::FmuState;
 use crate::instance::Instance;
+use crate::reasons::*;
 use crate::standard::{Call, InterfaceType};
 use crate::status::Status;
 
@@ -24,7 +24,7 @@ impl<I: Instance> Hosted<I> {
         count: fn(&I) -> usize,
         fill: impl FnOnce(&mut I, &'static str, &mut [f64]) -> Result<(), Status>,
     ) -> Result<Vec<f64>, WitStatus> {
-        failed(self.call(function, String::new, |instance| {
+        wit_result(self.call(function, String::new, |instance| {
             let mut values = vec![0.0; count(instance)];
             fill(instance, function, &mut values)?;
             Ok(values)
@@ -36,7 +36,7 @@ impl<I: Exports + 'static> GuestModelExchangeInstance for Hosted<I> {
     fn instantiate_model_exchange(
         instance_name: String,
         instantiation_token: String,
-        _resource_path: String,
+        resource_path: String,
         _visible: bool,
         logging_on: bool,
     ) -> Option<ModelExchangeInstance> {
@@ -44,6 +44,7 @@ impl<I: Exports + 'static> GuestModelExchangeInstance for Hosted<I> {
             "fmi3InstantiateModelExchange",
             &instance_name,
             &instantiation_token,
+            &resource_path,
             logging_on,
             InterfaceType::ModelExchange,
             None,
@@ -53,8 +54,19 @@ impl<I: Exports + 'static> GuestModelExchangeInstance for Hosted<I> {
 
     shared_methods!();
 
+    fn enter_step_mode(&self) -> WitStatus {
+        let function = "fmi3EnterStepMode";
+        self.instance
+            .borrow_mut()
+            .refuse(format_args!(
+                "{function}: illegal call sequence: Step Mode is co-simulation's; a Model \
+                 Exchange instance leaves Event Mode by fmi3EnterContinuousTimeMode"
+            ))
+            .into()
+    }
+
     fn enter_continuous_time_mode(&self) -> WitStatus {
-        self.plain("fmi3EnterContinuousTimeMode", I::enter_continuous_time_mode)
+        self.without_arguments("fmi3EnterContinuousTimeMode", I::enter_continuous_time_mode)
     }
 
     fn set_time(&self, time: f64) -> WitStatus {
@@ -121,7 +133,7 @@ impl<I: Exports + 'static> GuestModelExchangeInstance for Hosted<I> {
         _no_set_fmu_state_prior_to_current_point: bool,
     ) -> Result<CompletedStepResult, WitStatus> {
         let function = "fmi3CompletedIntegratorStep";
-        failed(self.call(function, String::new, |instance| {
+        wit_result(self.call(function, String::new, |instance| {
             instance.completed_integrator_step(function)?;
             // no step event is ever asked for
             Ok(CompletedStepResult {

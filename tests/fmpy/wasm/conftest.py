@@ -70,8 +70,10 @@ def numeric(model: str, values: dict) -> dict:
 
 
 def side(model: str, module: Path, values: dict | None = None) -> dict:
-    return {"module": str(module), "token": read_model_description(str(archive(model, 3))).guid,
-            "variables": variables(model), "values": numeric(model, values or {})}
+    description = read_model_description(str(archive(model, 3)))
+    return {"module": str(module), "token": description.guid, "variables": variables(model),
+            "values": numeric(model, values or {}), "states": description.numberOfContinuousStates,
+            "indicators": description.numberOfEventIndicators}
 
 
 def run_plan(plan: dict, path: Path) -> tuple[list[str], dict]:

@@ -48,7 +48,7 @@ def test_the_fmi3_archive_carries_the_component_and_the_layered_standards_manife
 
 
 @pytest.mark.parametrize("model", ARCHIVES)
-def test_the_component_is_the_co_simulation_world_importing_only_the_fmi_interfaces(model, tmp_path):
+def test_the_component_serves_both_worlds_and_imports_only_the_fmi_interfaces(model, tmp_path):
     """What jco reads of the component's type: it exports the draft's `common`,
     `co-simulation` and `model-exchange`, so it is a component of both of the draft's worlds
     for these archives' interfaces, and imports nothing but FMI's `types` and `callbacks`, no
@@ -59,7 +59,7 @@ def test_the_component_is_the_co_simulation_world_importing_only_the_fmi_interfa
     imports = set(re.findall(r"^\s*import ([\w:/.@-]+);", wit, re.MULTILINE))
     exports = set(re.findall(r"^\s*export ([\w:/.@-]+);", wit, re.MULTILINE))
     assert exports == {"fmi:fmi3/common@3.0.0", "fmi:fmi3/co-simulation@3.0.0", "fmi:fmi3/model-exchange@3.0.0"}, wit
-    assert imports <= {"fmi:fmi3/types@3.0.0", "fmi:fmi3/callbacks@3.0.0"}, wit
+    assert imports == {"fmi:fmi3/types@3.0.0", "fmi:fmi3/callbacks@3.0.0"}, wit
 
 
 def bits(lines: list[str]) -> np.ndarray:
@@ -205,7 +205,10 @@ def test_closed_loop_through_wit_model_exchange_matches_linux64_bit_for_bit(tran
     lines, closing = run_plan(plan, tmp_path / "plan.json")
     ours = bits(lines)
     reference = model_exchange_on_linux64(closed["values"], step, stop)
-    assert ours.shape == reference.shape and len(ours) >= 2000, (ours.shape, reference.shape)
+    # a time event at every controller sample, the mode switches among them
+    described = read_model_description(str(archive("ClosedLoop", 3))).modelVariables
+    period = float(next(v.start for v in described if v.name == "controller.sample_period"))
+    assert ours.shape == reference.shape == (round(stop / period), 2), (ours.shape, reference.shape)
     assert np.max(np.abs(reference[:, 1].view(np.float64))) > 0.5, "theta follows r = sin t"
     same = int(np.sum(np.all(ours == reference, axis=1)))
     print(f"\n{name}, ClosedLoop component through Model Exchange: {same}/{len(reference)} events' time and "

@@ -24,15 +24,13 @@ import pytest
 from smc_cosim import master, metrics, scenarios
 
 from ..archives import DIST, ROOT
-from ..wasm.conftest import numeric
+from ..wasm.conftest import numeric, transpiled  # noqa: F401 (the fixture, for the built page's check)
 from ..wasm.test_component import closed_loop_on_linux64
 
 PAGE = DIST / "web"
 SCREENSHOT = ROOT / "docs" / "images" / "page.png"
 MEASURES = ("e_rms", "e_abs_max", "u_variation_per_s")
-# the page's form: scenario name -> the inputs it sets
-PAPER = {"paper-with-observer": {"c": "2.5", "k_f": "0.25", "k1": "1200", "k2": "250"},
-         "paper-without-observer": {"c": "2.85", "k_f": "5"}}
+PAPER = ("paper-with-observer", "paper-without-observer")
 
 
 def tool(path: str, package: str) -> str:
@@ -116,19 +114,26 @@ def closed_loop_values(name: str) -> dict:
     return numeric("ClosedLoop", values)
 
 
-@pytest.mark.parametrize("name", list(PAPER))
+@pytest.mark.parametrize("name", PAPER)
 def test_the_papers_scenario_in_the_browser_gives_the_fmus_and_smc_cosims_metrics(server, browser, name):
+    """The page's preset of each design, chosen alone, sets the scenario file's gains."""
+    from selenium.webdriver.common.by import By
+
     browser.get(server)
     assert finished(browser) == "done", "the run on load"
-    shown = run_with(browser, PAPER[name], {"scenario": name, "switching": "periodic", "reaching_law": "1"})
+    shown = run_with(browser, {}, {"scenario": name, "switching": "periodic", "reaching_law": "1"})
     assert shown["state"] == "done", shown["status"]
+    chosen = scenarios.load()[name]
+    for gain, value in chosen.controller.items():
+        field = browser.find_element(By.ID, gain)
+        entered = field.is_selected() if isinstance(value, bool) else float(field.get_attribute("value"))
+        assert entered == value, f"the preset {name} sets {gain} = {entered}, the scenario {value}"
     print(f"\n{name} in Chromium: {shown['run_ms']:.1f} ms from clicking run to the plots drawn, "
           f"{shown['simulation_ms']:.1f} ms of it in the component")
     # the FMU's own measures, on linux64, for the same settings: the same bits
     _, linux64 = closed_loop_on_linux64(closed_loop_values(name))
     assert shown["measures"] == {m: repr(v) for m, v in zip(MEASURES, linux64, strict=True)}
     # smc-cosim's metrics of the paper's run, as metrics.json holds them: every digit
-    chosen = scenarios.load()[name]
     ours = metrics.metrics(master.run(dict(chosen.plant), dict(chosen.controller), step=chosen.step,
                                       stop=chosen.stop))
     assert shown["measures"]["e_rms"] == repr(ours["rms_e_after_2s"])
@@ -170,13 +175,13 @@ def test_a_value_the_fmu_refuses_shows_its_reason_and_the_page_runs_on(server, b
     refused = run_with(browser, {"c": "-1"})
     assert refused["state"] == "error"
     assert "controller.c = -1.0 is outside its declared range" in refused["status"], refused["status"]
-    again = run_with(browser, PAPER["paper-with-observer"], {"scenario": "paper-with-observer"})
+    again = run_with(browser, {}, {"scenario": "paper-with-observer"})
     assert again["state"] == "done", again["status"]
 
 
 def test_the_page_loads_only_its_own_files(server, browser):
     """Works offline: every resource it fetched came from the server of dist/web/, and the
-    built files name no other host."""
+    page's own files name no other host."""
     browser.get(server)
     assert finished(browser) == "done"
     fetched = browser.execute_script("return performance.getEntriesByType('resource').map(e => e.name)")
@@ -187,8 +192,9 @@ def test_the_page_loads_only_its_own_files(server, browser):
         assert "://" not in text.replace("http://www.w3.org/2000/svg", ""), f"{path} names a host"
 
 
-def test_the_built_page_holds_the_archives_component(server):
-    """dist/web/fmu/ is the FMI 3.0 archive's ClosedLoop.wasm transpiled, with its description."""
+def test_the_built_page_holds_the_archives_component(server, transpiled):  # noqa: F811 (the fixture)
+    """dist/web/fmu/ is the FMI 3.0 archive's ClosedLoop.wasm transpiled, file for file, with the
+    archive's description: not a page left from another build."""
     import zipfile
 
     from ..archives import archive
@@ -196,5 +202,9 @@ def test_the_built_page_holds_the_archives_component(server):
     with zipfile.ZipFile(archive("ClosedLoop", 3)) as zf:
         description = zf.read("modelDescription.xml")
     assert (PAGE / "fmu" / "modelDescription.xml").read_bytes() == description
-    assert (PAGE / "fmu" / "ClosedLoop.js").is_file() and list((PAGE / "fmu").glob("ClosedLoop.core*.wasm"))
+    fresh = transpiled("ClosedLoop").parent
+    cores = sorted(p.name for p in fresh.glob("ClosedLoop.core*.wasm"))
+    assert cores, "jco wrote no core module"
+    for name in [*cores, "ClosedLoop.js"]:
+        assert (PAGE / "fmu" / name).read_bytes() == (fresh / name).read_bytes(), name
     assert Path(PAGE / "vendor" / "uPlot.iife.min.js").is_file()
