@@ -130,6 +130,8 @@ for member, target in (("binaries/wasm32-wasip2/ClosedLoop.wasm", "target/web/Cl
     open(target, "wb").write(archive.read(member))'
   web/node_modules/.bin/jco transpile target/web/ClosedLoop.wasm --out-dir dist/web/fmu --name ClosedLoop \
     --instantiation async --no-typescript --quiet
+  # jco 1.42 writes its TypeScript declarations even so; the page needs none
+  rm -rf dist/web/fmu/*.d.ts dist/web/fmu/interfaces
   cp web/index.html web/style.css dist/web/
   cp -r web/src dist/web/src
   cp web/node_modules/uplot/dist/uPlot.iife.min.js web/node_modules/uplot/dist/uPlot.min.css \
