@@ -90,19 +90,26 @@ def test_the_two_fmus_through_wit_match_linux64_bit_for_bit(transpiled, tmp_path
     report(f"{name}, plant and controller components", bits(lines), reference, closing["seconds"])
 
 
-def closed_loop_on_linux64(values: dict) -> tuple[np.ndarray, list[float]]:
-    """ClosedLoop's linux64 binary through fmpy, driven as web/src/loop.js drives the
-    component: theta and u at each point, and the monitor's measures at the end."""
+def closed_loop_instance(kind, values: dict):
+    """ClosedLoop's linux64 binary as an fmpy instance of `kind` (FMU3Slave or FMU3Model),
+    instantiated with the start values `values`; with its description and variables by name."""
     path = str(archive("ClosedLoop", 3))
     description = read_model_description(path)
     declared = {v.name: v for v in description.modelVariables}
-    slave = FMU3Slave(guid=description.guid, unzipDirectory=extract(path), modelIdentifier="ClosedLoop",
-                      instanceName="reference")
-    slave.instantiate()
-    setters = {"Float64": slave.setFloat64, "Int32": slave.setInt32, "Enumeration": slave.setInt64,
-               "Boolean": slave.setBoolean}
+    fmu = kind(guid=description.guid, unzipDirectory=extract(path), modelIdentifier="ClosedLoop",
+               instanceName="reference")
+    fmu.instantiate()
+    setters = {"Float64": fmu.setFloat64, "Int32": fmu.setInt32, "Enumeration": fmu.setInt64,
+               "Boolean": fmu.setBoolean}
     for name, value in values.items():
         setters[declared[name].type]([declared[name].valueReference], [value])
+    return fmu, description, declared
+
+
+def closed_loop_on_linux64(values: dict) -> tuple[np.ndarray, list[float]]:
+    """ClosedLoop's linux64 binary through fmpy, driven as web/src/loop.js drives the
+    component: theta and u at each point, and the monitor's measures at the end."""
+    slave, _, declared = closed_loop_instance(FMU3Slave, values)
     slave.enterInitializationMode(startTime=0.0, stopTime=STOP)
     slave.exitInitializationMode()
     read = [declared[n].valueReference for n in ("plant.theta", "controller.u")]
@@ -137,16 +144,7 @@ def model_exchange_on_linux64(values: dict, step: float, stop: float) -> np.ndar
     """ClosedLoop's linux64 binary through fmpy's Model Exchange functions, integrated by the
     forward Euler of tests/wasm/run.mjs's modelExchangeLoop, the same arithmetic in the same
     order: the time and theta after each event, as IEEE bits."""
-    path = str(archive("ClosedLoop", 3))
-    description = read_model_description(path)
-    declared = {v.name: v for v in description.modelVariables}
-    model = FMU3Model(guid=description.guid, unzipDirectory=extract(path), modelIdentifier="ClosedLoop",
-                      instanceName="reference")
-    model.instantiate()
-    setters = {"Float64": model.setFloat64, "Int32": model.setInt32, "Enumeration": model.setInt64,
-               "Boolean": model.setBoolean}
-    for name, value in values.items():
-        setters[declared[name].type]([declared[name].valueReference], [value])
+    model, description, declared = closed_loop_instance(FMU3Model, values)
     states, indicators = description.numberOfContinuousStates, description.numberOfEventIndicators
     x, dx, z, after = np.zeros(states), np.zeros(states), np.zeros(indicators), np.zeros(indicators)
 
